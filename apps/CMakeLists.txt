@@ -1,0 +1,3 @@
+add_executable(wbc_host wbc_host/main.cpp wbc_host/host_options.cpp)
+target_link_libraries(wbc_host PRIVATE wbc_host_core)
+install(TARGETS wbc_host RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,88 @@
+#include "host_options.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "wbc/error.hpp"
+
+namespace wbc {
+
+const char* host_usage() {
+  return "usage: wbc_host GRAPH.xml [--set NAME.PARAM=VALUE]... [--duration SECONDS]\n"
+         "                [--summary FILE.json] [--log DIR] [--realtime] [--quiet]\n"
+         "                [--plugin-path DIR_OR_FILE]...\n"
+         "       wbc_host --list [--plugin-path ...]      component types of all plugins\n"
+         "       wbc_host --describe TYPE                 a type's ports and parameters\n"
+         "       wbc_host --help\n"
+         "\n"
+         "  --set NAME.PARAM=VALUE  override a component parameter (also of included graphs)\n"
+         "  --duration SECONDS      simulated time to run (default: the graph's own)\n"
+         "  --summary FILE.json     write the run summary as one JSON object\n"
+         "  --log DIR               write DIR/<instance>.<port>.csv, a row per tick\n"
+         "  --realtime              pace the loop to the wall clock (default: as fast as possible)\n"
+         "  --quiet                 no progress on stderr\n"
+         "  --plugin-path PATH      also load plugins from PATH (default: <exe>/../lib)\n"
+         "exit status: 0 run completed (a fall is a result), 1 failure while running,\n"
+         "             2 invalid graph, parameter or command line\n";
+}
+
+HostOptions parse_host_options(int argc, char** argv) {
+  HostOptions o;
+  auto fail = [](const std::string& opt, const std::string& msg) -> void {
+    throw ConfigError(SourceLoc{"", 0, opt}, msg);
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    std::string value;
+    bool has_inline = false;
+    if (a.rfind("--", 0) == 0) {
+      if (auto eq = a.find('='); eq != std::string::npos && a.rfind("--set", 0) != 0) {
+        value = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        has_inline = true;
+      } else if (a.rfind("--set=", 0) == 0) {
+        value = a.substr(6);
+        a = "--set";
+        has_inline = true;
+      }
+    }
+    auto take = [&]() -> std::string {
+      if (has_inline) return value;
+      if (i + 1 >= argc) fail(a, "needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") o.mode = HostOptions::Mode::Help;
+    else if (a == "--list") o.mode = HostOptions::Mode::List;
+    else if (a == "--describe") {
+      o.mode = HostOptions::Mode::Describe;
+      o.describe_type = take();
+    } else if (a == "--set") {
+      std::string s = take();
+      size_t eq = s.find('='), dot = s.find('.');
+      if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 >= eq)
+        fail("--set " + s, "expects NAME.PARAM=VALUE");
+      o.sets.push_back(s);
+    } else if (a == "--duration") {
+      std::string s = take();
+      double d = 0;
+      auto r = std::from_chars(s.data(), s.data() + s.size(), d);
+      if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(d) || d <= 0)
+        fail("--duration", "expects a positive number of seconds, got '" + s + "'");
+      o.duration_s = d;
+    } else if (a == "--summary") o.summary_file = take();
+    else if (a == "--log") o.log_dir = take();
+    else if (a == "--plugin-path") o.plugin_paths.push_back(take());
+    else if (a == "--realtime") o.realtime = true;
+    else if (a == "--quiet") o.quiet = true;
+    else if (a.rfind("-", 0) == 0) fail(a, "unknown option (see --help)");
+    else if (o.graph.empty()) o.graph = a;
+    else fail(a, "unexpected argument: only one graph file is allowed");
+    if (has_inline && (a == "--realtime" || a == "--quiet" || a == "--list" || a == "--help"))
+      fail(a, "takes no value");
+  }
+  if (o.mode == HostOptions::Mode::Run && o.graph.empty())
+    fail("GRAPH.xml", "missing graph file (see --help)");
+  return o;
+}
+
+}  // namespace wbc

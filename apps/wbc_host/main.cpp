@@ -1,0 +1,248 @@
+// wbc_host: loads plugins and a graph, validates everything, runs it, writes summary and logs.
+// Exit 0: the run ended (a fall is a result); 1: a failure while running; 2: invalid input.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "executor/executor.hpp"
+#include "graph/graph.hpp"
+#include "host_options.hpp"
+#include "loader/plugin_loader.hpp"
+#include "log/port_logger.hpp"
+
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_signal(int) { g_interrupt.store(true); }
+
+using namespace wbc;
+
+void load_plugins(PluginLoader& loader, const HostOptions& o, const GraphSpec* spec) {
+  loader.load_dir(PluginLoader::default_dir(), false);
+  if (const char* env = std::getenv("WBC_PLUGIN_PATH")) {
+    std::string s = env;
+    size_t start = 0;
+    while (start <= s.size()) {
+      size_t c = s.find(':', start);
+      std::string p = s.substr(start, c == std::string::npos ? std::string::npos : c - start);
+      if (!p.empty()) {
+        if (std::filesystem::is_directory(p)) loader.load_dir(p, false);
+        else loader.load_file(p);
+      }
+      if (c == std::string::npos) break;
+      start = c + 1;
+    }
+  }
+  for (const auto& p : o.plugin_paths) {
+    try {
+      if (std::filesystem::is_directory(p)) loader.load_dir(p, true);
+      else loader.load_file(p);
+    } catch (const ConfigError& e) {
+      throw ConfigError(SourceLoc{"", 0, "--plugin-path " + p}, e.what());
+    }
+  }
+  if (spec)
+    for (const auto& p : spec->plugins) {
+      try {
+        if (std::filesystem::is_directory(p.path)) loader.load_dir(p.path, true);
+        else loader.load_file(p.path);
+      } catch (const ConfigError& e) {
+        throw ConfigError(p.loc, e.what());
+      }
+    }
+}
+
+int list_types(const TypeRegistry& reg, const PluginLoader& loader) {
+  std::printf("component types (plugin paths searched: %s):\n", loader.searched_text().c_str());
+  for (const auto* t : reg.list())
+    std::printf("  %-24s %s\n      from %s [%s]\n", t->name.c_str(), t->doc.c_str(),
+                t->origin.c_str(), t->build_type.c_str());
+  return 0;
+}
+
+int describe_type(const TypeRegistry& reg, const PluginLoader& loader, const std::string& name) {
+  const ComponentType* t = reg.find(name);
+  if (!t) {
+    std::string known;
+    for (auto* k : reg.list()) known += (known.empty() ? "" : ", ") + k->name;
+    std::fprintf(stderr, "--describe: unknown component type '%s' (known: %s; plugin paths searched: %s)\n",
+                 name.c_str(), known.c_str(), loader.searched_text().c_str());
+    return 2;
+  }
+  ComponentPtr c = reg.create(*t);
+  Interface io;
+  c->declare(io);
+  std::printf("%s: %s\n  plugin: %s [%s]\n", t->name.c_str(),
+              io.doc().empty() ? t->doc.c_str() : io.doc().c_str(), t->origin.c_str(),
+              t->build_type.c_str());
+  std::printf("inputs:\n");
+  for (const auto& p : io.ports())
+    if (p.is_input)
+      std::printf("  %-20s %-20s %s%s\n", p.name.c_str(), p.type->name,
+                  p.required ? "" : "(optional) ", p.doc.c_str());
+  std::printf("outputs:\n");
+  for (const auto& p : io.ports())
+    if (!p.is_input) std::printf("  %-20s %-20s %s\n", p.name.c_str(), p.type->name, p.doc.c_str());
+  std::printf("parameters:\n");
+  for (const auto& p : io.params()) {
+    std::string range;
+    if (std::isfinite(p.min) || std::isfinite(p.max))
+      range = " range [" + (std::isfinite(p.min) ? Summary::number(p.min) : std::string("-inf")) + ", " +
+              (std::isfinite(p.max) ? Summary::number(p.max) : std::string("inf")) + "]";
+    std::string choices;
+    for (const auto& ch : p.choices) choices += (choices.empty() ? " one of {" : ", ") + ch;
+    if (!choices.empty()) choices += "}";
+    std::string name = p.kind == ParamKind::Family ? p.name + "*" : p.name;
+    std::printf("  %-20s %-7s default=%s%s%s%s\n      %s\n", name.c_str(), to_string(p.kind),
+                p.default_text.empty() ? "\"\"" : p.default_text.c_str(),
+                p.unit.empty() ? "" : (" " + p.unit).c_str(), range.c_str(), choices.c_str(),
+                p.doc.c_str());
+  }
+  return 0;
+}
+
+void add_timing(Summary& s, const std::string& key, const TimingHistogram& h) {
+  s.set(key, std::vector<std::pair<std::string, double>>{
+                 {"median", h.quantile_us(0.5)}, {"p99", h.quantile_us(0.99)}, {"max", h.max_us()}});
+}
+
+int run(const HostOptions& o) {
+  const auto t_launch = std::chrono::steady_clock::now();
+  GraphSpec spec = load_graph_file(o.graph);
+  for (const auto& s : o.sets) apply_override(spec, s);
+  TypeRegistry reg;
+  PluginLoader loader(reg);
+  load_plugins(loader, o, &spec);
+  Graph graph = build_graph(spec, reg, loader.searched_text());
+  configure_graph(graph);
+  std::optional<double> duration = o.duration_s ? o.duration_s : graph.duration_s;
+  const std::uint64_t max_ticks =
+      duration ? static_cast<std::uint64_t>(std::llround(*duration * graph.rate_hz)) : 0;
+
+  std::unique_ptr<PortLogger> logger;
+  ExecutorOptions eo;
+  eo.realtime = o.realtime;
+  eo.interrupt = &g_interrupt;
+  Executor exec(graph, eo);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  std::atomic<bool> running{true};
+  std::thread progress;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!o.quiet)
+    progress = std::thread([&] {
+      auto next = t0 + std::chrono::seconds(2);
+      while (running.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        auto now = std::chrono::steady_clock::now();
+        if (now < next) continue;
+        next = now + std::chrono::seconds(1);
+        double sim = static_cast<double>(exec.progress()) / graph.rate_hz;
+        double wall = std::chrono::duration<double>(now - t0).count();
+        std::fprintf(stderr, "[wbc_host] sim %.2f s%s  real-time factor %.1f\n", sim,
+                     duration ? (" / " + Summary::number(*duration) + " s").c_str() : "",
+                     sim / wall);
+      }
+    });
+
+  std::string error;
+  double first_tick_ms = 0;
+  try {
+    exec.start();
+    // Output shapes are final once started; the logger takes its columns from them.
+    if (!o.log_dir.empty()) {
+      logger = std::make_unique<PortLogger>(o.log_dir, graph.logged);
+      exec.set_logger(logger.get());
+    }
+    first_tick_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                              t_launch).count();
+    exec.run(max_ticks);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  std::string stop_error = exec.stop();
+  if (error.empty()) error = stop_error;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  running.store(false);
+  if (progress.joinable()) progress.join();
+  if (logger) logger->finish();
+
+  if (!o.summary_file.empty()) {
+    Summary s;
+    s.set("graph", o.graph);
+    s.set("sim_time_s", exec.sim_time());
+    s.set("wall_time_s", wall);
+    s.set("realtime_factor", wall > 0 ? exec.sim_time() / wall : 0.0);
+    s.set("ticks", static_cast<long long>(exec.ticks()));
+    s.set("rate_hz", graph.rate_hz);
+    if (exec.stop_reason()) s.set("stop_reason", exec.stop_reason());
+    else s.set_json("stop_reason", "null");
+    if (error.empty()) s.set_json("error", "null");
+    else s.set("error", error);
+    s.set("startup_ms", first_tick_ms);
+    for (auto& inst : graph.instances) {
+      try {
+        inst->component->summarize(s);
+      } catch (const std::exception& e) {
+        if (error.empty()) error = "component '" + inst->name + "' failed in summarize: " + e.what();
+      }
+    }
+    add_timing(s, "tick_us", exec.tick_timing());
+    std::string per = "{";
+    for (size_t i = 0; i < graph.instances.size(); ++i) {
+      const auto& h = exec.timing(i);
+      per += (i ? ", " : "") + Summary::quote(graph.instances[i]->name) + ": {\"median\": " +
+             Summary::number(h.quantile_us(0.5)) + ", \"p99\": " + Summary::number(h.quantile_us(0.99)) +
+             ", \"max\": " + Summary::number(h.max_us()) + "}";
+    }
+    s.set_json("component_update_us", per + "}");
+    std::ofstream f(o.summary_file);
+    f << s.to_json();
+    if (!f) {
+      std::fprintf(stderr, "--summary %s: cannot write\n", o.summary_file.c_str());
+      return 1;
+    }
+  }
+  if (!error.empty()) {
+    std::fprintf(stderr, "wbc_host: %s\n", error.c_str());
+    return 1;
+  }
+  if (!o.quiet)
+    std::fprintf(stderr, "[wbc_host] done: sim %.3f s in %.3f s wall (%s)\n", exec.sim_time(), wall,
+                 exec.stop_reason() ? exec.stop_reason() : "duration reached");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    HostOptions o = parse_host_options(argc, argv);
+    if (o.mode == HostOptions::Mode::Help) {
+      std::fputs(host_usage(), stdout);
+      return 0;
+    }
+    if (o.mode == HostOptions::Mode::List || o.mode == HostOptions::Mode::Describe) {
+      TypeRegistry reg;
+      PluginLoader loader(reg);
+      load_plugins(loader, o, nullptr);
+      return o.mode == HostOptions::Mode::List ? list_types(reg, loader)
+                                               : describe_type(reg, loader, o.describe_type);
+    }
+    return run(o);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc_host: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,28 @@
+# wbc_framework: the SDK a plugin links (component API, parameters, summary). Shared, installed.
+add_library(wbc_framework SHARED
+  component/parameter.cpp
+  component/interface.cpp
+  component/summary.cpp)
+add_library(wbc::framework ALIAS wbc_framework)
+target_include_directories(wbc_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(wbc_framework PUBLIC cxx_std_20)
+set_target_properties(wbc_framework PROPERTIES EXPORT_NAME framework)
+install(TARGETS wbc_framework EXPORT wbcTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The graph reader alone (tinyxml2), also built by the fuzz target.
+set(WBC_GRAPH_FILE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/graph/graph_file.cpp PARENT_SCOPE)
+
+# wbc_host_core: what the host does with plugins: loader, graph, executor, logger.
+add_library(wbc_host_core STATIC
+  loader/plugin_loader.cpp
+  graph/graph_file.cpp
+  graph/graph_builder.cpp
+  executor/executor.cpp
+  log/port_logger.cpp)
+target_include_directories(wbc_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wbc_host_core PUBLIC wbc_framework tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(wbc_host_core PRIVATE WBC_BUILD_TYPE="$<IF:$<CONFIG:>,None,$<CONFIG>>")

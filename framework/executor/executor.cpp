@@ -1,0 +1,91 @@
+#include "executor/executor.hpp"
+
+#include <thread>
+
+namespace wbc {
+
+using Clock = std::chrono::steady_clock;
+
+Executor::Executor(Graph& graph, ExecutorOptions options)
+    : graph_(graph), options_(options), rate_hz_(graph.rate_hz) {
+  entries_.reserve(graph.instances.size());
+  for (auto& inst : graph.instances) {
+    entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, Tick(&stop_reason_),
+                        TimingHistogram{}});
+    entries_.back().tick.dt = inst->divider / rate_hz_;
+  }
+}
+
+void Executor::start() {
+  for (auto& e : entries_) {
+    try {
+      e.component->start();
+    } catch (const std::exception& ex) {
+      throw RunError("component '" + e.instance->name + "' (" + e.instance->type->name +
+                     ") failed in start: " + ex.what());
+    }
+    ++started_;
+  }
+  wall_start_ = Clock::now();
+}
+
+bool Executor::step() {
+  const auto t0 = Clock::now();
+  const double time = static_cast<double>(tick_) / rate_hz_;
+  Entry* current = nullptr;
+  try {
+    for (auto& e : entries_) {
+      if (--e.countdown != 0) continue;
+      e.countdown = e.divider;
+      e.tick.index = tick_;
+      e.tick.time = time;
+      current = &e;
+      if (options_.profile) {
+        const auto a = Clock::now();
+        e.component->update(e.tick);
+        e.hist.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - a).count());
+      } else {
+        e.component->update(e.tick);
+      }
+    }
+  } catch (const std::exception& ex) {
+    throw RunError("component '" + current->instance->name + "' (" + current->instance->type->name +
+                   ") failed in update at t=" + Summary::number(time) + " s: " + ex.what());
+  }
+  for (auto& d : graph_.delays) d.type->copy(d.value, d.source);
+  if (options_.logger) options_.logger->record(time);
+  ++tick_;
+  progress_.store(tick_, std::memory_order_relaxed);
+  const auto t1 = Clock::now();
+  tick_hist_.add(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+  if (options_.realtime) {
+    auto due = wall_start_ + std::chrono::nanoseconds(
+                                 static_cast<std::int64_t>(1e9 * static_cast<double>(tick_) / rate_hz_));
+    std::this_thread::sleep_until(due);
+  }
+  if (options_.interrupt && options_.interrupt->load(std::memory_order_relaxed) && !stop_reason_)
+    stop_reason_ = "interrupted";
+  return stop_reason_ == nullptr;
+}
+
+void Executor::run(std::uint64_t max_ticks) {
+  while ((max_ticks == 0 || tick_ < max_ticks) && step()) {
+  }
+}
+
+std::string Executor::stop() {
+  std::string first;
+  while (started_ > 0) {
+    Entry& e = entries_[--started_];
+    try {
+      e.component->stop();
+    } catch (const std::exception& ex) {
+      if (first.empty())
+        first = "component '" + e.instance->name + "' (" + e.instance->type->name +
+                ") failed in stop: " + ex.what();
+    }
+  }
+  return first;
+}
+
+}  // namespace wbc

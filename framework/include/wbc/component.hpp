@@ -1,0 +1,46 @@
+#pragma once
+// The unit a plugin provides. Lifecycle: declare (ports, parameters) -> parameters set ->
+// configure -> start -> update per tick -> stop. Only update() runs in the real-time loop: it must
+// not allocate, block or do I/O. Exceptions from any callback are reported with the instance name.
+
+#include <cstdint>
+
+#include "wbc/interface.hpp"
+#include "wbc/summary.hpp"
+
+namespace wbc {
+
+// What update() is told about the current tick; made by the executor.
+class Tick {
+ public:
+  std::uint64_t index = 0;  // base-rate tick number since start
+  double time = 0.0;        // index / base rate, seconds
+  double dt = 0.0;          // this component's period, seconds
+
+  // Ends the run after this tick (the plan is done, the robot fell ...). reason must be a
+  // string literal or otherwise outlive the run.
+  void request_stop(const char* reason) const {
+    if (!*stop_reason_) *stop_reason_ = reason;
+  }
+
+  explicit Tick(const char** stop_reason) : stop_reason_(stop_reason) {}
+
+ private:
+  const char** stop_reason_;
+};
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  virtual void declare(Interface& io) = 0;
+  // Parameters are in the members; check combinations (throw ParamError), size buffers.
+  virtual void configure() {}
+  // Inputs are wired and readable; last chance to allocate.
+  virtual void start() {}
+  virtual void update(const Tick& tick) = 0;
+  virtual void stop() {}
+  // Keys this component adds to the run summary.
+  virtual void summarize(Summary&) const {}
+};
+
+}  // namespace wbc

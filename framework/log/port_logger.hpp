@@ -1,0 +1,51 @@
+#pragma once
+// --log: one CSV file per recorded port (DIR/instance.port.csv), a row per tick. The real-time
+// loop only copies each port's columns into a preallocated ring; a writer thread formats and
+// writes them, so the loop does no I/O and no allocation. When the disk falls behind the loop
+// waits rather than drop rows (logs are complete, runs stay deterministic).
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "graph/graph.hpp"
+
+namespace wbc {
+
+class PortLogger {
+ public:
+  // Opens the files (creates dir) and writes the headers. Throws RunError on I/O failure.
+  PortLogger(const std::string& dir, const std::vector<LoggedPort>& ports,
+             size_t ring_rows = 4096);
+  ~PortLogger();  // flushes and closes
+  PortLogger(const PortLogger&) = delete;
+  PortLogger& operator=(const PortLogger&) = delete;
+
+  void record(double time);  // real-time safe
+  void finish();             // drain, flush, close; idempotent
+  size_t file_count() const { return files_.size(); }
+
+ private:
+  struct File {
+    const LoggedPort* port;
+    std::FILE* f;
+    size_t offset, width;  // columns within a ring row
+  };
+  void writer();
+  std::vector<LoggedPort> ports_;
+  std::vector<File> files_;
+  size_t row_width_ = 1;
+  size_t rows_;
+  std::vector<double> ring_;
+  std::atomic<std::uint64_t> head_{0}, tail_{0};  // rows written by the loop / by the writer
+  std::atomic<bool> done_{false};
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::thread thread_;
+};
+
+}  // namespace wbc

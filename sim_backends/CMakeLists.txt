@@ -1,0 +1,1 @@
+# Simulator backends (mujoco/, bullet/): each a plugin implementing the simulator component.
