@@ -185,9 +185,14 @@ Graph build_graph(const GraphSpec& spec, const TypeRegistry& types, const std::s
         via.push_back(in);
         cur = in->from;
       }
-      std::string names = insts[cur]->name;
-      for (int i = static_cast<int>(path.size()) - 1; i >= pos[cur]; --i)
-        names += " -> " + insts[path[i]]->name;
+      // In execution direction: cur -> path.back() -> ... -> path[pos[cur] + 1] -> cur. Report the
+      // edge into cur and name the cycle from that edge's source.
+      std::vector<size_t> cycle{cur};
+      for (int i = static_cast<int>(path.size()) - 1; i > pos[cur]; --i) cycle.push_back(path[i]);
+      std::rotate(cycle.begin(), cycle.end() - 1, cycle.end());
+      std::string names;
+      for (size_t k : cycle) names += insts[k]->name + " -> ";
+      names += insts[cycle.front()]->name;
       const Edge* on_cycle = via[pos[cur]];
       throw ConfigError(on_cycle->spec->loc, "cycle without a delay: " + names +
                                                  " (mark one connection delay=\"1\")");

@@ -54,11 +54,17 @@ class Reader {
                  bool top) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
-      // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=n (0x..) Line number=k: "; keep the tail.
-      if (auto p = msg.find(": "); p != std::string::npos && msg.rfind("Error=", 0) == 0)
-        msg = msg.substr(p + 2);
-      throw ConfigError({name, std::max(1, doc.ErrorLineNum()), ""}, "malformed XML: " + msg);
+      // "XML_ERROR_MISMATCHED_ELEMENT" -> "mismatched element", then tinyxml2's detail, if any.
+      std::string what = doc.ErrorName();
+      if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
+      else if (what.rfind("XML_", 0) == 0) what = what.substr(4);
+      for (char& ch : what) ch = ch == '_' ? ' ' : static_cast<char>(std::tolower(ch));
+      std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
+      if (auto p = detail.find(": "); p != std::string::npos) detail = detail.substr(p + 2);
+      else detail.clear();
+      if (what == "parsing" && detail.empty()) what = "unclosed element or unexpected end of file";
+      throw ConfigError({name, std::max(1, doc.ErrorLineNum()), ""},
+                        "malformed XML: " + what + (detail.empty() ? "" : " (" + detail + ")"));
     }
     const XMLElement* root = doc.RootElement();
     if (!root) throw ConfigError({name, 1, ""}, "malformed XML: no root element");

@@ -1,0 +1,5 @@
+# Google Benchmark binaries for the hot paths; not part of the test suite. Run e.g.
+#   build/bin/bench_executor --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+add_executable(bench_executor executor_bench.cpp)
+target_include_directories(bench_executor PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(bench_executor PRIVATE wbc_host_core benchmark::benchmark)

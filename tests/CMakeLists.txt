@@ -1,0 +1,63 @@
+include(GoogleTest)
+
+# The test components as a plugin for host tests, in a directory of their own.
+set(fixture_plugin_dir ${CMAKE_BINARY_DIR}/tests/plugins)
+add_library(wbc_plugin_test_components MODULE support/test_components_plugin.cpp)
+set_target_properties(wbc_plugin_test_components PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${fixture_plugin_dir})
+target_include_directories(wbc_plugin_test_components PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_SOURCE_DIR}/framework)
+target_link_libraries(wbc_plugin_test_components PRIVATE wbc_framework)
+target_compile_definitions(wbc_plugin_test_components PRIVATE WBC_BUILD_TYPE="$<IF:$<CONFIG:>,None,$<CONFIG>>")
+
+# Deliberately broken plugins, one directory each, for the loader's refusal tests.
+set(broken_dir ${CMAKE_BINARY_DIR}/tests/broken_plugins)
+set(kind 1)
+foreach(name no_entry abi_mismatch compiler_mismatch duplicate_type)
+  add_library(wbc_plugin_${name} MODULE fixtures/plugins/broken_plugin.cpp)
+  set_target_properties(wbc_plugin_${name} PROPERTIES PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY ${broken_dir}/${name})
+  target_link_libraries(wbc_plugin_${name} PRIVATE wbc_framework)
+  target_compile_definitions(wbc_plugin_${name} PRIVATE BROKEN_KIND=${kind}
+    WBC_BUILD_TYPE="$<IF:$<CONFIG:>,None,$<CONFIG>>")
+  math(EXPR kind "${kind} + 1")
+endforeach()
+
+add_executable(framework_tests
+  framework/test_graph_validation.cpp
+  framework/test_executor.cpp
+  framework/test_plugin_loader.cpp)
+target_include_directories(framework_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(framework_tests PRIVATE wbc_host_core GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(framework_tests PRIVATE
+  WBC_TEST_BROKEN_DIR="${broken_dir}"
+  WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+add_dependencies(framework_tests wbc_plugin_no_entry wbc_plugin_abi_mismatch
+  wbc_plugin_compiler_mismatch wbc_plugin_duplicate_type wbc_plugin_signal_source wbc_plugin_gain_filter)
+gtest_discover_tests(framework_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(host_tests host/test_host_cli.cpp)
+target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(host_tests PRIVATE wbc_host_core GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(host_tests PRIVATE
+  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
+  WBC_TEST_FIXTURE_PLUGIN_DIR="${fixture_plugin_dir}"
+  WBC_TEST_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
+add_dependencies(host_tests wbc_host wbc_plugin_test_components wbc_plugin_signal_source wbc_plugin_gain_filter)
+gtest_discover_tests(host_tests DISCOVERY_TIMEOUT 30)
+
+# SDK: install, then build templates/plugin as a separate project with find_package(wbc) and run it.
+add_test(NAME sdk.install_build_run
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/sdk_work -DCXX=${CMAKE_CXX_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/test_sdk.cmake)
+set_tests_properties(sdk.install_build_run PROPERTIES LABELS "sdk;slow" TIMEOUT 600)
+
+# Graph-loader fuzzing (clang, libFuzzer, ASan + UBSan), 60 s. Not in the default run:
+#   ctest -C Fuzz -L fuzz
+add_test(NAME fuzz.graph_loader CONFIGURATIONS Fuzz
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/fuzz_work -DSECONDS=60
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+set_tests_properties(fuzz.graph_loader PROPERTIES LABELS "fuzz" TIMEOUT 900)

@@ -1,0 +1,223 @@
+// Execution order, rates, delayed edges, stop requests, failures, determinism and the absence of
+// heap allocation per tick.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "executor/executor.hpp"
+#include "support/test_util.hpp"
+
+// Counts every global operator new in this process (plugins included) while armed.
+static std::atomic<bool> g_count_allocs{false};
+static std::atomic<long> g_allocs{0};
+void* operator new(std::size_t n) {
+  if (g_count_allocs.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace wbc;
+using namespace wbc::test;
+
+namespace {
+
+const double* channel(Graph& g, const std::string& inst, const std::string& port) {
+  const PortSpec* p = g.find(inst)->io.find_port(port);
+  return static_cast<const Signal*>(p->output_value)->v.data();
+}
+long long count(Graph& g, const std::string& inst) {
+  return static_cast<const Count*>(g.find(inst)->io.find_port("count")->output_value)->n;
+}
+
+TEST(Executor, TopologicalOrderRegardlessOfDeclarationOrder) {
+  // Declared downstream first: b reads a which reads c. In order c, a, b each sees this tick's value.
+  Graph g = build_text(R"(<graph>
+  <component name="b" type="Adder"><param name="offset" value="100"/></component>
+  <component name="a" type="Adder"><param name="offset" value="10"/></component>
+  <component name="c" type="Counter"/>
+  <connect from="a.out" to="b.in"/>
+  <connect from="c.out" to="a.in"/>
+</graph>)");
+  ASSERT_EQ(g.instances[0]->name, "c");
+  ASSERT_EQ(g.instances[1]->name, "a");
+  ASSERT_EQ(g.instances[2]->name, "b");
+  Executor ex(g, {});
+  ex.start();
+  for (int i = 0; i < 5; ++i) ex.step();
+  EXPECT_EQ(channel(g, "c", "out")[0], 5.0);
+  EXPECT_EQ(channel(g, "b", "out")[0], 115.0);  // no stale value anywhere in the chain
+  ex.stop();
+}
+
+TEST(Executor, RateDividers) {
+  Graph g = build_text(R"(<graph rate="1000">
+  <component name="fast" type="Counter"/>
+  <component name="slow" type="Counter" rate="250"/>
+  <component name="a" type="Adder" rate="500"/>
+  <connect from="slow.out" to="a.in"/>
+</graph>)");
+  EXPECT_EQ(g.find("slow")->divider, 4);
+  Executor ex(g, {});
+  ex.start();
+  ex.run(10);  // ticks 0..9
+  EXPECT_EQ(ex.ticks(), 10u);
+  EXPECT_EQ(channel(g, "fast", "out")[0], 10.0);
+  EXPECT_EQ(channel(g, "slow", "out")[0], 3.0);  // ticks 0, 4, 8
+  EXPECT_EQ(channel(g, "slow", "out")[1], 8.0);  // last update at tick 8
+  EXPECT_EQ(count(g, "a"), 5);                    // ticks 0, 2, 4, 6, 8
+  EXPECT_DOUBLE_EQ(ex.sim_time(), 0.010);
+}
+
+TEST(Executor, DelayedEdgeReadsPreviousTick) {
+  // a.out = c.out + b.out(previous tick); b.out = a.out. With c = 1, 2, 3 ...: a_k = c_k + a_{k-1}.
+  Graph g = build_text(R"(<graph>
+  <component name="c" type="Counter"/>
+  <component name="a" type="Adder"/>
+  <component name="b" type="Adder"/>
+  <connect from="c.out" to="a.in"/>
+  <connect from="a.out" to="b.in"/>
+  <connect from="b.out" to="a.feedback" delay="1"/>
+</graph>)");
+  Executor ex(g, {});
+  ex.start();
+  double expected = 0;
+  for (int k = 1; k <= 6; ++k) {
+    ex.step();
+    expected += k;
+    EXPECT_EQ(channel(g, "a", "out")[0], expected) << "tick " << k;
+  }
+}
+
+TEST(Executor, StopRequestEndsRun) {
+  Graph g = build_text(R"(<graph>
+  <component name="c" type="Counter"/>
+  <component name="a" type="Adder"/>
+  <component name="k" type="CountSink"><param name="stop_at" value="7"/></component>
+  <connect from="c.out" to="a.in"/>
+  <connect from="a.count" to="k.in"/>
+</graph>)");
+  Executor ex(g, {});
+  ex.start();
+  ex.run(0);
+  EXPECT_EQ(ex.ticks(), 7u);
+  EXPECT_STREQ(ex.stop_reason(), "count reached");
+}
+
+TEST(Executor, UpdateFailureNamesTheInstance) {
+  Graph g = build_text(R"(<graph>
+  <component name="boom" type="Thrower">
+    <param name="fail_in" value="update"/><param name="at_tick" value="3"/>
+  </component>
+</graph>)");
+  Executor ex(g, {});
+  ex.start();
+  try {
+    ex.run(100);
+    FAIL() << "no exception";
+  } catch (const RunError& e) {
+    EXPECT_STREQ(e.what(),
+                 "component 'boom' (Thrower) failed in update at t=0.003 s: deliberate update failure");
+  }
+  EXPECT_EQ(ex.ticks(), 3u);
+  EXPECT_EQ(ex.stop(), "");
+}
+
+TEST(Executor, ConfigureAndStartFailuresNameTheInstance) {
+  try {
+    build_text("<graph>\n  <component name=\"x\" type=\"Thrower\">\n"
+               "    <param name=\"fail_in\" value=\"configure\"/>\n  </component>\n</graph>");
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_STREQ(e.what(), "component 'x' (Thrower) failed in configure: deliberate configure failure");
+  }
+  Graph g = build_text("<graph>\n  <component name=\"c\" type=\"Counter\"/>\n"
+                       "  <component name=\"y\" type=\"Thrower\">\n"
+                       "    <param name=\"fail_in\" value=\"start\"/>\n  </component>\n</graph>");
+  Executor ex(g, {});
+  EXPECT_THROW(
+      {
+        try {
+          ex.start();
+        } catch (const RunError& e) {
+          EXPECT_STREQ(e.what(), "component 'y' (Thrower) failed in start: deliberate start failure");
+          throw;
+        }
+      },
+      RunError);
+  EXPECT_EQ(ex.stop(), "");  // stops the one that started
+}
+
+TEST(Executor, NoHeapAllocationPerTick) {
+  Graph g = build_text(R"(<graph>
+  <component name="c" type="Counter"/>
+  <component name="a" type="Adder" rate="500"/>
+  <component name="b" type="Adder"/>
+  <component name="k" type="CountSink"/>
+  <connect from="c.out" to="a.in"/>
+  <connect from="a.out" to="b.in"/>
+  <connect from="b.out" to="a.feedback" delay="1"/>
+  <connect from="b.count" to="k.in"/>
+</graph>)");
+  auto dir = temp_dir("alloc_log");
+  PortLogger logger(dir.string(), g.logged);
+  ExecutorOptions o;
+  o.logger = &logger;
+  Executor ex(g, o);
+  ex.start();
+  ex.step();  // first tick may touch lazily initialised state
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int i = 0; i < 5000; ++i) ex.step();
+  g_count_allocs = false;
+  logger.finish();
+  EXPECT_EQ(g_allocs.load(), 0) << "heap allocations during 5000 ticks";
+  EXPECT_EQ(ex.ticks(), 5001u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Executor, AllocationCounterWorks) {
+  // Guards the test above: the counting operator new does see allocations.
+  g_allocs = 0;
+  g_count_allocs = true;
+  auto* v = new std::vector<int>(100);
+  g_count_allocs = false;
+  delete v;
+  EXPECT_GE(g_allocs.load(), 1);
+}
+
+TEST(Executor, DeterministicLogs) {
+  const std::string xml = R"(<graph>
+  <component name="c" type="Counter"><param name="scale" value="0.1"/></component>
+  <component name="a" type="Adder"><param name="offset" value="0.3"/></component>
+  <component name="b" type="Adder"/>
+  <connect from="c.out" to="a.in"/>
+  <connect from="a.out" to="b.in"/>
+  <connect from="b.out" to="a.feedback" delay="1"/>
+</graph>)";
+  std::string first;
+  for (int run = 0; run < 2; ++run) {
+    Graph g = build_text(xml);
+    auto dir = temp_dir("det" + std::to_string(run));
+    {
+      PortLogger logger(dir.string(), g.logged);
+      ExecutorOptions o;
+      o.logger = &logger;
+      Executor ex(g, o);
+      ex.start();
+      ex.run(2000);
+      ex.stop();
+    }
+    std::string text = read_file(dir / "b.out.csv") + read_file(dir / "a.count.csv");
+    EXPECT_GT(text.size(), 2000u * 4);
+    if (run == 0) first = text;
+    else EXPECT_EQ(text, first);
+    std::filesystem::remove_all(dir);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,160 @@
+#pragma once
+// Small components for framework tests: they make ordering, rates, delays and failures visible.
+// Registered in-process (register_test_types) or loaded as the plugin wbc_plugin_test_components.
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "loader/plugin_loader.hpp"
+#include "wbc/component.hpp"
+#include "wbc/types/signal.hpp"
+
+namespace wbc::test {
+
+// A second port type, to provoke type mismatches.
+struct Count {
+  long long n = 0;
+};
+
+}  // namespace wbc::test
+
+template <>
+struct wbc::PortTraits<wbc::test::Count> {
+  static constexpr const char* name = "test::Count";
+  static void columns(const wbc::test::Count&, std::vector<std::string>& c) { c.push_back("n"); }
+  static void write(const wbc::test::Count& v, double* o) { *o = static_cast<double>(v.n); }
+};
+
+namespace wbc::test {
+
+// out = number of updates so far (1, 2, ...) in channel 0, tick index in channel 1.
+class Counter : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.output("out", out_);
+    io.param("scale", scale_, 1.0).range(-1e6, 1e6);
+  }
+  void configure() override { out_->size = 2; }
+  void update(const Tick& t) override {
+    ++n_;
+    out_->v[0] = scale_ * static_cast<double>(n_);
+    out_->v[1] = static_cast<double>(t.index);
+  }
+
+ private:
+  Output<Signal> out_;
+  double scale_ = 1;
+  long long n_ = 0;
+};
+
+// out = in + offset (+ feedback when connected), and count = number of updates.
+class Adder : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.input("in", in_);
+    io.input("feedback", fb_).optional();
+    io.output("out", out_);
+    io.output("count", count_);
+    io.param("offset", offset_, 0.0);
+  }
+  void configure() override { out_->size = in_->size; }
+  void update(const Tick&) override {
+    out_->size = in_->size;
+    for (int k = 0; k < in_->size; ++k)
+      out_->v[k] = in_->v[k] + offset_ + (fb_.connected() && k < fb_->size ? fb_->v[k] : 0.0);
+    ++count_->n;
+  }
+
+ private:
+  Input<Signal> in_, fb_;
+  Output<Signal> out_;
+  Output<Count> count_;
+  double offset_ = 0;
+};
+
+// Takes a Count; ends the run when it reaches stop_at (0 = never).
+class CountSink : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.input("in", in_);
+    io.param("stop_at", stop_at_, 0).min(0);
+  }
+  void update(const Tick& t) override {
+    last_ = in_->n;
+    if (stop_at_ > 0 && last_ >= stop_at_) t.request_stop("count reached");
+  }
+  void summarize(Summary& s) const override { s.set("count_sink_last", last_); }
+
+ private:
+  Input<Count> in_;
+  int stop_at_ = 0;
+  long long last_ = 0;
+};
+
+// Every parameter kind, with ranges and choices; rejects lo > hi in configure (ParamError).
+class AllParams : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.param("d", d_, 0.5).range(0, 1).unit("m");
+    io.param("i", i_, 3).range(1, 10);
+    io.param("b", b_, false);
+    io.param("s", s_, "a").choices({"a", "b"});
+    io.param("free", free_, "");
+    io.param("v", v_, {1, 2});
+    io.param("lo", lo_, 0.0);
+    io.param("hi", hi_, 1.0);
+    io.param_family("box.", boxes_);
+  }
+  void configure() override {
+    if (lo_ > hi_) throw ParamError("lo", "must not exceed hi (" + std::to_string(hi_) + ")");
+    for (const auto& [k, v] : boxes_)
+      if (k.find(".height") == std::string::npos) throw ParamError("box." + k, "unknown box attribute");
+  }
+  void update(const Tick&) override {}
+
+ private:
+  double d_, lo_, hi_;
+  int i_;
+  bool b_;
+  std::string s_, free_;
+  std::vector<double> v_;
+  std::map<std::string, std::string> boxes_;
+};
+
+// Throws in the callback its `fail_in` parameter names (configure, start, update at tick N).
+class Thrower : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.param("fail_in", fail_in_, "none").choices({"none", "configure", "start", "update"});
+    io.param("at_tick", at_tick_, 0).min(0);
+  }
+  void configure() override {
+    if (fail_in_ == "configure") throw std::runtime_error("deliberate configure failure");
+  }
+  void start() override {
+    if (fail_in_ == "start") throw std::runtime_error("deliberate start failure");
+  }
+  void update(const Tick& t) override {
+    if (fail_in_ == "update" && t.index == static_cast<std::uint64_t>(at_tick_))
+      throw std::runtime_error("deliberate update failure");
+  }
+
+ private:
+  std::string fail_in_;
+  int at_tick_ = 0;
+};
+
+inline void register_test_types(TypeRegistry& r) {
+  auto add = [&r](const char* name, Component* (*create)()) {
+    r.add({name, "test component", create, [](Component* c) { delete c; }, "<test>", "test"});
+  };
+  add("Counter", []() -> Component* { return new Counter; });
+  add("Adder", []() -> Component* { return new Adder; });
+  add("CountSink", []() -> Component* { return new CountSink; });
+  add("AllParams", []() -> Component* { return new AllParams; });
+  add("Thrower", []() -> Component* { return new Thrower; });
+}
+
+}  // namespace wbc::test

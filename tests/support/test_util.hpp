@@ -1,0 +1,83 @@
+#pragma once
+// Helpers shared by the framework tests: build a graph from XML text against the in-process test
+// types, capture ConfigErrors, run the real wbc_host binary.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "graph/graph.hpp"
+#include "test_components.hpp"
+
+namespace wbc::test {
+
+inline const TypeRegistry& registry() {
+  static TypeRegistry r = [] {
+    TypeRegistry t;
+    register_test_types(t);
+    return t;
+  }();
+  return r;
+}
+
+inline Graph build_text(const std::string& xml, const std::string& name = "g.xml",
+                        const std::string& dir = ".") {
+  Graph g = build_graph(load_graph_text(xml, name, dir), registry());
+  configure_graph(g);
+  return g;
+}
+
+// The message of the ConfigError that loading/building/configuring xml throws ("" if none).
+inline std::string config_error(const std::string& xml, const std::string& name = "g.xml",
+                                const std::string& dir = ".") {
+  try {
+    build_text(xml, name, dir);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A fresh directory under the test's temp dir.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() /
+           ("wbc_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+inline void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs a command through the shell, capturing stdout and stderr separately.
+inline RunResult run_command(const std::string& cmd) {
+  auto dir = temp_dir("cmd");
+  std::string full = cmd + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+  int status = std::system(full.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(dir / "out");
+  r.err = read_file(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+}  // namespace wbc::test
