@@ -61,3 +61,7 @@ add_test(NAME fuzz.graph_loader CONFIGURATIONS Fuzz
           -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/fuzz_work -DSECONDS=60
           -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
 set_tests_properties(fuzz.graph_loader PROPERTIES LABELS "fuzz" TIMEOUT 900)
+
+add_executable(idl_tests idl/test_idl_types.cpp)
+target_link_libraries(idl_tests PRIVATE wbc_idl GTest::gtest GTest::gtest_main)
+gtest_discover_tests(idl_tests DISCOVERY_TIMEOUT 30)
