@@ -26,3 +26,12 @@ add_library(wbc_host_core STATIC
 target_include_directories(wbc_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wbc_host_core PUBLIC wbc_framework tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(wbc_host_core PRIVATE WBC_BUILD_TYPE="$<IF:$<CONFIG:>,None,$<CONFIG>>")
+
+# wbc_model: the robot description (compiled by MuJoCo) and the rigid-body dynamics.
+add_library(wbc_model SHARED model/robot_description.cpp model/model.cpp)
+target_include_directories(wbc_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(wbc_model PUBLIC wbc_framework Eigen3::Eigen PRIVATE mujoco::mujoco)
+set_target_properties(wbc_model PROPERTIES EXPORT_NAME model)
+install(TARGETS wbc_model EXPORT wbcTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
