@@ -2,8 +2,10 @@
 add_library(wbc_framework SHARED
   component/parameter.cpp
   component/interface.cpp
-  component/summary.cpp)
+  component/summary.cpp
+  component/data_path.cpp)
 add_library(wbc::framework ALIAS wbc_framework)
+target_compile_definitions(wbc_framework PRIVATE WBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(wbc_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,5 +1,6 @@
 # One folder per plugin; each builds build/lib/wbc_plugin_<folder>.so.
 wbc_add_plugin(signal_source SOURCES signal_source/signal_source.cpp signal_source/plugin.cpp)
 wbc_add_plugin(gain_filter SOURCES gain_filter/gain_filter.cpp gain_filter/plugin.cpp)
-install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter
+wbc_add_plugin(joint_pd SOURCES joint_pd/joint_pd.cpp joint_pd/plugin.cpp LIBRARIES wbc_model)
+install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint_pd
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,1 +1,15 @@
-# Simulator backends (mujoco/, bullet/): each a plugin implementing the simulator component.
+# Simulator backends: scene/ (the shared scene description), simulator/ (the Simulator component,
+# backend-independent), and one folder per backend, each built as wbc_simbackend_<name>.so next
+# to the plugins, loaded by the Simulator component when a graph asks for it.
+add_library(wbc_scene SHARED scene/scene.cpp)
+target_link_libraries(wbc_scene PUBLIC wbc_framework Eigen3::Eigen PRIVATE tinyxml2::tinyxml2)
+install(TARGETS wbc_scene LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+wbc_add_plugin(simulator SOURCES simulator/simulator.cpp simulator/plugin.cpp
+  LIBRARIES wbc_model wbc_scene ${CMAKE_DL_LIBS})
+
+add_library(wbc_simbackend_mujoco MODULE mujoco/mujoco_backend.cpp)
+set_target_properties(wbc_simbackend_mujoco PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(wbc_simbackend_mujoco PRIVATE wbc_model wbc_scene mujoco::mujoco tinyxml2::tinyxml2)
+
+install(TARGETS wbc_plugin_simulator wbc_simbackend_mujoco LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -97,6 +97,7 @@ Graph build_graph(const GraphSpec& spec, const TypeRegistry& types, const std::s
                                           Summary::number(spec.rate_hz) + " Hz evenly");
       inst->divider = static_cast<int>(k);
     }
+    set_component_period(*inst->component, inst->divider / spec.rate_hz);
     insts.push_back(std::move(inst));
   }
   auto find = [&](const std::string& name, const SourceLoc& at) -> Instance& {

@@ -9,6 +9,7 @@
 
 #include "loader/plugin_loader.hpp"
 #include "wbc/component.hpp"
+#include "wbc/types/robot_state.hpp"
 #include "wbc/types/signal.hpp"
 
 namespace wbc::test {
@@ -146,6 +147,31 @@ class Thrower : public Component {
   int at_tick_ = 0;
 };
 
+// Sends the same joint command every tick: `torque` on every joint, or NaN when `nan` is set, or
+// a command of the wrong size when `joints` is not the state's.
+class ConstantTorque : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.input("state", state_);
+    io.output("command", command_);
+    io.param("torque", torque_, 0.0);
+    io.param("nan", nan_, false);
+    io.param("joints", joints_, -1).range(-1, kMaxJoints);
+  }
+  void configure() override { command_->nj = joints_ >= 0 ? joints_ : state_->nj; }
+  void update(const Tick&) override {
+    command_->step = state_->step;
+    for (int j = 0; j < command_->nj; ++j) command_->tau[j] = nan_ ? std::nan("") : torque_;
+  }
+
+ private:
+  Input<RobotState> state_;
+  Output<JointCommand> command_;
+  double torque_ = 0;
+  bool nan_ = false;
+  int joints_ = -1;
+};
+
 inline void register_test_types(TypeRegistry& r) {
   auto add = [&r](const char* name, Component* (*create)()) {
     r.add({name, "test component", create, [](Component* c) { delete c; }, "<test>", "test"});
@@ -155,6 +181,7 @@ inline void register_test_types(TypeRegistry& r) {
   add("CountSink", []() -> Component* { return new CountSink; });
   add("AllParams", []() -> Component* { return new AllParams; });
   add("Thrower", []() -> Component* { return new Thrower; });
+  add("ConstantTorque", []() -> Component* { return new ConstantTorque; });
 }
 
 }  // namespace wbc::test

@@ -7,4 +7,5 @@ WBC_PLUGIN("test_components",
            WBC_COMPONENT("TestCounter", Counter, "counts its updates"),
            WBC_COMPONENT("TestAdder", Adder, "in + offset"),
            WBC_COMPONENT("TestCountSink", CountSink, "stops the run at a count"),
-           WBC_COMPONENT("TestThrower", Thrower, "throws on request"))
+           WBC_COMPONENT("TestThrower", Thrower, "throws on request"),
+           WBC_COMPONENT("TestConstantTorque", ConstantTorque, "constant joint torques"))

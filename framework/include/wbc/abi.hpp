@@ -6,8 +6,10 @@
 
 namespace wbc {
 
-// Bump on any change of a type that crosses the plugin boundary (Component, Interface, port types).
-inline constexpr std::uint32_t kAbiVersion = 1;
+// Bump on any change of a type that crosses the plugin boundary (Component, Interface, port types,
+// SimBackend).
+#define WBC_ABI_VERSION_NUMBER 2
+inline constexpr std::uint32_t kAbiVersion = WBC_ABI_VERSION_NUMBER;
 
 #define WBC_STR_(x) #x
 #define WBC_STR(x) WBC_STR_(x)

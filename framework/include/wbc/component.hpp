@@ -41,6 +41,16 @@ class Component {
   virtual void stop() {}
   // Keys this component adds to the run summary.
   virtual void summarize(Summary&) const {}
+
+ protected:
+  // Seconds between two updates of this component (graph rate / its rate); set before configure.
+  double period() const { return period_; }
+
+ private:
+  friend void set_component_period(Component&, double);
+  double period_ = 0.0;
 };
+
+inline void set_component_period(Component& c, double seconds) { c.period_ = seconds; }
 
 }  // namespace wbc

@@ -1,0 +1,3 @@
+<!-- Flat ground (z = 0) and nothing else. -->
+<scene>
+</scene>

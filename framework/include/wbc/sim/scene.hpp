@@ -1,0 +1,43 @@
+#pragma once
+// A simulated scene: flat ground at z = 0 plus named boxes (obstacles). Every backend builds the
+// same scene from this description.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace wbc {
+
+struct SceneBox {
+  std::string name;
+  double x = 0, y = 0;           // centre of the top face, m
+  double height = 0.04;          // top face centre above the ground, m
+  double size_x = 0.3, size_y = 0.3;  // top face, m
+  double tilt_x_deg = 0, tilt_y_deg = 0;  // about the world x, then the world y axis
+  int line = 0;                  // where the scene file defines it
+};
+
+struct Scene {
+  std::string file;
+  std::vector<SceneBox> boxes;
+  SceneBox* find(const std::string& name);
+};
+
+// A box as a solid: it reaches kBoxDepth below its top face so it stands on (in) the ground.
+struct BoxSolid {
+  Eigen::Vector3d centre;
+  Eigen::Vector3d half_size;
+  Eigen::Matrix3d rotation;
+};
+inline constexpr double kBoxDepth = 0.3;
+BoxSolid box_solid(const SceneBox& box);
+
+// Reads a scene file:  <scene> <box name="obstacle" x=".." y=".." height=".." size_x=".."
+// size_y=".." tilt_x_deg=".." tilt_y_deg=".."/> ... </scene>. Throws ConfigError("file:line: ...")
+// on malformed XML, unknown elements or attributes, non-numbers, negative sizes, duplicate names.
+Scene load_scene(const std::string& path);
+// Applies "BOX.attr" = value (the sim.scene.BOX.attr parameters). Returns an error message, or an
+// empty string.
+std::string set_box_attribute(Scene& scene, const std::string& box_attr, const std::string& value);
+
+}  // namespace wbc

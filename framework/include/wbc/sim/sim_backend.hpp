@@ -1,0 +1,49 @@
+#pragma once
+// The interface every simulator backend implements (sim_backends/<name>/), loaded by the
+// Simulator component from wbc_simbackend_<name>.so. A backend simulates the robot of a
+// RobotDescription in a Scene at a fixed timestep; the Simulator component does everything
+// backend-independent (substeps, torque limits, pushes, fall detection, summary).
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+#include "wbc/abi.hpp"
+#include "wbc/model/robot_description.hpp"
+#include "wbc/sim/scene.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc {
+
+struct SimSettings {
+  double timestep = 0.0005;  // s
+  double friction = 1.0;     // ground and obstacles (the robot's own geoms keep theirs)
+};
+
+class SimBackend {
+ public:
+  virtual ~SimBackend() = default;
+  // Builds the world; throws ConfigError when it cannot.
+  virtual void load(const RobotDescription& robot, const Scene& scene, const SimSettings& s) = 0;
+  // q (nq) and v (nv) in the description's convention.
+  virtual void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) = 0;
+  // One physics step: joint torques (nj, within limits) and a force on the base CoM (world).
+  virtual void step(const double* tau, const Eigen::Vector3d& base_force) = 0;
+  virtual double time() const = 0;
+  // The state after the last step; q and v must already have the right sizes (no allocation).
+  virtual void read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
+                    std::array<Wrench, 2>& ft, std::array<bool, 2>& foot_contact) const = 0;
+  // The name of a robot body other than a foot that touches the ground or an obstacle, or null.
+  virtual const char* body_in_contact() const = 0;
+};
+
+}  // namespace wbc
+
+// Each backend library defines its factory with this macro.
+#define WBC_SIM_BACKEND(NAME, T)                                                              \
+  extern "C" __attribute__((visibility("default"))) const char* wbc_sim_backend_abi() {       \
+    return NAME " " WBC_STR(WBC_ABI_VERSION_NUMBER) " " WBC_COMPILER_ID;                      \
+  }                                                                                           \
+  extern "C" __attribute__((visibility("default"))) wbc::SimBackend* wbc_sim_backend_create() { \
+    return new T();                                                                           \
+  }

@@ -1,0 +1,87 @@
+#pragma once
+// What the simulator (or the robot) reports each control tick, and what the controller commands.
+// Fixed-size (up to kMaxJoints joints): copying never allocates. Joint order is the robot
+// description's (its hinges in tree order).
+//
+// Conventions: quaternion (w, x, y, z); base_linvel in the world frame, base_angvel in the BASE
+// frame (so [base_linvel; base_angvel; qd] is the model's generalised velocity v); foot wrenches
+// in the F/T sensor frame, the wrench the foot applies to the leg (standing: force z > 0);
+// index 0 left, 1 right.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "wbc/port_type.hpp"
+
+namespace wbc {
+
+inline constexpr int kMaxJoints = 32;
+
+struct Wrench {
+  std::array<double, 3> force{};
+  std::array<double, 3> torque{};
+};
+
+struct RobotState {
+  std::uint64_t step = 0;  // control tick index k
+  double time = 0;
+  std::array<double, 3> base_pos{};
+  std::array<double, 4> base_quat{1, 0, 0, 0};
+  std::array<double, 3> base_linvel{};
+  std::array<double, 3> base_angvel{};
+  int nj = 0;
+  std::array<double, kMaxJoints> q{}, qd{}, tau{};  // tau: the torque applied (after limits)
+  std::array<Wrench, 2> foot_wrench{};
+  std::array<bool, 2> foot_contact{};
+};
+
+struct JointCommand {
+  std::uint64_t step = 0;  // the state step this command answers
+  int nj = 0;
+  std::array<double, kMaxJoints> tau{};
+};
+
+}  // namespace wbc
+
+template <>
+struct wbc::PortTraits<wbc::RobotState> {
+  static constexpr const char* name = "RobotState";
+  static void columns(const wbc::RobotState& s, std::vector<std::string>& c) {
+    for (const char* n : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz",
+                          "base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz"})
+      c.push_back(n);
+    for (const char* p : {"q", "qd", "tau"})
+      for (int i = 0; i < s.nj; ++i) c.push_back(std::string(p) + std::to_string(i));
+    for (const char* f : {"left", "right"})
+      for (const char* n : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) c.push_back(std::string(f) + n);
+    c.push_back("left_contact");
+    c.push_back("right_contact");
+  }
+  static void write(const wbc::RobotState& s, double* o) {
+    for (double v : s.base_pos) *o++ = v;
+    for (double v : s.base_quat) *o++ = v;
+    for (double v : s.base_linvel) *o++ = v;
+    for (double v : s.base_angvel) *o++ = v;
+    for (int i = 0; i < s.nj; ++i) *o++ = s.q[i];
+    for (int i = 0; i < s.nj; ++i) *o++ = s.qd[i];
+    for (int i = 0; i < s.nj; ++i) *o++ = s.tau[i];
+    for (const auto& w : s.foot_wrench) {
+      for (double v : w.force) *o++ = v;
+      for (double v : w.torque) *o++ = v;
+    }
+    for (bool b : s.foot_contact) *o++ = b ? 1.0 : 0.0;
+  }
+};
+
+template <>
+struct wbc::PortTraits<wbc::JointCommand> {
+  static constexpr const char* name = "JointCommand";
+  static void columns(const wbc::JointCommand& s, std::vector<std::string>& c) {
+    for (int i = 0; i < s.nj; ++i) c.push_back("tau" + std::to_string(i));
+  }
+  static void write(const wbc::JointCommand& s, double* o) {
+    for (int i = 0; i < s.nj; ++i) o[i] = s.tau[i];
+  }
+};

@@ -1,0 +1,156 @@
+#include "mujoco_backend.hpp"
+
+#include <tinyxml2.h>
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <memory>
+
+#include "wbc/error.hpp"
+
+namespace wbc {
+
+MujocoBackend::~MujocoBackend() {
+  if (d_) mj_deleteData(d_);
+  if (m_) mj_deleteModel(m_);
+}
+
+namespace {
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+std::string fmt3(const Eigen::Vector3d& v) { return fmt(v.x()) + " " + fmt(v.y()) + " " + fmt(v.z()); }
+
+}  // namespace
+
+void MujocoBackend::load(const RobotDescription& robot, const Scene& scene, const SimSettings& s) {
+  // The robot's MJCF plus the world: ground plane and boxes. World geoms are contype 1 /
+  // conaffinity 2 so they touch the robot (contype 2 / conaffinity 1) and not each other.
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(robot.file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw ConfigError("robot file '" + robot.file + "': cannot read");
+  tinyxml2::XMLElement* root = doc.RootElement();
+  tinyxml2::XMLElement* option = root->FirstChildElement("option");
+  if (!option) {
+    option = doc.NewElement("option");
+    root->InsertFirstChild(option);
+  }
+  option->SetAttribute("timestep", fmt(s.timestep).c_str());
+  tinyxml2::XMLElement* world = root->FirstChildElement("worldbody");
+  const std::string friction = fmt(s.friction) + " 0.005 0.0001";
+  auto add_geom = [&](const std::string& name, const char* type, const std::string& size,
+                      const std::string& pos, const std::string& quat) {
+    tinyxml2::XMLElement* g = doc.NewElement("geom");
+    g->SetAttribute("name", name.c_str());
+    g->SetAttribute("type", type);
+    g->SetAttribute("size", size.c_str());
+    g->SetAttribute("pos", pos.c_str());
+    g->SetAttribute("quat", quat.c_str());
+    g->SetAttribute("contype", 1);
+    g->SetAttribute("conaffinity", 2);
+    g->SetAttribute("condim", 3);
+    g->SetAttribute("friction", friction.c_str());
+    g->SetAttribute("rgba", "0.6 0.55 0.5 1");
+    world->InsertFirstChild(g);
+  };
+  add_geom("ground", "plane", "0 0 1", "0 0 0", "1 0 0 0");
+  for (const auto& b : scene.boxes) {
+    BoxSolid solid = box_solid(b);
+    Eigen::Quaterniond q(solid.rotation);
+    add_geom("box_" + b.name, "box", fmt3(solid.half_size), fmt3(solid.centre),
+             fmt(q.w()) + " " + fmt(q.x()) + " " + fmt(q.y()) + " " + fmt(q.z()));
+  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* fname = "wbc_world.xml";
+  const int size = printer.CStrSize() - 1;
+  if (mj_makeEmptyFileVFS(vfs.get(), fname, size) != 0) throw RunError("MuJoCo VFS: cannot create file");
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), fname)], printer.CStr(), size);
+  char err[1024] = {0};
+  m_ = mj_loadXML(fname, vfs.get(), err, sizeof err);
+  mj_deleteVFS(vfs.get());
+  if (!m_) throw ConfigError("MuJoCo cannot build the world of robot '" + robot.file + "' and scene '" +
+                             scene.file + "': " + err);
+  d_ = mj_makeData(m_);
+  if (m_->nq != robot.nq || m_->nv != robot.nv)
+    throw RunError("MuJoCo world and robot description disagree on nq/nv");
+
+  nj_ = static_cast<int>(robot.joints.size());
+  actuator_of_joint_.assign(nj_, -1);
+  for (int a = 0; a < m_->nu; ++a) {
+    const char* jn = mj_id2name(m_, mjOBJ_JOINT, m_->actuator_trnid[2 * a]);
+    int j = robot.joint_id(jn ? jn : "");
+    if (j >= 0) actuator_of_joint_[j] = a;
+  }
+  for (int k = 0; k < 2; ++k) {
+    const FootDesc& f = robot.feet[k];
+    foot_body_[k] = mj_name2id(m_, mjOBJ_BODY, robot.bodies[f.body].name.c_str());
+    int site = mj_name2id(m_, mjOBJ_SITE, robot.sites[f.ft_site].name.c_str());
+    for (int n = 0; n < m_->nsensor; ++n) {
+      if (m_->sensor_objtype[n] != mjOBJ_SITE || m_->sensor_objid[n] != site) continue;
+      if (m_->sensor_type[n] == mjSENS_FORCE) force_adr_[k] = m_->sensor_adr[n];
+      if (m_->sensor_type[n] == mjSENS_TORQUE) torque_adr_[k] = m_->sensor_adr[n];
+    }
+  }
+  is_world_geom_.assign(m_->ngeom, 0);
+  for (int g = 0; g < m_->ngeom; ++g) is_world_geom_[g] = m_->geom_bodyid[g] == 0;
+}
+
+void MujocoBackend::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  mj_resetData(m_, d_);
+  mju_copy(d_->qpos, q.data(), m_->nq);
+  mju_copy(d_->qvel, v.data(), m_->nv);
+  mj_forward(m_, d_);
+}
+
+void MujocoBackend::step(const double* tau, const Eigen::Vector3d& base_force) {
+  for (int j = 0; j < nj_; ++j) d_->ctrl[actuator_of_joint_[j]] = tau[j];
+  mju_copy3(d_->xfrc_applied + 6 * base_body_, base_force.data());
+  mj_step(m_, d_);
+}
+
+void MujocoBackend::read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
+                         std::array<Wrench, 2>& ft, std::array<bool, 2>& foot_contact) const {
+  q = Eigen::Map<const Eigen::VectorXd>(d_->qpos, m_->nq);
+  v = Eigen::Map<const Eigen::VectorXd>(d_->qvel, m_->nv);
+  // MuJoCo's force/torque sensors give the interaction of the foot (child) with the leg (parent)
+  // as the force the parent exerts on the child; the foot's push on the leg is its negative.
+  // Note: sensors are evaluated at the start of the last physics step (one timestep old).
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 3; ++i) {
+      ft[k].force[i] = -d_->sensordata[force_adr_[k] + i];
+      ft[k].torque[i] = -d_->sensordata[torque_adr_[k] + i];
+    }
+  foot_contact = {false, false};
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.dist > 0) continue;
+    for (int k = 0; k < 2; ++k) {
+      int b1 = m_->geom_bodyid[con.geom1], b2 = m_->geom_bodyid[con.geom2];
+      if ((b1 == foot_body_[k] && is_world_geom_[con.geom2]) || (b2 == foot_body_[k] && is_world_geom_[con.geom1]))
+        foot_contact[k] = true;
+    }
+  }
+}
+
+const char* MujocoBackend::body_in_contact() const {
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.dist > 0) continue;
+    int robot_geom = is_world_geom_[con.geom1] ? con.geom2 : is_world_geom_[con.geom2] ? con.geom1 : -1;
+    if (robot_geom < 0) continue;
+    int b = m_->geom_bodyid[robot_geom];
+    if (b != foot_body_[0] && b != foot_body_[1]) return mj_id2name(m_, mjOBJ_BODY, b);
+  }
+  return nullptr;
+}
+
+}  // namespace wbc
+
+WBC_SIM_BACKEND("mujoco", wbc::MujocoBackend)

@@ -1,0 +1,58 @@
+#pragma once
+// The simulator component (named `sim` in graphs): loads the robot and the scene into the backend
+// `backend` (wbc_simbackend_<backend>.so), runs `period / timestep` physics steps per tick with
+// the previous tick's joint command (torques clamped to the robot's limits, NaN commands rejected),
+// applies the configured push, publishes the RobotState, detects falls and writes the summary.
+//
+// Tick k: apply command k-1 over [t(k-1), t(k)], then publish state k (tick 0: the initial state).
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "wbc/component.hpp"
+#include "wbc/sim/sim_backend.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::sim {
+
+class Simulator : public Component {
+ public:
+  ~Simulator() override;
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+  void summarize(Summary& s) const override;
+
+ private:
+  void publish(std::uint64_t step, double time);
+
+  Input<JointCommand> command_;
+  Output<RobotState> state_;
+  // parameters
+  std::string backend_name_, robot_file_, scene_file_;
+  std::map<std::string, std::string> scene_overrides_;
+  double timestep_ = 0.0005, friction_ = 1.0;
+  std::vector<double> push_force_;
+  double push_start_ = 1.0, push_duration_ = 0.0;
+  double fall_height_ratio_ = 0.5, fall_tilt_deg_ = 45.0;
+  bool stop_on_fall_ = true;
+  // set up in configure
+  RobotDescription robot_;
+  Scene scene_;
+  SimBackend* backend_ = nullptr;
+  void (*destroy_backend_)(SimBackend*) = nullptr;
+  int substeps_ = 1, nj_ = 0;
+  Eigen::VectorXd q_, v_, tau_limit_;
+  std::array<double, kMaxJoints> tau_{};
+  double initial_height_ = 0;
+  // run statistics
+  bool fell_ = false;
+  double fall_time_ = 0, max_tilt_deg_ = 0;
+  std::array<double, 2> peak_fz_{};
+  long long rejected_commands_ = 0;
+  const char* fall_cause_ = "";
+};
+
+}  // namespace wbc::sim

@@ -1,0 +1,227 @@
+// The Simulator component with the MuJoCo backend, in process with the real plugins: standing on
+// joint PD, F/T forces against the weight, torque limits, rejected commands, pushes, falls,
+// determinism; bad robot and scene files through the real host.
+#include "executor/executor.hpp"
+#include "support/test_util.hpp"
+#include "wbc/model/robot_description.hpp"
+#include "wbc/sim/scene.hpp"
+
+using namespace wbc;
+using namespace wbc::test;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+const std::string kPlugins = WBC_TEST_PLUGIN_DIR;
+const std::string kConfigs = WBC_TEST_CONFIG_DIR;
+const std::string kFixtures = WBC_TEST_FIXTURE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+
+struct SimRun {
+  TypeRegistry reg;
+  std::unique_ptr<PluginLoader> loader;
+  std::unique_ptr<Graph> graph;
+  std::unique_ptr<Executor> exec;
+  // Builds a graph file with --set style overrides, with the real plugins and the test types.
+  explicit SimRun(const std::string& file, const std::vector<std::string>& sets = {}) {
+    register_test_types(reg);
+    loader = std::make_unique<PluginLoader>(reg);
+    loader->load_dir(kPlugins, true);
+    GraphSpec spec = load_graph_file(file);
+    for (const auto& s : sets) apply_override(spec, s);
+    graph = std::make_unique<Graph>(build_graph(spec, reg));
+    configure_graph(*graph);
+    exec = std::make_unique<Executor>(*graph, ExecutorOptions{});
+    exec->start();
+  }
+  ~SimRun() {
+    if (exec) exec->stop();
+  }
+  const RobotState& state() {
+    return *static_cast<const RobotState*>(graph->find("sim")->io.find_port("state")->output_value);
+  }
+  std::string summary_json() {
+    Summary s;
+    graph->find("sim")->component->summarize(s);
+    return s.to_json();
+  }
+};
+
+std::string write_graph(const std::string& name, const std::string& body) {
+  auto dir = temp_dir("simgraph_" + name);
+  write_file(dir / "g.xml", "<graph rate=\"1000\">\n" + body + "</graph>\n");
+  return (dir / "g.xml").string();
+}
+
+TEST(MujocoSim, PdHoldFootForcesSumToWeightAboveSensors) {
+  SimRun r(kConfigs + "/graphs/pd_hold.xml");
+  RobotDescription robot = load_robot_description(kConfigs + "/robots/humanoid28.xml");
+  const double weight_above = robot.mass_above_ft_sensors() * 9.81;
+  r.exec->run(1000);  // 1 s of settling
+  ASSERT_EQ(r.exec->stop_reason(), nullptr);
+  // Mean over the next 100 ms, and each sample.
+  double sum = 0;
+  for (int k = 0; k < 100; ++k) {
+    r.exec->step();
+    const RobotState& s = r.state();
+    const double fz = s.foot_wrench[0].force[2] + s.foot_wrench[1].force[2];
+    EXPECT_NEAR(fz, weight_above, 0.02 * weight_above) << "t=" << s.time;
+    EXPECT_TRUE(s.foot_contact[0] && s.foot_contact[1]);
+    sum += fz;
+  }
+  EXPECT_NEAR(sum / 100, weight_above, 0.02 * weight_above);
+  // Symmetric robot, symmetric stance: the feet share the load.
+  const RobotState& s = r.state();
+  EXPECT_NEAR(s.foot_wrench[0].force[2], s.foot_wrench[1].force[2], 0.01 * weight_above);
+  EXPECT_EQ(s.step, 1099u);  // ticks 0 ... 1099
+  EXPECT_EQ(s.time, 1.099);
+  EXPECT_THAT(r.summary_json(), HasSubstr("\"fell\": false"));
+}
+
+TEST(MujocoSim, TorquesAreClampedToTheLimits) {
+  std::string g = write_graph("clamp",
+      "  <component name=\"sim\" type=\"Simulator\"/>\n"
+      "  <component name=\"cmd\" type=\"ConstantTorque\"><param name=\"torque\" value=\"1e4\"/></component>\n"
+      "  <connect from=\"sim.state\" to=\"cmd.state\"/>\n"
+      "  <connect from=\"cmd.command\" to=\"sim.command\" delay=\"1\"/>\n");
+  SimRun r(g);
+  r.exec->run(3);
+  RobotDescription robot = load_robot_description(kConfigs + "/robots/humanoid28.xml");
+  for (int j = 0; j < r.state().nj; ++j) EXPECT_EQ(r.state().tau[j], robot.joints[j].effort_limit);
+  EXPECT_EQ(robot.joints[robot.joint_id("left_knee")].effort_limit, 300.0);
+  EXPECT_EQ(robot.joints[robot.joint_id("left_ankle_roll")].effort_limit, 150.0);
+  EXPECT_EQ(robot.joints[robot.joint_id("trunk_yaw")].effort_limit, 200.0);
+  EXPECT_EQ(robot.joints[robot.joint_id("right_elbow")].effort_limit, 60.0);
+}
+
+TEST(MujocoSim, MalformedCommandsAreRejected) {
+  for (const char* bad : {"<param name=\"nan\" value=\"true\"/>", "<param name=\"joints\" value=\"21\"/>"}) {
+    std::string g = write_graph("reject",
+        "  <component name=\"sim\" type=\"Simulator\"/>\n"
+        "  <component name=\"cmd\" type=\"ConstantTorque\"><param name=\"torque\" value=\"5\"/>" +
+            std::string(bad) + "</component>\n"
+        "  <connect from=\"sim.state\" to=\"cmd.state\"/>\n"
+        "  <connect from=\"cmd.command\" to=\"sim.command\" delay=\"1\"/>\n");
+    SimRun r(g);
+    r.exec->run(11);
+    for (int j = 0; j < r.state().nj; ++j) EXPECT_EQ(r.state().tau[j], 0.0) << bad;
+    EXPECT_THAT(r.summary_json(), HasSubstr("\"rejected_commands\": 10")) << bad;
+  }
+}
+
+TEST(MujocoSim, WithoutTorquesTheRobotFalls) {
+  std::string g = write_graph("fall", "  <component name=\"sim\" type=\"Simulator\"/>\n");
+  SimRun r(g);
+  r.exec->run(5000);
+  ASSERT_NE(r.exec->stop_reason(), nullptr);
+  EXPECT_STREQ(r.exec->stop_reason(), "fell");
+  EXPECT_LT(r.exec->sim_time(), 3.0);
+  std::string s = r.summary_json();
+  EXPECT_THAT(s, HasSubstr("\"fell\": true"));
+  EXPECT_THAT(s, Not(HasSubstr("\"fall_time_s\": null")));
+}
+
+TEST(MujocoSim, PushMovesThePelvis) {
+  auto x_velocity_after_push = [](const std::vector<std::string>& sets) {
+    SimRun r(kConfigs + "/graphs/pd_hold.xml", sets);
+    r.exec->run(601);  // the push acts over [0.5, 0.6) s
+    return r.state().base_linvel[0];
+  };
+  const double still = x_velocity_after_push({});
+  const double pushed = x_velocity_after_push({"sim.push.force=200,0,0", "sim.push.start=0.5",
+                                               "sim.push.duration=0.1"});
+  // 200 N for 0.1 s on 57 kg: 0.35 m/s of CoM velocity if the feet did not resist; the pelvis,
+  // above the CoM, moves faster.
+  EXPECT_GT(pushed - still, 0.2);
+  EXPECT_LT(pushed - still, 1.0);
+}
+
+TEST(MujocoSim, Deterministic) {
+  std::vector<double> first;
+  for (int run = 0; run < 2; ++run) {
+    SimRun r(kConfigs + "/graphs/pd_hold.xml", {"sim.scene=configs/scenes/step_obstacle.xml"});
+    std::vector<double> trace;
+    for (int k = 0; k < 500; ++k) {
+      r.exec->step();
+      const RobotState& s = r.state();
+      trace.insert(trace.end(), s.q.begin(), s.q.begin() + s.nj);
+      trace.push_back(s.foot_wrench[0].force[2]);
+      trace.push_back(s.base_pos[2]);
+    }
+    if (run == 0) first = trace;
+    else EXPECT_TRUE(trace == first) << "bitwise different trajectories";
+  }
+}
+
+TEST(SceneFile, BoxGeometryAndOverrides) {
+  Scene s = load_scene(kConfigs + "/scenes/step_obstacle.xml");
+  ASSERT_EQ(s.boxes.size(), 1u);
+  EXPECT_EQ(set_box_attribute(s, "obstacle.height", "0.05"), "");
+  EXPECT_EQ(set_box_attribute(s, "obstacle.tilt_x_deg", "20"), "");
+  BoxSolid b = box_solid(s.boxes[0]);
+  // The top face centre stays at (x, y, height); its normal is tilted 20° about x.
+  Eigen::Vector3d top = b.centre + b.rotation * Eigen::Vector3d(0, 0, b.half_size.z());
+  EXPECT_NEAR(top.z(), 0.05, 1e-12);
+  EXPECT_NEAR(top.x(), s.boxes[0].x, 1e-12);
+  EXPECT_NEAR(std::acos(b.rotation(2, 2)) * 180 / M_PI, 20.0, 1e-9);
+  EXPECT_NEAR(b.rotation(1, 2), -std::sin(20 * M_PI / 180), 1e-12);  // top normal leans to -y
+  EXPECT_THAT(set_box_attribute(s, "wall.height", "1"), HasSubstr("has no box 'wall' (boxes: obstacle)"));
+  EXPECT_THAT(set_box_attribute(s, "obstacle.colour", "1"), HasSubstr("box 'obstacle' has no attribute 'colour'"));
+  EXPECT_THAT(set_box_attribute(s, "obstacle.size_x", "-0.1"), HasSubstr("out of range"));
+}
+
+// Bad robot and scene files, through the real host: exit 2, one line naming file:line.
+RunResult host_run(const std::string& args) {
+  return run_command("cd " + kConfigs + "/.. && " + kHost + " configs/graphs/pd_hold.xml --quiet --duration 0.01 " + args);
+}
+
+TEST(MujocoSimHost, SceneErrors) {
+  RunResult r = host_run("--set sim.scene=" + kFixtures + "/scenes/negative_size.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--set sim.scene=" + kFixtures + "/scenes/negative_size.xml: parameter 'sim.scene': " +
+                       kFixtures + "/scenes/negative_size.xml:3: box 'obstacle' size_x = -0.3 is out of range "
+                       "[0.0010, 100.00] (sizes must be positive)\n");
+  r = host_run("--set sim.scene=" + kFixtures + "/scenes/unknown_attribute.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown_attribute.xml:2: box 'obstacle' has no attribute 'colour'"));
+  r = host_run("--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.heigth=0.05");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--set sim.scene.obstacle.heigth=0.05: parameter 'sim.scene.obstacle.heigth': box "
+                   "'obstacle' has no attribute 'heigth' (attributes: x, y, height, size_x, size_y, "
+                   "tilt_x_deg, tilt_y_deg)\n");
+  r = host_run("--set sim.scene.obstacle.height=0.05");  // flat.xml has no boxes
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("has no box 'obstacle' (boxes: none)"));
+  r = host_run("--set sim.scene=configs/scenes/nope.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("scene file 'configs/scenes/nope.xml' not found"));
+}
+
+TEST(MujocoSimHost, RobotErrors) {
+  RunResult r = host_run("--set sim.robot=" + kFixtures + "/robots/does_not_compile.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  EXPECT_THAT(r.err, HasSubstr("does_not_compile.xml:5: MuJoCo: "));
+  r = host_run("--set sim.robot=" + kFixtures + "/robots/no_ft_sensor.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("missing F/T sensor: site 'left_ft' needs a <force> and a <torque> sensor"));
+  r = host_run("--set sim.robot=" + kFixtures + "/robots/no_foot.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("missing foot body 'right_foot'"));
+}
+
+TEST(MujocoSimHost, SummaryKeys) {
+  auto dir = temp_dir("sim_summary");
+  RunResult r = run_command("cd " + kConfigs + "/.. && " + kHost + " configs/graphs/pd_hold.xml --quiet --duration 0.5 --summary " +
+                            (dir / "s.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string s = read_file(dir / "s.json");
+  for (const char* key : {"\"backend\": \"mujoco\"", "\"fell\": false", "\"fall_time_s\": null",
+                          "\"max_base_tilt_deg\": ", "\"robot_weight_n\": 559.1", "\"peak_foot_force_z_n\": {\"left\": ",
+                          "\"base_final_pos\": [", "\"realtime_factor\": "})
+    EXPECT_THAT(s, HasSubstr(key));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
