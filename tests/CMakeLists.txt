@@ -43,7 +43,8 @@ target_compile_definitions(host_tests PRIVATE
   WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
   WBC_TEST_FIXTURE_PLUGIN_DIR="${fixture_plugin_dir}"
   WBC_TEST_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
-  WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
+  WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs"
+  WBC_TEST_BUILD_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 add_dependencies(host_tests wbc_host wbc_plugin_test_components wbc_plugin_signal_source wbc_plugin_gain_filter)
 gtest_discover_tests(host_tests DISCOVERY_TIMEOUT 30)
 
