@@ -3,3 +3,7 @@
 add_executable(bench_executor executor_bench.cpp)
 target_include_directories(bench_executor PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(bench_executor PRIVATE wbc_host_core benchmark::benchmark)
+
+add_executable(bench_model model_bench.cpp)
+target_link_libraries(bench_model PRIVATE wbc_model mujoco::mujoco benchmark::benchmark)
+target_compile_definitions(bench_model PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -196,6 +196,7 @@ int run(const HostOptions& o) {
       }
     }
     add_timing(s, "tick_us", exec.tick_timing());
+    add_timing(s, "control_tick_us", exec.control_timing());
     std::string per = "{";
     for (size_t i = 0; i < graph.instances.size(); ++i) {
       const auto& h = exec.timing(i);

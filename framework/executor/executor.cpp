@@ -10,8 +10,8 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     : graph_(graph), options_(options), rate_hz_(graph.rate_hz) {
   entries_.reserve(graph.instances.size());
   for (auto& inst : graph.instances) {
-    entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, Tick(&stop_reason_),
-                        TimingHistogram{}});
+    entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, inst->io.is_plant(),
+                        Tick(&stop_reason_), TimingHistogram{}});
     entries_.back().tick.dt = inst->divider / rate_hz_;
   }
 }
@@ -33,6 +33,7 @@ bool Executor::step() {
   const auto t0 = Clock::now();
   const double time = static_cast<double>(tick_) / rate_hz_;
   Entry* current = nullptr;
+  std::int64_t control_ns = 0;
   try {
     for (auto& e : entries_) {
       if (--e.countdown != 0) continue;
@@ -43,7 +44,10 @@ bool Executor::step() {
       if (options_.profile) {
         const auto a = Clock::now();
         e.component->update(e.tick);
-        e.hist.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - a).count());
+        const std::int64_t ns =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - a).count();
+        e.hist.add(ns);
+        if (!e.plant) control_ns += ns;
       } else {
         e.component->update(e.tick);
       }
@@ -52,6 +56,7 @@ bool Executor::step() {
     throw RunError("component '" + current->instance->name + "' (" + current->instance->type->name +
                    ") failed in update at t=" + Summary::number(time) + " s: " + ex.what());
   }
+  if (options_.profile) control_hist_.add(control_ns);
   for (auto& d : graph_.delays) d.type->copy(d.value, d.source);
   if (options_.logger) options_.logger->record(time);
   ++tick_;

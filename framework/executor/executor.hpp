@@ -41,6 +41,8 @@ class Executor {
   double sim_time() const { return static_cast<double>(tick_) / rate_hz_; }
   const char* stop_reason() const { return stop_reason_; }
   const TimingHistogram& tick_timing() const { return tick_hist_; }
+  // Per tick, the updates of every component but the plant (profile mode only).
+  const TimingHistogram& control_timing() const { return control_hist_; }
   const TimingHistogram& timing(size_t instance) const { return entries_[instance].hist; }
   // For a progress thread: ticks completed so far.
   std::uint64_t progress() const { return progress_.load(std::memory_order_relaxed); }
@@ -51,6 +53,7 @@ class Executor {
     const Instance* instance;
     int divider;
     int countdown;
+    bool plant;
     Tick tick;
     TimingHistogram hist;
   };
@@ -61,7 +64,7 @@ class Executor {
   std::uint64_t tick_ = 0;
   size_t started_ = 0;
   const char* stop_reason_ = nullptr;
-  TimingHistogram tick_hist_;
+  TimingHistogram tick_hist_, control_hist_;
   std::chrono::steady_clock::time_point wall_start_;
   std::atomic<std::uint64_t> progress_{0};
 };

@@ -30,6 +30,7 @@ Simulator::~Simulator() {
 
 void Simulator::declare(Interface& io) {
   io.doc("Physics simulation of the robot in a scene (MuJoCo or Bullet backend)");
+  io.plant();
   io.input("command", command_).optional().doc("joint torques; unconnected: zero torque");
   io.output("state", state_).doc("base pose and twist, joints, F/T wrenches, contacts");
   io.param("backend", backend_name_, "mujoco").choices({"mujoco", "bullet"}).doc("physics engine");

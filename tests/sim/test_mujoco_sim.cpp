@@ -219,8 +219,13 @@ TEST(MujocoSimHost, SummaryKeys) {
   std::string s = read_file(dir / "s.json");
   for (const char* key : {"\"backend\": \"mujoco\"", "\"fell\": false", "\"fall_time_s\": null",
                           "\"max_base_tilt_deg\": ", "\"robot_weight_n\": 559.1", "\"peak_foot_force_z_n\": {\"left\": ",
-                          "\"base_final_pos\": [", "\"realtime_factor\": "})
+                          "\"base_final_pos\": [", "\"realtime_factor\": ", "\"control_tick_us\": {\"median\": "})
     EXPECT_THAT(s, HasSubstr(key));
+  // The simulator is the plant: the controller's tick time excludes it.
+  double tick = 0, control = 0;
+  ASSERT_EQ(std::sscanf(s.substr(s.find("\"tick_us\"")).c_str(), "\"tick_us\": {\"median\": %lf", &tick), 1);
+  ASSERT_EQ(std::sscanf(s.substr(s.find("\"control_tick_us\"")).c_str(), "\"control_tick_us\": {\"median\": %lf", &control), 1);
+  EXPECT_GT(tick, 10 * control);
   std::filesystem::remove_all(dir);
 }
 

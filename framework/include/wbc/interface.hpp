@@ -89,6 +89,10 @@ class Interface {
   ParamBuilder param_family(const char* prefix, std::map<std::string, std::string>& member);
 
   void doc(const char* text) { doc_ = text; }
+  // Marks the component as the plant (a simulator or robot driver): its time does not count in
+  // the controller's tick time (summary key control_tick_us).
+  void plant() { plant_ = true; }
+  bool is_plant() const { return plant_; }
 
   const std::vector<PortSpec>& ports() const { return ports_; }
   const std::vector<ParamSpec>& params() const { return params_; }
@@ -103,6 +107,7 @@ class Interface {
   std::vector<PortSpec> ports_;
   std::vector<ParamSpec> params_;
   std::string doc_;
+  bool plant_ = false;
 };
 
 }  // namespace wbc
