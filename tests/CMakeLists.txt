@@ -82,3 +82,7 @@ target_compile_definitions(sim_tests PRIVATE
   WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 add_dependencies(sim_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_joint_pd)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(qp_tests qp/test_goldfarb_idnani.cpp)
+target_link_libraries(qp_tests PRIVATE wbc_qp GTest::gtest GTest::gtest_main)
+gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)

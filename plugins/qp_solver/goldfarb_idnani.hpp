@@ -1,0 +1,54 @@
+#pragma once
+// Goldfarb–Idnani dual active-set method for strictly convex QPs (H positive definite), as in
+// quadprog / eiquadprog, written for the controller's loop: all workspace sized by resize(),
+// simple bounds handled without forming their normals (a bound's normal is a unit vector, so
+// Jᵀn is a row of J), warm start from the previous active set, explicit statuses.
+//
+// Starting from the unconstrained minimum, it adds the most violated constraint (equalities
+// first), taking dual steps that drop constraints whose multipliers would turn negative, until no
+// constraint is violated. The factorisation J = L⁻ᵀQ, R (with H = LLᵀ and L⁻¹N_A = Q[R; 0]) is
+// updated with Givens rotations as constraints enter and leave.
+
+#include <vector>
+
+#include "dense_qp_solver.hpp"
+
+namespace wbc {
+
+class GoldfarbIdnani : public DenseQpSolver {
+ public:
+  void resize(int n, int meq, int mineq) override;
+  QpStatus solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x, bool warm_start) override;
+  int iterations() const override { return iterations_; }
+  double objective() const override { return f_; }
+
+  // Multipliers of the last optimal solve: H x + g = Aᵀ λ_eq + Cᵀ μ + μ_lb − μ_ub, μ ≥ 0.
+  const Eigen::VectorXd& eq_multipliers() const { return lambda_eq_; }
+  const Eigen::VectorXd& ineq_multipliers() const { return mu_; }
+  const Eigen::VectorXd& lower_multipliers() const { return mu_lb_; }
+  const Eigen::VectorXd& upper_multipliers() const { return mu_ub_; }
+  int active_count() const { return q_; }
+  int max_iterations = 1000;
+
+ private:
+  // Inequality k: 0..mineq-1 rows of C; mineq + i: x_i ≥ lb_i; mineq + n + i: x_i ≤ ub_i.
+  double slack(const QpProblem& p, int k, const Eigen::VectorXd& x) const;
+  double normal_dot(const QpProblem& p, int k, const Eigen::VectorXd& v) const;
+  void normal_times_J(const QpProblem& p, int k);  // d = Jᵀ n_k
+  void step_direction();                           // z = J2 d2, r = R⁻¹ d1
+  bool add_constraint();
+  void delete_constraint(int constraint);
+  void collect_multipliers(const QpProblem& p);
+
+  int n_ = 0, meq_ = 0, mineq_ = 0, mi_ = 0;
+  Eigen::MatrixXd L_, J_, R_;
+  Eigen::VectorXd xw_, d_, z_, r_, u_;
+  std::vector<int> active_;       // active set, in order; equality i is -1 - i
+  std::vector<char> is_active_, excluded_;
+  std::vector<int> warm_;         // the previous optimal active set (inequalities)
+  Eigen::VectorXd lambda_eq_, mu_, mu_lb_, mu_ub_;
+  int q_ = 0, iterations_ = 0;
+  double f_ = 0, r_norm_ = 1;
+};
+
+}  // namespace wbc

@@ -1,0 +1,290 @@
+// The Goldfarb–Idnani solver on 1,000 random feasible QPs (KKT conditions to 1e-9), on infeasible,
+// redundant and degenerate ones, with warm starts, and without allocating per solve.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "goldfarb_idnani.hpp"
+
+static std::atomic<bool> g_count{false};
+static std::atomic<long> g_allocs{0};
+void* operator new(std::size_t n) {
+  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace wbc;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Random {
+  std::mt19937_64 rng;
+  explicit Random(unsigned seed) : rng(seed) {}
+  double u(double a = -1, double b = 1) { return std::uniform_real_distribution<double>(a, b)(rng); }
+  int i(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
+  Eigen::MatrixXd mat(int r, int c) {
+    Eigen::MatrixXd m(r, c);
+    for (int k = 0; k < m.size(); ++k) m.data()[k] = u();
+    return m;
+  }
+  Eigen::VectorXd vec(int n, double a = -1, double b = 1) {
+    Eigen::VectorXd v(n);
+    for (int k = 0; k < n; ++k) v[k] = u(a, b);
+    return v;
+  }
+};
+
+// A feasible QP around a random point x_f: equalities through it, inequalities and bounds with
+// random slack, a third of them tight at x_f; the unconstrained minimum lies elsewhere.
+QpProblem random_qp(Random& r, int n, int meq, int mineq) {
+  QpProblem p;
+  p.resize(n, meq, mineq, 0);
+  Eigen::MatrixXd M = r.mat(n, n);
+  p.H = M.transpose() * M / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
+  p.g = 2.0 * r.vec(n);
+  Eigen::VectorXd xf = r.vec(n, -0.5, 0.5);
+  p.A = r.mat(meq, n);
+  p.b = p.A * xf;
+  p.C = r.mat(mineq, n);
+  p.d = p.C * xf;
+  for (int k = 0; k < mineq; ++k)
+    if (r.i(0, 2) > 0) p.d[k] -= r.u(0, 0.5);
+  for (int k = 0; k < n; ++k) {
+    int kind = r.i(0, 3);
+    if (kind == 1 || kind == 3) p.lb[k] = xf[k] - (r.i(0, 2) ? r.u(0, 0.5) : 0.0);
+    if (kind == 2 || kind == 3) p.ub[k] = xf[k] + (r.i(0, 2) ? r.u(0, 0.5) : 0.0);
+  }
+  return p;
+}
+
+struct Kkt {
+  double stationarity, primal, complementarity, dual;
+};
+
+Kkt kkt(const QpProblem& p, const GoldfarbIdnani& s, const Eigen::VectorXd& x) {
+  Eigen::VectorXd grad = p.H * x + p.g - p.A.transpose() * s.eq_multipliers() -
+                         p.C.transpose() * s.ineq_multipliers() - s.lower_multipliers() +
+                         s.upper_multipliers();
+  const double scale = 1.0 + p.H.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + p.g.cwiseAbs().maxCoeff();
+  Kkt k{grad.cwiseAbs().maxCoeff() / scale, 0, 0, 0};
+  auto primal = [&](double v) { k.primal = std::max(k.primal, v); };
+  if (p.A.rows()) primal((p.A * x - p.b).cwiseAbs().maxCoeff());
+  Eigen::VectorXd sc = p.C * x - p.d;
+  for (int i = 0; i < sc.size(); ++i) {
+    primal(-sc[i]);
+    k.complementarity = std::max(k.complementarity, std::fabs(s.ineq_multipliers()[i] * sc[i]));
+    k.dual = std::max(k.dual, -s.ineq_multipliers()[i]);
+  }
+  for (int i = 0; i < p.n(); ++i) {
+    if (std::isfinite(p.lb[i])) {
+      primal(p.lb[i] - x[i]);
+      k.complementarity = std::max(k.complementarity, std::fabs(s.lower_multipliers()[i] * (x[i] - p.lb[i])));
+    }
+    if (std::isfinite(p.ub[i])) {
+      primal(x[i] - p.ub[i]);
+      k.complementarity = std::max(k.complementarity, std::fabs(s.upper_multipliers()[i] * (p.ub[i] - x[i])));
+    }
+    k.dual = std::max({k.dual, -s.lower_multipliers()[i], -s.upper_multipliers()[i]});
+  }
+  return k;
+}
+
+TEST(GoldfarbIdnani, ThousandRandomFeasibleQps) {
+  Random r(42);
+  GoldfarbIdnani s;
+  double worst[4] = {0, 0, 0, 0};
+  int total_active = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int n = r.i(10, 80);
+    const int meq = r.i(0, n / 3);
+    const int mineq = r.i(0, 2 * n);
+    QpProblem p = random_qp(r, n, meq, mineq);
+    s.resize(n, meq, mineq);
+    Eigen::VectorXd x(n);
+    ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal) << "trial " << trial;
+    Kkt k = kkt(p, s, x);
+    worst[0] = std::max(worst[0], k.stationarity);
+    worst[1] = std::max(worst[1], k.primal);
+    worst[2] = std::max(worst[2], k.complementarity);
+    worst[3] = std::max(worst[3], k.dual);
+    EXPECT_NEAR(s.objective(), 0.5 * x.dot(p.H * x) + p.g.dot(x), 1e-8 * (1 + std::fabs(s.objective())));
+    total_active += s.active_count() - meq;
+  }
+  EXPECT_LT(worst[0], 1e-9) << "stationarity";
+  EXPECT_LT(worst[1], 1e-9) << "primal feasibility";
+  EXPECT_LT(worst[2], 1e-9) << "complementarity";
+  EXPECT_LT(worst[3], 1e-12) << "dual feasibility";
+  EXPECT_GT(total_active, 5000);  // the inequalities do bind: the test exercises the active set
+  std::printf("worst: stationarity %.2g, primal %.2g, complementarity %.2g; %d active inequalities\n",
+              worst[0], worst[1], worst[2], total_active);
+}
+
+TEST(GoldfarbIdnani, MatchesTheUnconstrainedAndEqualityOptimum) {
+  Random r(3);
+  const int n = 12, meq = 4;
+  QpProblem p = random_qp(r, n, meq, 0);
+  p.lb.setConstant(-kInf);
+  p.ub.setConstant(kInf);
+  GoldfarbIdnani s;
+  s.resize(n, meq, 0);
+  Eigen::VectorXd x(n);
+  ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal);
+  // KKT system solved directly.
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + meq, n + meq);
+  K.topLeftCorner(n, n) = p.H;
+  K.topRightCorner(n, meq) = p.A.transpose();
+  K.bottomLeftCorner(meq, n) = p.A;
+  Eigen::VectorXd rhs(n + meq);
+  rhs << -p.g, p.b;
+  Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+  EXPECT_LT((x - sol.head(n)).norm(), 1e-10);
+}
+
+TEST(GoldfarbIdnani, InfeasibleProblemsAreReported) {
+  GoldfarbIdnani s;
+  Eigen::VectorXd x(3);
+  QpProblem p;
+  // Inconsistent equalities.
+  p.resize(3, 2, 0, 0);
+  p.H.setIdentity();
+  p.A << 1, 1, 0, 2, 2, 0;
+  p.b << 1, 3;
+  s.resize(3, 2, 0);
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::Infeasible);
+  // Contradicting inequalities: x0 + x1 >= 1 and x0 + x1 <= -1.
+  p.resize(3, 0, 2, 0);
+  p.H.setIdentity();
+  p.C << 1, 1, 0, -1, -1, 0;
+  p.d << 1, 1;
+  s.resize(3, 0, 2);
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::Infeasible);
+  // Crossed bounds.
+  p.resize(3, 0, 0, 0);
+  p.H.setIdentity();
+  p.lb[1] = 1;
+  p.ub[1] = 0;
+  s.resize(3, 0, 0);
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::Infeasible);
+  // An equality against a bound.
+  p.resize(3, 1, 0, 0);
+  p.H.setIdentity();
+  p.A << 0, 0, 1;
+  p.b << 2;
+  p.ub[2] = 1;
+  s.resize(3, 1, 0);
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::Infeasible);
+  // Not convex.
+  p.resize(3, 0, 0, 0);
+  p.H.setIdentity();
+  p.H(0, 0) = -1;
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure);
+  p.H.setIdentity();
+  p.g[1] = std::nan("");
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure);
+}
+
+TEST(GoldfarbIdnani, RedundantAndDegenerateConstraints) {
+  Random r(11);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = 20;
+    QpProblem base = random_qp(r, n, 5, 20);
+    // Duplicate every equality (scaled) and every inequality; add a dependent equality.
+    QpProblem p;
+    p.resize(n, 11, 40, 0);
+    p.H = base.H;
+    p.g = base.g;
+    p.A << base.A, 2.0 * base.A, base.A.row(0) + base.A.row(1);
+    p.b << base.b, 2.0 * base.b, base.b[0] + base.b[1];
+    p.C << base.C, base.C;
+    p.d << base.d, base.d;
+    p.lb = base.lb;
+    p.ub = base.ub;
+    GoldfarbIdnani s1, s2;
+    s1.resize(n, 5, 20);
+    s2.resize(n, 11, 40);
+    Eigen::VectorXd x1(n), x2(n);
+    ASSERT_EQ(s1.solve(base, x1, false), QpStatus::Optimal);
+    ASSERT_EQ(s2.solve(p, x2, false), QpStatus::Optimal) << trial;
+    EXPECT_LT((x1 - x2).cwiseAbs().maxCoeff(), 1e-9) << trial;
+  }
+  // Degenerate vertex: many constraints through one point, all binding.
+  const int n = 4;
+  QpProblem p;
+  p.resize(n, 0, 12, 0);
+  p.H.setIdentity();
+  p.g.setConstant(-10);  // pulls x towards (10, 10, 10, 10)
+  Random r2(5);
+  for (int k = 0; k < 12; ++k) {
+    Eigen::VectorXd a = -r2.vec(n, 0.1, 1.0);  // a·x >= a·1: all pass through x = 1
+    p.C.row(k) = a.transpose();
+    p.d[k] = a.sum();
+  }
+  p.ub.setConstant(1.0);  // and the bounds too
+  GoldfarbIdnani s;
+  s.resize(n, 0, 12);
+  Eigen::VectorXd x(n);
+  ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal);
+  EXPECT_LT((x - Eigen::VectorXd::Ones(n)).cwiseAbs().maxCoeff(), 1e-9);
+  Kkt k = kkt(p, s, x);
+  EXPECT_LT(k.stationarity, 1e-9);
+}
+
+TEST(GoldfarbIdnani, WarmStartSameSolutionFewerIterations) {
+  Random r(77);
+  long cold_total = 0, warm_total = 0;
+  int warm_not_worse = 0;
+  const int trials = 300;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = r.i(20, 60);
+    QpProblem p = random_qp(r, n, n / 5, n);
+    GoldfarbIdnani warm, cold;
+    warm.resize(n, n / 5, n);
+    cold.resize(n, n / 5, n);
+    Eigen::VectorXd xw(n), xc(n);
+    ASSERT_EQ(warm.solve(p, xw, false), QpStatus::Optimal);
+    // The next "tick": a slightly different cost.
+    p.g += 0.01 * r.vec(n);
+    ASSERT_EQ(warm.solve(p, xw, true), QpStatus::Optimal);
+    ASSERT_EQ(cold.solve(p, xc, false), QpStatus::Optimal);
+    EXPECT_LT((xw - xc).cwiseAbs().maxCoeff(), 1e-9);
+    cold_total += cold.iterations();
+    warm_total += warm.iterations();
+    warm_not_worse += warm.iterations() <= cold.iterations();
+  }
+  std::printf("iterations: cold %ld, warm %ld; warm not worse in %d of %d\n", cold_total, warm_total,
+              warm_not_worse, trials);
+  EXPECT_LT(warm_total, cold_total);
+  EXPECT_GE(warm_not_worse, trials * 9 / 10);
+}
+
+TEST(GoldfarbIdnani, NoAllocationPerSolve) {
+  Random r(9);
+  QpProblem p = random_qp(r, 60, 18, 44);
+  GoldfarbIdnani s;
+  s.resize(60, 18, 44);
+  Eigen::VectorXd x(60);
+  ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal);
+  g_allocs = 0;
+  g_count = true;
+  QpStatus a = s.solve(p, x, true);
+  QpStatus b = s.solve(p, x, false);
+  g_count = false;
+  EXPECT_EQ(a, QpStatus::Optimal);
+  EXPECT_EQ(b, QpStatus::Optimal);
+  EXPECT_EQ(g_allocs.load(), 0);
+}
+
+}  // namespace
