@@ -3,10 +3,15 @@ wbc_add_plugin(signal_source SOURCES signal_source/signal_source.cpp signal_sour
 wbc_add_plugin(gain_filter SOURCES gain_filter/gain_filter.cpp gain_filter/plugin.cpp)
 wbc_add_plugin(joint_pd SOURCES joint_pd/joint_pd.cpp joint_pd/plugin.cpp LIBRARIES wbc_model)
 # The QP solver library (used by its plugin, the tests and the benchmarks).
-add_library(wbc_qp SHARED qp_solver/goldfarb_idnani.cpp)
+add_library(wbc_qp SHARED qp_solver/goldfarb_idnani.cpp qp_solver/qp_record.cpp)
 target_include_directories(wbc_qp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/qp_solver)
 target_link_libraries(wbc_qp PUBLIC wbc_framework Eigen3::Eigen)
 install(TARGETS wbc_qp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+wbc_add_plugin(qp_solver SOURCES qp_solver/qp_solver_component.cpp qp_solver/plugin.cpp LIBRARIES wbc_qp)
+target_include_directories(wbc_plugin_qp_solver PRIVATE ${CMAKE_SOURCE_DIR}/framework)
+wbc_add_plugin(task_set SOURCES task_set/task_set.cpp task_set/task_torque.cpp task_set/stand_reference.cpp
+  task_set/plugin.cpp LIBRARIES wbc_model)
 
 install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint_pd
+  wbc_plugin_qp_solver wbc_plugin_task_set
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -86,3 +86,13 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 add_executable(qp_tests qp/test_goldfarb_idnani.cpp)
 target_link_libraries(qp_tests PRIVATE wbc_qp GTest::gtest GTest::gtest_main)
 gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(wbc_tests wbc/test_stand.cpp)
+target_include_directories(wbc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wbc_tests PRIVATE wbc_host_core wbc_qp GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(wbc_tests PRIVATE
+  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
+add_dependencies(wbc_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set wbc_plugin_qp_solver)
+gtest_discover_tests(wbc_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")

@@ -1,8 +1,9 @@
 #pragma once
 // A dense convex QP as it travels between components, and its solution:
 //   minimise ½ xᵀ H x + gᵀ x   s.t.   A x = b,   C x ≥ d,   lb ≤ x ≤ ub   (±inf: no bound)
-// plus an affine output map y = T x + t (the joint torques of eq. 9, for the task set). Sizes are
-// set once in configure; copies of equal sizes do not allocate.
+// plus an affine output map y = T x + t with |y| ≤ y_limit (the joint torques of eq. 9 and their
+// limits, for the task set). Sizes are set once in configure; copies of equal sizes do not
+// allocate.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -15,7 +16,7 @@ namespace wbc {
 struct QpProblem {
   std::uint64_t step = 0;
   Eigen::MatrixXd H, A, C, T;
-  Eigen::VectorXd g, b, d, lb, ub, t;
+  Eigen::VectorXd g, b, d, lb, ub, t, y_limit;
   void resize(int n, int meq, int mineq, int nout);
   int n() const { return static_cast<int>(g.size()); }
 };
@@ -43,6 +44,7 @@ inline void QpProblem::resize(int n, int meq, int mineq, int nout) {
   ub.setConstant(n, std::numeric_limits<double>::infinity());
   T.setZero(nout, n);
   t.setZero(nout);
+  y_limit.setConstant(nout, std::numeric_limits<double>::infinity());
 }
 
 inline const char* to_string(QpStatus s) {

@@ -1,0 +1,107 @@
+#pragma once
+// What planners and compensators hand to the whole-body task set: the CoM (centroidal)
+// reference, which feet are in support, and the swing foot's reference. World frame; the swing
+// foot's frame is its sole site; quaternions (w, x, y, z).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "wbc/port_type.hpp"
+
+namespace wbc {
+
+struct CentroidalReference {
+  bool valid = false;  // false: the task set holds the CoM where it was at start
+  std::array<double, 3> com{}, com_vel{}, com_acc{};
+  std::array<double, 3> zmp{};  // the planner's ZMP reference (for logs and checks)
+};
+
+enum class SupportPhase : int { Double = 0, LeftSupport = 1, RightSupport = 2 };
+
+struct Support {
+  bool valid = false;                 // false: both feet in support
+  SupportPhase phase = SupportPhase::Double;
+  std::array<bool, 2> in_support{true, true};
+  int step = 0;                       // footstep index
+  bool plan_done = false;
+};
+
+struct SwingFootReference {
+  int foot = -1;  // 0 left, 1 right, -1 none
+  std::array<double, 3> pos{}, vel{}, acc{};
+  std::array<double, 4> quat{1, 0, 0, 0};
+  std::array<double, 3> ang_vel{}, ang_acc{};
+};
+
+// What the task set reports each tick (for logs): measured and reference CoM, contact forces.
+struct TaskSetStatus {
+  std::array<double, 3> com{}, com_vel{}, com_ref{};
+  std::array<double, 3> zmp{};  // ZMP of the measured foot wrenches (z: ground height)
+  std::array<double, 2> foot_fz{};
+};
+
+}  // namespace wbc
+
+template <>
+struct wbc::PortTraits<wbc::CentroidalReference> {
+  static constexpr const char* name = "CentroidalReference";
+  static void columns(const wbc::CentroidalReference&, std::vector<std::string>& c) {
+    for (const char* n : {"com_x", "com_y", "com_z", "vel_x", "vel_y", "vel_z", "acc_x", "acc_y",
+                          "acc_z", "zmp_x", "zmp_y", "zmp_z"})
+      c.push_back(n);
+  }
+  static void write(const wbc::CentroidalReference& r, double* o) {
+    for (const auto* a : {&r.com, &r.com_vel, &r.com_acc, &r.zmp})
+      for (double v : *a) *o++ = v;
+  }
+};
+
+template <>
+struct wbc::PortTraits<wbc::Support> {
+  static constexpr const char* name = "Support";
+  static void columns(const wbc::Support&, std::vector<std::string>& c) {
+    for (const char* n : {"phase", "left_support", "right_support", "step"}) c.push_back(n);
+  }
+  static void write(const wbc::Support& s, double* o) {
+    o[0] = static_cast<double>(s.phase);
+    o[1] = s.in_support[0];
+    o[2] = s.in_support[1];
+    o[3] = s.step;
+  }
+};
+
+template <>
+struct wbc::PortTraits<wbc::SwingFootReference> {
+  static constexpr const char* name = "SwingFootReference";
+  static void columns(const wbc::SwingFootReference&, std::vector<std::string>& c) {
+    for (const char* n : {"foot", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "qw", "qx",
+                          "qy", "qz", "wx", "wy", "wz", "dwx", "dwy", "dwz"})
+      c.push_back(n);
+  }
+  static void write(const wbc::SwingFootReference& r, double* o) {
+    *o++ = r.foot;
+    for (double v : r.pos) *o++ = v;
+    for (double v : r.vel) *o++ = v;
+    for (double v : r.acc) *o++ = v;
+    for (double v : r.quat) *o++ = v;
+    for (double v : r.ang_vel) *o++ = v;
+    for (double v : r.ang_acc) *o++ = v;
+  }
+};
+
+template <>
+struct wbc::PortTraits<wbc::TaskSetStatus> {
+  static constexpr const char* name = "TaskSetStatus";
+  static void columns(const wbc::TaskSetStatus&, std::vector<std::string>& c) {
+    for (const char* n : {"com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz", "ref_x", "ref_y",
+                          "ref_z", "zmp_x", "zmp_y", "zmp_z", "left_fz", "right_fz"})
+      c.push_back(n);
+  }
+  static void write(const wbc::TaskSetStatus& s, double* o) {
+    for (const auto* a : {&s.com, &s.com_vel, &s.com_ref, &s.zmp})
+      for (double v : *a) *o++ = v;
+    *o++ = s.foot_fz[0];
+    *o++ = s.foot_fz[1];
+  }
+};

@@ -1,0 +1,78 @@
+#include "qp_solver_component.hpp"
+
+#include <chrono>
+#include <cstring>
+
+#include "qp_record.hpp"
+#include "wbc/error.hpp"
+
+namespace wbc::plugins {
+
+QpSolver::~QpSolver() {
+  if (record_file_) std::fclose(record_file_);
+}
+
+void QpSolver::declare(Interface& io) {
+  io.doc("Dense QP solver (Goldfarb-Idnani dual active set)");
+  io.input("problem", problem_);
+  io.output("solution", solution_);
+  io.param("warm_start", warm_start_, true).doc("start from the previous tick's active set");
+  io.param("max_iterations", max_iterations_, 500).range(1, 100000).doc("per solve");
+  io.param("record", record_, "").doc("file to write every QP and its solution to (qp_record.hpp)");
+}
+
+void QpSolver::configure() {
+  const QpProblem& p = *problem_;
+  solver_.resize(p.n(), static_cast<int>(p.b.size()), static_cast<int>(p.d.size()));
+  solver_.max_iterations = max_iterations_;
+  solution_->x.setZero(p.n());
+  if (!record_.empty()) {
+    record_file_ = std::fopen(record_.c_str(), "w");
+    if (!record_file_) throw ParamError("record", "cannot write '" + record_ + "': " + std::strerror(errno));
+  }
+}
+
+void QpSolver::update(const Tick&) {
+  const QpProblem& p = *problem_;
+  QpSolution& s = *solution_;
+  const auto t0 = std::chrono::steady_clock::now();
+  s.status = solver_.solve(p, s.x, warm_start_);
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  s.step = p.step;
+  s.iterations = solver_.iterations();
+  s.objective = solver_.objective();
+  s.solve_us = static_cast<double>(ns) * 1e-3;
+  ++solves_;
+  solve_ns_.add(ns);
+  iterations_.add(s.iterations * 1000);  // the histogram's unit is ns; read back as "µs" = count
+  if (s.status != QpStatus::Optimal) {
+    ++failures_;
+    if (first_failure_step_ < 0) {
+      first_failure_step_ = static_cast<long long>(p.step);
+      first_failure_status_ = s.status;
+    }
+  }
+  if (record_file_) {
+    write_qp_record(record_file_, p, s);
+    ++recorded_;
+  }
+}
+
+void QpSolver::stop() {
+  if (record_file_) std::fflush(record_file_);
+}
+
+void QpSolver::summarize(Summary& s) const {
+  std::string qp = "{\"solves\": " + std::to_string(solves_) + ", \"failures\": " + std::to_string(failures_) +
+                   ", \"solve_us_median\": " + Summary::number(solve_ns_.quantile_us(0.5)) +
+                   ", \"solve_us_p99\": " + Summary::number(solve_ns_.quantile_us(0.99)) +
+                   ", \"iterations_median\": " + Summary::number(std::round(iterations_.quantile_us(0.5))) +
+                   ", \"warm_start\": " + (warm_start_ ? "true" : "false");
+  if (first_failure_step_ >= 0)
+    qp += ", \"first_failure\": {\"step\": " + std::to_string(first_failure_step_) + ", \"status\": " +
+          Summary::quote(to_string(first_failure_status_)) + "}";
+  if (!record_.empty()) qp += ", \"recorded\": " + std::to_string(recorded_);
+  s.set_json("qp", qp + "}");
+}
+
+}  // namespace wbc::plugins

@@ -1,0 +1,38 @@
+#pragma once
+// The QP solver as a component: QpProblem in, QpSolution out, with the Goldfarb–Idnani solver,
+// warm-started from the previous tick's active set. `record` (a file) writes every problem and
+// its solution (qp_record.hpp) for offline comparisons; recording does I/O in the loop.
+
+#include <cstdio>
+#include <string>
+
+#include "executor/timing_histogram.hpp"
+#include "goldfarb_idnani.hpp"
+#include "wbc/component.hpp"
+
+namespace wbc::plugins {
+
+class QpSolver : public Component {
+ public:
+  ~QpSolver() override;
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+  void stop() override;
+  void summarize(Summary& s) const override;
+
+ private:
+  Input<QpProblem> problem_;
+  Output<QpSolution> solution_;
+  bool warm_start_ = true;
+  int max_iterations_ = 500;
+  std::string record_;
+  GoldfarbIdnani solver_;
+  std::FILE* record_file_ = nullptr;
+  long long solves_ = 0, failures_ = 0, recorded_ = 0;
+  long long first_failure_step_ = -1;
+  QpStatus first_failure_status_ = QpStatus::Optimal;
+  TimingHistogram solve_ns_, iterations_;
+};
+
+}  // namespace wbc::plugins

@@ -1,0 +1,269 @@
+#include "task_set.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "wbc/data_path.hpp"
+#include "wbc/error.hpp"
+
+namespace wbc::plugins {
+
+void TaskSet::declare(Interface& io) {
+  io.doc("Whole-body QP of eq. 10: centroidal dynamics, friction pyramids, tasks");
+  io.input("state", state_);
+  io.input("com_ref", com_ref_).optional().doc("CoM reference; unconnected: hold the initial CoM");
+  io.input("support", support_).optional().doc("feet in support; unconnected: both");
+  io.input("swing_ref", swing_).optional().doc("swing-foot reference (sole frame)");
+  io.output("problem", problem_).doc("the QP with the torque map of eq. 9");
+  io.output("status", status_).doc("measured CoM, reference, ZMP, foot forces");
+  io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF");
+  io.param("mu", mu_, 0.7).range(0.01, 5).doc("friction coefficient of the pyramids (eq. 8)");
+  io.param("edges", edges_, 4).range(3, 16).doc("pyramid edges m per contact point (eq. 8)");
+  io.param("w_com", w_com_, 10.0).min(0).doc("weight of the linear momentum rate task (W1)");
+  io.param("w_angmom", w_angmom_, 0.1).min(0).doc("weight of the angular momentum rate task (W1)");
+  io.param("w_pelvis", w_pelvis_, 10.0).min(0).doc("weight of the pelvis (body) orientation task");
+  io.param("w_torso", w_torso_, 2.0).min(0).doc("weight of the torso (trunk) orientation task");
+  io.param("w_swing", w_swing_, 100.0).min(0).doc("weight of the swing-foot task");
+  io.param("w_posture", w_posture_, 0.05).min(0).doc("weight of the joint posture task");
+  io.param("w_acc", w_acc_, 1e-4).min(1e-12).doc("W3: regularisation of ξ̈");
+  io.param("w_force", w_force_, 1e-5).min(1e-12).doc("W4: regularisation of β");
+  io.param("com_kp", com_kp_, 100.0).unit("1/s^2").min(0).doc("K_I: CoM position feedback");
+  io.param("com_kd", com_kd_, 20.0).unit("1/s").min(0).doc("K_h: CoM velocity (linear momentum) feedback");
+  io.param("angmom_kd", angmom_kd_, 5.0).unit("1/s").min(0).doc("K_h: angular momentum feedback");
+  io.param("angmom_ki", angmom_ki_, 0.0).unit("1/s^2").min(0).doc("K_I: integral of angular momentum");
+  io.param("pelvis_kp", pelvis_kp_, 200.0).unit("1/s^2").min(0);
+  io.param("pelvis_kd", pelvis_kd_, 30.0).unit("1/s").min(0);
+  io.param("torso_kp", torso_kp_, 200.0).unit("1/s^2").min(0);
+  io.param("torso_kd", torso_kd_, 30.0).unit("1/s").min(0);
+  io.param("swing_kp", swing_kp_, 400.0).unit("1/s^2").min(0).doc("K_P of the swing-foot task");
+  io.param("swing_kd", swing_kd_, 40.0).unit("1/s").min(0).doc("K_V of the swing-foot task");
+  io.param("posture_kp", posture_kp_, 50.0).unit("1/s^2").min(0);
+  io.param("posture_kd", posture_kd_, 10.0).unit("1/s").min(0);
+  io.param("contact_damping", contact_damping_, 0.0).unit("1/s").min(0)
+      .doc("support feet: J ξ̈ + J̇ ξ̇ = −k J ξ̇ (0: the paper's constraint)");
+}
+
+void TaskSet::configure() {
+  std::string path = find_data_file(robot_file_);
+  if (path.empty())
+    throw ParamError("robot", "robot file '" + robot_file_ + "' not found (looked in " +
+                                  data_search_text(robot_file_) + ")");
+  try {
+    model_ = build_model(load_robot_description(path));
+  } catch (const ConfigError& e) {
+    throw ParamError("robot", e.what());
+  }
+  const RobotDescription& r = model_.description;
+  data_ = std::make_unique<Data>(model_);
+  nv_ = model_.nv;
+  nj_ = static_cast<int>(r.joints.size());
+  if (state_->nj != nj_)
+    throw ParamError("robot", "robot has " + std::to_string(nj_) + " joints, the state " +
+                                  std::to_string(state_->nj));
+  nb_ = 2 * 4 * edges_;
+  n_ = nv_ + nb_;
+  pelvis_ = model_.frame("pelvis");
+  torso_ = model_.frame("torso_imu");
+  for (int k = 0; k < 2; ++k) {
+    const FootDesc& f = r.feet[k];
+    sole_[k] = model_.frame(r.sites[f.sole_site].name);
+    for (int c = 0; c < 4; ++c) corner_[k][c] = FrameRef{f.body, f.contacts[c], Eigen::Matrix3d::Identity()};
+  }
+  q_.setZero(model_.nq);
+  v_.setZero(nv_);
+  qref_.setZero(nj_);
+  for (int j = 0; j < nj_; ++j) qref_[j] = r.q_stand[r.joints[j].qadr];
+  J6_.setZero(6, nv_);
+  Jc_.setZero(3, nv_);
+  JcU_.setZero(nv_, nb_);
+  edges_local_.resize(3, edges_);
+  for (int e = 0; e < edges_; ++e) {
+    const double th = 2.0 * std::numbers::pi * e / edges_;
+    edges_local_.col(e) = Eigen::Vector3d(mu_ * std::cos(th), mu_ * std::sin(th), 1.0).normalized();
+  }
+  edges_world_.resize(3, edges_);
+  bvec_.setZero(6);
+  problem_->resize(n_, 6 + 12, 2 * nj_, nj_);
+  for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
+}
+
+void TaskSet::state_to_model(const RobotState& s) {
+  for (int i = 0; i < 3; ++i) {
+    q_[i] = s.base_pos[i];
+    v_[i] = s.base_linvel[i];
+    v_[3 + i] = s.base_angvel[i];
+  }
+  for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
+  for (int j = 0; j < nj_; ++j) {
+    const JointDesc& jd = model_.description.joints[j];
+    q_[jd.qadr] = s.q[j];
+    v_[jd.vadr] = s.qd[j];
+  }
+}
+
+void TaskSet::add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi,
+                       const Eigen::Ref<const Eigen::VectorXd>& b, double w) {
+  QpProblem& p = *problem_;
+  p.H.topLeftCorner(nv_, nv_).noalias() += w * Phi.transpose() * Phi;
+  p.g.head(nv_).noalias() -= w * Phi.transpose() * b;
+}
+
+Eigen::Vector3d TaskSet::orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd,
+                                         const Eigen::Vector3d& w, double kp, double kd) const {
+  const Eigen::AngleAxisd err(Rd * R.transpose());
+  return kp * err.angle() * err.axis() - kd * w;
+}
+
+void TaskSet::update(const Tick& tick) {
+  const RobotState& s = *state_;
+  state_to_model(s);
+  const Model& m = model_;
+  Data& d = *data_;
+  compute_all(m, d, q_, v_);
+  const double mass = m.total_mass;
+  if (!started_) {
+    started_ = true;
+    com0_ = d.com;
+    const Eigen::Matrix3d R0 = frame_rotation(m, d, pelvis_);
+    const double yaw = std::atan2(R0(1, 0), R0(0, 0));
+    R_des_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  QpProblem& p = *problem_;
+  p.step = s.step;
+  p.H.setZero();
+  p.g.setZero();
+
+  const bool supported[2] = {!support_->valid || support_->in_support[0],
+                             !support_->valid || support_->in_support[1]};
+
+  // Contact model (eq. 8): corner forces f_c = U_c β_c, generalised force Σ J_cᵀ U_c β_c.
+  for (int k = 0; k < 2; ++k) {
+    edges_world_.noalias() = frame_rotation(m, d, sole_[k]) * edges_local_;
+    for (int c = 0; c < 4; ++c) {
+      frame_jacobian(m, d, corner_[k][c], J6_);
+      JcU_.middleCols((4 * k + c) * edges_, edges_).noalias() = J6_.topRows<3>().transpose() * edges_world_;
+    }
+  }
+  // Floating-base rows of eq. 5 (eq. 6): M_b ξ̈ − (JᵀU)_b β = −h_b.
+  p.A.topRows(6).leftCols(nv_) = d.M.topRows(6);
+  p.A.topRows(6).rightCols(nb_) = -JcU_.topRows(6);
+  p.b.head(6) = -d.bias.head(6);
+  // Support feet: J ξ̈ = −J̇ ξ̇ − k_c J ξ̇; swing foot rows stay zero (redundant, skipped).
+  for (int k = 0; k < 2; ++k) {
+    auto rows = p.A.middleRows(6 + 6 * k, 6);
+    rows.setZero();
+    p.b.segment<6>(6 + 6 * k).setZero();
+    if (!supported[k]) continue;
+    frame_jacobian(m, d, sole_[k], J6_);
+    rows.leftCols(nv_) = J6_;
+    p.b.segment<6>(6 + 6 * k) = -frame_jdot_v(m, d, sole_[k]) - contact_damping_ * (J6_ * v_);
+  }
+  // Torques of eq. 9, τ = M_q ξ̈ + h_q − (JᵀU)_q β, within ±limit.
+  for (int j = 0; j < nj_; ++j) {
+    const int r = m.description.joints[j].vadr;
+    p.T.row(j).head(nv_) = d.M.row(r);
+    p.T.row(j).tail(nb_) = -JcU_.row(r);
+    p.t[j] = d.bias[r];
+  }
+  p.C.topRows(nj_) = p.T;
+  p.d.head(nj_) = -p.y_limit - p.t;
+  p.C.bottomRows(nj_) = -p.T;
+  p.d.tail(nj_) = -p.y_limit + p.t;
+  // β ≥ 0 (eq. 8), β = 0 for a foot off support.
+  for (int k = 0; k < 2; ++k) {
+    p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();
+    p.ub.segment(nv_ + 4 * edges_ * k, 4 * edges_)
+        .setConstant(supported[k] ? std::numeric_limits<double>::infinity() : 0.0);
+  }
+
+  // Centroidal momentum task: ḣ_r = [m (c̈_d + K_h (ċ_d − ċ) + K_I (c_d − c)); −K_h k − K_I ∫k].
+  const CentroidalReference& ref = *com_ref_;
+  Eigen::Vector3d cd = com0_, cd_dot = Eigen::Vector3d::Zero(), cd_acc = Eigen::Vector3d::Zero();
+  if (ref.valid) {
+    cd = Eigen::Vector3d(ref.com.data());
+    cd_dot = Eigen::Vector3d(ref.com_vel.data());
+    cd_acc = Eigen::Vector3d(ref.com_acc.data());
+  }
+  const Eigen::Vector3d c = d.com, c_dot = com_velocity(m, d);
+  const Eigen::Vector3d k_ang = d.hg.tail<3>();
+  angmom_integral_ += k_ang * tick.dt;
+  bvec_.head<3>() = mass * (cd_acc + com_kd_ * (cd_dot - c_dot) + com_kp_ * (cd - c)) - d.Agdot_v.head<3>();
+  bvec_.tail<3>() = -angmom_kd_ * k_ang - angmom_ki_ * angmom_integral_ - d.Agdot_v.tail<3>();
+  add_task(d.Ag.topRows<3>(), bvec_.head<3>(), w_com_);
+  add_task(d.Ag.bottomRows<3>(), bvec_.tail<3>(), w_angmom_);
+
+  // Pelvis and torso orientation: upright with the initial heading.
+  for (int which = 0; which < 2; ++which) {
+    const FrameRef& f = which == 0 ? pelvis_ : torso_;
+    frame_jacobian(m, d, f, J6_);
+    const Vector6d vel = frame_velocity(m, d, f);
+    const Vector6d drift = frame_jdot_v(m, d, f);
+    const Eigen::Vector3d alpha =
+        which == 0 ? orientation_acc(frame_rotation(m, d, f), R_des_, vel.tail<3>(), pelvis_kp_, pelvis_kd_)
+                   : orientation_acc(frame_rotation(m, d, f), R_des_, vel.tail<3>(), torso_kp_, torso_kd_);
+    bvec_.head<3>() = alpha - drift.tail<3>();
+    add_task(J6_.bottomRows<3>(), bvec_.head<3>(), which == 0 ? w_pelvis_ : w_torso_);
+  }
+
+  // Swing foot (eq. 3 arrives here as the reference): ẍ_r = ẍ_d + K_V (ẋ_d − ẋ) + K_P (x_d − x).
+  const SwingFootReference& sw = *swing_;
+  if (sw.foot >= 0 && sw.foot < 2 && !supported[sw.foot]) {
+    const FrameRef& f = sole_[sw.foot];
+    frame_jacobian(m, d, f, J6_);
+    const Vector6d vel = frame_velocity(m, d, f);
+    const Vector6d drift = frame_jdot_v(m, d, f);
+    const Eigen::Vector3d x = frame_position(m, d, f);
+    bvec_.head<3>() = Eigen::Vector3d(sw.acc.data()) + swing_kd_ * (Eigen::Vector3d(sw.vel.data()) - vel.head<3>()) +
+                      swing_kp_ * (Eigen::Vector3d(sw.pos.data()) - x);
+    const Eigen::Quaterniond qd(sw.quat[0], sw.quat[1], sw.quat[2], sw.quat[3]);
+    const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * frame_rotation(m, d, f).transpose());
+    bvec_.tail<3>() = Eigen::Vector3d(sw.ang_acc.data()) +
+                      swing_kd_ * (Eigen::Vector3d(sw.ang_vel.data()) - vel.tail<3>()) +
+                      swing_kp_ * err.angle() * err.axis();
+    bvec_ -= drift;
+    add_task(J6_, bvec_, w_swing_);
+  }
+
+  // Joint posture: ξ̈_j = K_P (q_ref − q) − K_D q̇, and the W3 / W4 regularisation.
+  for (int j = 0; j < nj_; ++j) {
+    const int r = m.description.joints[j].vadr;
+    p.H(r, r) += w_posture_;
+    p.g[r] -= w_posture_ * (posture_kp_ * (qref_[j] - s.q[j]) - posture_kd_ * s.qd[j]);
+  }
+  p.H.diagonal().head(nv_).array() += w_acc_;
+  p.H.diagonal().tail(nb_).array() += w_force_;
+
+  // Status for logs: measured CoM, reference, ZMP of the measured foot wrenches.
+  TaskSetStatus& st = *status_;
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), M0 = Eigen::Vector3d::Zero();
+  double z0 = 0;
+  int nsup = 0;
+  for (int k = 0; k < 2; ++k) {
+    const FrameRef ft{m.description.sites[m.description.feet[k].ft_site].body,
+                      m.description.sites[m.description.feet[k].ft_site].pos,
+                      m.description.sites[m.description.feet[k].ft_site].quat.toRotationMatrix()};
+    const Eigen::Matrix3d Rs = frame_rotation(m, d, ft);
+    const Eigen::Vector3d ps = frame_position(m, d, ft);
+    const Eigen::Vector3d fk = Rs * Eigen::Vector3d(s.foot_wrench[k].force.data());
+    const Eigen::Vector3d tk = Rs * Eigen::Vector3d(s.foot_wrench[k].torque.data());
+    F += fk;
+    M0 += tk + ps.cross(fk);
+    st.foot_fz[k] = s.foot_wrench[k].force[2];
+    if (s.foot_contact[k]) {
+      z0 += frame_position(m, d, sole_[k]).z();
+      ++nsup;
+    }
+  }
+  z0 = nsup ? z0 / nsup : 0.0;
+  if (F.z() > 1.0) {
+    st.zmp = {(z0 * F.x() - M0.y()) / F.z(), (M0.x() + z0 * F.y()) / F.z(), z0};
+  }
+  for (int i = 0; i < 3; ++i) {
+    st.com[i] = c[i];
+    st.com_vel[i] = c_dot[i];
+    st.com_ref[i] = cd[i];
+  }
+}
+
+}  // namespace wbc::plugins

@@ -1,0 +1,71 @@
+#pragma once
+// Builds the whole-body QP of eq. 10 each tick. Variables x = [ξ̈ (nv); β (2 feet x 4 corners x m
+// pyramid edges)].
+//   equalities  : floating-base rows of eq. 5 with λ = R U β (eq. 6, 8);  support feet
+//                 J ξ̈ + J̇ ξ̇ = −k_c J ξ̇ (k_c = contact_damping, 0 = the paper's Φ ξ̈ + Φ̇ ξ̇ = 0)
+//   inequalities: joint torques of eq. 9 within the robot's limits; β ≥ 0; β = 0 off support
+//   cost        : centroidal momentum (CoM with K_h, K_I feedback), pelvis and torso orientation,
+//                 swing foot, joint posture, and the W3 / W4 regularisation of ξ̈ and β.
+// The problem carries the affine map τ = T x + t of eq. 9 for TaskTorque.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "wbc/component.hpp"
+#include "wbc/model/model.hpp"
+#include "wbc/types/qp.hpp"
+#include "wbc/types/references.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::plugins {
+
+class TaskSet : public Component {
+ public:
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+
+ private:
+  void state_to_model(const RobotState& s);
+  void add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi, const Eigen::Ref<const Eigen::VectorXd>& b,
+                double weight);  // on ξ̈ only
+  Eigen::Vector3d orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd,
+                                  const Eigen::Vector3d& w, double kp, double kd) const;
+
+  Input<RobotState> state_;
+  Input<CentroidalReference> com_ref_;
+  Input<Support> support_;
+  Input<SwingFootReference> swing_;
+  Output<QpProblem> problem_;
+  Output<TaskSetStatus> status_;
+
+  // parameters
+  std::string robot_file_;
+  double mu_ = 0.7;
+  int edges_ = 4;
+  double w_com_ = 10, w_angmom_ = 0.1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 100,
+         w_posture_ = 0.05, w_acc_ = 1e-4, w_force_ = 1e-5;
+  double com_kp_ = 100, com_kd_ = 20, angmom_kd_ = 5, angmom_ki_ = 0;
+  double pelvis_kp_ = 200, pelvis_kd_ = 30, torso_kp_ = 200, torso_kd_ = 30;
+  double swing_kp_ = 400, swing_kd_ = 40, posture_kp_ = 50, posture_kd_ = 10;
+  double contact_damping_ = 0;
+
+  // model and workspace, sized in configure
+  Model model_;
+  std::unique_ptr<Data> data_;
+  int nv_ = 0, nj_ = 0, nb_ = 0, n_ = 0;
+  FrameRef pelvis_, torso_, sole_[2], corner_[2][4];
+  Eigen::VectorXd q_, v_, qref_;
+  Matrix6Xd J6_;
+  Eigen::MatrixXd Jc_, JcU_;          // one corner's 3 x nv; all corners' Jᵀ U (nv x nb)
+  Eigen::Matrix3Xd edges_local_;      // pyramid edges in the foot frame (3 x m)
+  Eigen::Matrix3Xd edges_world_;
+  Eigen::VectorXd bvec_;
+  Eigen::Vector3d com0_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_des_ = Eigen::Matrix3d::Identity();  // upright, initial heading
+  Eigen::Vector3d angmom_integral_ = Eigen::Vector3d::Zero();
+  bool started_ = false;
+};
+
+}  // namespace wbc::plugins

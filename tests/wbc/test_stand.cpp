@@ -1,0 +1,170 @@
+// The whole-body QP standing in MuJoCo (configs/graphs/stand.xml) through the real host: 20 s of
+// standing, a 2 cm lateral CoM sine at 0.5 Hz tracked to < 5 mm RMS, 50 N pushes along x and y,
+// the safe fallback when the QP fails, qp.record, and no allocation in a controller tick.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "executor/executor.hpp"
+#include "qp_record.hpp"
+#include "support/test_util.hpp"
+
+#include <map>
+#include <sstream>
+
+#include "goldfarb_idnani.hpp"
+
+static std::atomic<bool> g_count{false};
+static std::atomic<long> g_allocs{0};
+void* operator new(std::size_t n) {
+  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace wbc;
+using namespace wbc::test;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+
+struct HostRun {
+  RunResult r;
+  std::string summary;
+  std::filesystem::path dir;
+};
+
+HostRun run_stand(const std::string& name, const std::string& args) {
+  HostRun h;
+  h.dir = temp_dir("stand_" + name);
+  h.r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/stand.xml --quiet --summary " +
+                    (h.dir / "s.json").string() + " " + args);
+  h.summary = read_file(h.dir / "s.json");
+  return h;
+}
+
+double summary_number(const std::string& s, const std::string& key) {
+  auto p = s.find("\"" + key + "\": ");
+  if (p == std::string::npos) return NAN;
+  return std::strtod(s.c_str() + p + key.size() + 4, nullptr);
+}
+
+TEST(Stand, TwentySecondsOnFlatGround) {
+  HostRun h = run_stand("20s", "");
+  ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
+  EXPECT_THAT(h.summary, HasSubstr("\"fell\": false"));
+  EXPECT_EQ(summary_number(h.summary, "sim_time_s"), 20.0);
+  EXPECT_THAT(h.summary, HasSubstr("\"qp\": {\"solves\": 20000, \"failures\": 0,"));
+  EXPECT_LT(summary_number(h.summary, "max_base_tilt_deg"), 1.0);
+}
+
+// Columns of a --log CSV by name.
+std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::string line;
+  std::getline(f, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(f, line)) {
+    std::stringstream ls(line);
+    std::string v;
+    for (size_t i = 0; i < names.size() && std::getline(ls, v, ','); ++i) cols[names[i]].push_back(std::stod(v));
+  }
+  return cols;
+}
+
+TEST(Stand, TracksALateralCoMSine) {
+  auto log = temp_dir("stand_sine_log");
+  HostRun h = run_stand("sine", "--duration 10 --set ref.amplitude=0.02 --set ref.frequency=0.5 --log " + log.string());
+  ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
+  EXPECT_THAT(h.summary, HasSubstr("\"fell\": false"));
+  auto c = read_csv(log / "tasks.status.csv");
+  ASSERT_EQ(c["time"].size(), 10000u);
+  double sq = 0, ymin = 1, ymax = -1;
+  for (size_t i = 0; i < c["time"].size(); ++i) {
+    const double ex = c["com_x"][i] - c["ref_x"][i], ey = c["com_y"][i] - c["ref_y"][i],
+                 ez = c["com_z"][i] - c["ref_z"][i];
+    sq += ex * ex + ey * ey + ez * ez;
+    ymin = std::min(ymin, c["com_y"][i]);
+    ymax = std::max(ymax, c["com_y"][i]);
+  }
+  const double rms = std::sqrt(sq / c["time"].size());
+  std::printf("CoM tracking RMS error over 10 s: %.3f mm; CoM y from %.4f to %.4f m\n", 1e3 * rms, ymin, ymax);
+  EXPECT_LT(rms, 0.005);
+  EXPECT_NEAR(ymax - ymin, 0.04, 0.002);  // the CoM really moves 2 x 2 cm
+  std::filesystem::remove_all(log);
+}
+
+TEST(Stand, Survives50NPushAlongX) {
+  HostRun h = run_stand("push_x", "--duration 5 --set sim.push.force=50,0,0 --set sim.push.start=2 --set sim.push.duration=0.1");
+  ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
+  EXPECT_THAT(h.summary, HasSubstr("\"fell\": false"));
+  EXPECT_THAT(h.summary, HasSubstr("\"failures\": 0,"));
+}
+
+TEST(Stand, Survives50NPushAlongY) {
+  HostRun h = run_stand("push_y", "--duration 5 --set sim.push.force=0,50,0 --set sim.push.start=2 --set sim.push.duration=0.1");
+  ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
+  EXPECT_THAT(h.summary, HasSubstr("\"fell\": false"));
+}
+
+TEST(Stand, FailedQpUsesTheFallbackAndNoNanReachesTheSimulator) {
+  // One iteration is never enough: every solve ends at the iteration limit.
+  HostRun h = run_stand("fail", "--duration 0.3 --set qp.max_iterations=1");
+  ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
+  EXPECT_THAT(h.summary, HasSubstr("\"qp\": {\"solves\": 300, \"failures\": 300,"));
+  EXPECT_THAT(h.summary, HasSubstr("\"first_failure\": {\"step\": 0, \"status\": \"iteration limit\"}"));
+  EXPECT_EQ(summary_number(h.summary, "qp_fallbacks"), 300);
+  EXPECT_EQ(summary_number(h.summary, "rejected_commands"), 0);  // the simulator saw finite torques
+}
+
+TEST(Stand, RecordWritesEveryQp) {
+  auto dir = temp_dir("stand_record");
+  HostRun h = run_stand("record", "--duration 0.05 --set qp.record=" + (dir / "qp.txt").string());
+  ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
+  auto qps = read_qp_records((dir / "qp.txt").string());
+  ASSERT_EQ(qps.size(), 50u);
+  EXPECT_EQ(qps[0].problem.n(), 28 + 32);
+  EXPECT_EQ(qps[0].problem.b.size(), 18);
+  EXPECT_EQ(qps[0].problem.d.size(), 44);
+  EXPECT_EQ(qps[7].problem.step, 7u);
+  // Re-solving a recorded problem gives the recorded solution, bit for bit (same solver, cold).
+  GoldfarbIdnani s;
+  s.resize(60, 18, 44);
+  Eigen::VectorXd x(60);
+  ASSERT_EQ(s.solve(qps[0].problem, x, false), QpStatus::Optimal);
+  EXPECT_EQ(x, qps[0].solution.x);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Stand, NoAllocationInAControllerTick) {
+  TypeRegistry reg;
+  PluginLoader loader(reg);
+  loader.load_dir(WBC_TEST_PLUGIN_DIR, true);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(kRoot);
+  Graph g = build_graph(load_graph_file("configs/graphs/stand.xml"), reg);
+  configure_graph(g);
+  std::filesystem::current_path(cwd);
+  Executor ex(g, ExecutorOptions{});
+  ex.start();
+  for (int i = 0; i < 50; ++i) ex.step();
+  g_allocs = 0;
+  g_count = true;
+  for (int i = 0; i < 500; ++i) ex.step();
+  g_count = false;
+  EXPECT_EQ(g_allocs.load(), 0) << "allocations in 500 ticks of stand.xml (simulator included)";
+  ex.stop();
+}
+
+}  // namespace
