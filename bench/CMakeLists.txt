@@ -7,3 +7,8 @@ target_link_libraries(bench_executor PRIVATE wbc_host_core benchmark::benchmark)
 add_executable(bench_model model_bench.cpp)
 target_link_libraries(bench_model PRIVATE wbc_model mujoco::mujoco benchmark::benchmark)
 target_compile_definitions(bench_model PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(bench_qp qp_bench.cpp)
+target_link_libraries(bench_qp PRIVATE wbc_host_core wbc_qp benchmark::benchmark)
+target_compile_definitions(bench_qp PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WBC_BENCH_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

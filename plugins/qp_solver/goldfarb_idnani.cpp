@@ -1,6 +1,7 @@
 #include "goldfarb_idnani.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Householder>
 #include <cmath>
 #include <limits>
 
@@ -24,6 +25,11 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   z_.setZero(n);
   r_.setZero(n);
   u_.setZero(n + 1);
+  work_.setZero(n);
+  x0_.setZero(n);
+  res_.setZero(std::max(meq, 1));
+  D_.setZero(n, std::max(meq, 1));
+  eq_rows_.reserve(meq);
   active_.assign(n + 1, 0);
   is_active_.assign(mi_, 0);
   excluded_.assign(mi_, 0);
@@ -79,13 +85,12 @@ bool GoldfarbIdnani::add_constraint() {
     } else {
       d_[j - 1] = h;
     }
-    const double nu = s / (1.0 + c);
-    for (int k = 0; k < n_; ++k) {
-      const double t1 = J_(k, j - 1), t2 = J_(k, j);
-      const double a = t1 * c + t2 * s;
-      J_(k, j - 1) = a;
-      J_(k, j) = nu * (t1 + a) - t2;
-    }
+    // Rotate columns j-1, j of J (vectorised): a = c t1 + s t2, t2' = s t1 − c t2.
+    auto c1 = J_.col(j - 1).array();
+    auto c2 = J_.col(j).array();
+    work_.array() = c * c1 + s * c2;
+    c2 = s * c1 - c * c2;
+    c1 = work_.array();
   }
   R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
   ++q_;
@@ -129,20 +134,80 @@ void GoldfarbIdnani::delete_constraint(int constraint) {
     } else {
       R_(j, j) = h;
     }
-    const double nu = s / (1.0 + c);
     for (int k = j + 1; k < q_; ++k) {
       const double t1 = R_(j, k), t2 = R_(j + 1, k);
-      const double a = t1 * c + t2 * s;
-      R_(j, k) = a;
-      R_(j + 1, k) = nu * (t1 + a) - t2;
+      R_(j, k) = c * t1 + s * t2;
+      R_(j + 1, k) = s * t1 - c * t2;
     }
-    for (int k = 0; k < n_; ++k) {
-      const double t1 = J_(k, j), t2 = J_(k, j + 1);
-      const double a = t1 * c + t2 * s;
-      J_(k, j) = a;
-      J_(k, j + 1) = nu * (a + t1) - t2;
-    }
+    auto c1 = J_.col(j).array();
+    auto c2 = J_.col(j + 1).array();
+    work_.array() = c * c1 + s * c2;
+    c2 = s * c1 - c * c2;
+    c1 = work_.array();
   }
+}
+
+bool GoldfarbIdnani::add_equalities_block(const QpProblem& p, Eigen::VectorXd& x) {
+  // Rows that are exactly zero are trivially satisfied (b = 0) or infeasible (left to the
+  // sequential path, which reports it).
+  eq_rows_.clear();
+  for (int i = 0; i < meq_; ++i) {
+    if (p.A.row(i).cwiseAbs().maxCoeff() > 0.0) eq_rows_.push_back(i);
+    else if (p.b[i] != 0.0) return false;
+  }
+  const int k = static_cast<int>(eq_rows_.size());
+  if (k == 0) return true;
+  if (k > n_) return false;
+  // Jᵀa ends where a's last entry outside the dense block is (J is block diagonal here): rows
+  // with shorter support first, so their reflections touch fewer columns of J.
+  auto support_end = [&](int row) {
+    for (int c = n_ - 1; c >= dense_; --c)
+      if (p.A(row, c) != 0.0) return c;
+    return dense_ - 1;
+  };
+  for (int a = 1; a < k; ++a)  // insertion sort by support end, stable
+    for (int b = a; b > 0 && support_end(eq_rows_[b]) < support_end(eq_rows_[b - 1]); --b)
+      std::swap(eq_rows_[b], eq_rows_[b - 1]);
+  auto D = D_.leftCols(k);
+  for (int j = 0; j < k; ++j) D.col(j).noalias() = J_.transpose() * p.A.row(eq_rows_[j]).transpose();
+  // Householder QR of D; the same reflections applied to J from the right keep Jᵀ N_A = [R; 0].
+  double rmax = 0.0;
+  for (int j = 0; j < k; ++j) {
+    const int len = std::max(support_end(eq_rows_[j]), j) - j + 1;
+    double tau, beta;
+    auto col = D.col(j).segment(j, len);
+    col.makeHouseholderInPlace(tau, beta);
+    D(j, j) = beta;
+    if (j + 1 < k)
+      D.block(j, j + 1, len, k - j - 1).applyHouseholderOnTheLeft(col.tail(len - 1), tau, work_.data());
+    J_.middleCols(j, len).applyHouseholderOnTheRight(col.tail(len - 1), tau, work_.data());
+    rmax = std::max(rmax, std::fabs(beta));
+  }
+  for (int j = 0; j < k; ++j)
+    if (std::fabs(D(j, j)) <= 1e-12 * std::max(1.0, rmax)) {
+      // Rank deficient: undo by refactoring J from scratch and let the sequential path decide.
+      J_.setZero();
+      auto J1 = J_.topLeftCorner(dense_, dense_);
+      J1.setIdentity();
+      L_.topLeftCorner(dense_, dense_).triangularView<Eigen::Lower>().transpose().solveInPlace(J1);
+      for (int i = dense_; i < n_; ++i) J_(i, i) = 1.0 / L_(i, i);
+      return false;
+    }
+  R_.topLeftCorner(k, k) = D.topRows(k).triangularView<Eigen::Upper>();
+  // x = x0 + J1 R⁻ᵀ (b − A x0), u = R⁻¹ R⁻ᵀ (b − A x0).
+  auto res = res_.head(k);
+  for (int j = 0; j < k; ++j) res[j] = p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x);
+  R_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(res);
+  x.noalias() += J_.leftCols(k) * res;
+  R_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(res);
+  u_.head(k) = res;
+  for (int j = 0; j < k; ++j) active_[j] = -1 - eq_rows_[j];
+  q_ = k;
+  r_norm_ = std::max(1.0, rmax);
+  z_.noalias() = p.H * x;
+  f_ = 0.5 * x.dot(z_) + p.g.dot(x);
+  iterations_ += k;
+  return true;
 }
 
 void GoldfarbIdnani::collect_multipliers(const QpProblem&) {
@@ -168,19 +233,40 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
   if (!p.H.allFinite() || !p.g.allFinite()) return QpStatus::NumericalFailure;
 
   // H = L Lᵀ, J = L⁻ᵀ, x = −H⁻¹ g.
-  L_ = p.H;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L_);
-  if (llt.info() != Eigen::Success) return QpStatus::NumericalFailure;
-  J_.setIdentity();
-  llt.matrixU().solveInPlace(J_);  // J = U⁻¹ = L⁻ᵀ
+  // Cost structures of whole-body QPs have a diagonal trailing block (force regularisation):
+  // factor only the dense leading block nd x nd, the rest is a square root.
+  int nd = n_;
+  while (nd > 0) {
+    const int c = nd - 1;
+    if (c > 0 && (p.H.col(c).head(c).cwiseAbs().maxCoeff() != 0.0 ||
+                  p.H.row(c).head(c).cwiseAbs().maxCoeff() != 0.0))
+      break;
+    if (!(p.H(c, c) > 0.0)) return QpStatus::NumericalFailure;
+    --nd;
+  }
+  dense_ = nd;
+  L_.setZero();
+  J_.setZero();
+  auto L1 = L_.topLeftCorner(nd, nd);
+  L1 = p.H.topLeftCorner(nd, nd);
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L1);
+  if (nd > 0 && llt.info() != Eigen::Success) return QpStatus::NumericalFailure;
+  for (int i = nd; i < n_; ++i) L_(i, i) = std::sqrt(p.H(i, i));
+  auto J1 = J_.topLeftCorner(nd, nd);
+  J1.setIdentity();
+  if (nd > 0) L1.triangularView<Eigen::Lower>().transpose().solveInPlace(J1);  // J = L⁻ᵀ
+  for (int i = nd; i < n_; ++i) J_(i, i) = 1.0 / L_(i, i);
   Eigen::VectorXd& x = xw_;
   x = -p.g;
-  llt.solveInPlace(x);
+  if (nd > 0) llt.solveInPlace(x.head(nd));
+  for (int i = nd; i < n_; ++i) x[i] /= p.H(i, i);
   f_ = 0.5 * p.g.dot(x);
   R_.setZero();
 
-  // Equalities, in order. A dependent one is redundant when already satisfied, else infeasible.
-  for (int i = 0; i < meq_; ++i) {
+  // Equalities: all at once when independent, else in order, where a dependent one is
+  // redundant when already satisfied and infeasible when not.
+  const bool block = add_equalities_block(p, x);
+  for (int i = 0; i < meq_ && !block; ++i) {
     d_.noalias() = J_.transpose() * p.A.row(i).transpose();
     step_direction();
     const double s = p.A.row(i).dot(x) - p.b[i];
@@ -260,7 +346,14 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
       const double zn = normal_dot(p, ip, z_);
       const double t2 = std::fabs(z_.dot(z_)) > kEps ? -sp / zn : kInf;
       const double t = std::min(t1, t2);
-      if (!std::isfinite(t)) return QpStatus::Infeasible;
+      if (!std::isfinite(t)) {
+        // ip depends on the active set and no multiplier can give way. Violated beyond rounding:
+        // infeasible; at rounding level (degenerate vertex): satisfied, leave it out.
+        if (sp < -1e-9 * (1.0 + std::fabs(sp) + x.cwiseAbs().maxCoeff())) return QpStatus::Infeasible;
+        excluded_[ip] = 1;
+        u_[q_] = 0.0;
+        break;
+      }
       if (!std::isfinite(t2)) {  // step in the dual only
         if (q_ > 0) u_.head(q_) -= t * r_.head(q_);
         u_[q_] += t;

@@ -37,17 +37,22 @@ class GoldfarbIdnani : public DenseQpSolver {
   void normal_times_J(const QpProblem& p, int k);  // d = Jᵀ n_k
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
   bool add_constraint();
+  // All equalities at once: QR of Jᵀ Aᵀ by Householder reflections (J follows); false when they
+  // are rank deficient, and the caller falls back to adding them one by one.
+  bool add_equalities_block(const QpProblem& p, Eigen::VectorXd& x);
   void delete_constraint(int constraint);
   void collect_multipliers(const QpProblem& p);
 
   int n_ = 0, meq_ = 0, mineq_ = 0, mi_ = 0;
   Eigen::MatrixXd L_, J_, R_;
-  Eigen::VectorXd xw_, d_, z_, r_, u_;
+  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, x0_, res_;
+  Eigen::MatrixXd D_;  // n x meq: Jᵀ Aᵀ, then its QR
+  std::vector<int> eq_rows_;
   std::vector<int> active_;       // active set, in order; equality i is -1 - i
   std::vector<char> is_active_, excluded_;
   std::vector<int> warm_;         // the previous optimal active set (inequalities)
   Eigen::VectorXd lambda_eq_, mu_, mu_lb_, mu_ub_;
-  int q_ = 0, iterations_ = 0;
+  int q_ = 0, iterations_ = 0, dense_ = 0;
   double f_ = 0, r_norm_ = 1;
 };
 

@@ -52,11 +52,21 @@ struct Random {
 QpProblem random_qp(Random& r, int n, int meq, int mineq) {
   QpProblem p;
   p.resize(n, meq, mineq, 0);
+  p.A = r.mat(meq, n);
   Eigen::MatrixXd M = r.mat(n, n);
   p.H = M.transpose() * M / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
+  if (r.i(0, 1)) {
+    // Half of them have the structure of a whole-body QP: a diagonal trailing block (the force
+    // regularisation), which the solver factors separately, and equality rows of both kinds.
+    const int nd = r.i(1, n - 1);
+    p.H.rightCols(n - nd).setZero();
+    p.H.bottomRows(n - nd).setZero();
+    for (int i = nd; i < n; ++i) p.H(i, i) = r.u(0.01, 2.0);
+    for (int i = 0; i < meq; ++i)
+      if (r.i(0, 1)) p.A.row(i).tail(n - nd).setZero();
+  }
   p.g = 2.0 * r.vec(n);
   Eigen::VectorXd xf = r.vec(n, -0.5, 0.5);
-  p.A = r.mat(meq, n);
   p.b = p.A * xf;
   p.C = r.mat(mineq, n);
   p.d = p.C * xf;
@@ -216,7 +226,15 @@ TEST(GoldfarbIdnani, RedundantAndDegenerateConstraints) {
     s1.resize(n, 5, 20);
     s2.resize(n, 11, 40);
     Eigen::VectorXd x1(n), x2(n);
-    ASSERT_EQ(s1.solve(base, x1, false), QpStatus::Optimal);
+    QpStatus st1 = s1.solve(base, x1, false);
+    if (st1 != QpStatus::Optimal) {
+      int zero_tail = 0, nd = n;
+      while (nd > 1 && base.H.col(nd - 1).head(nd - 1).cwiseAbs().maxCoeff() == 0) --nd;
+      for (int i = 0; i < 5; ++i) zero_tail += base.A.row(i).tail(n - nd).cwiseAbs().maxCoeff() == 0;
+      std::printf("trial %d: nd %d, zero-tail rows %d, iterations %d, active %d\n", trial, nd, zero_tail,
+                  s1.iterations(), s1.active_count());
+    }
+    ASSERT_EQ(st1, QpStatus::Optimal) << "base, trial " << trial;
     ASSERT_EQ(s2.solve(p, x2, false), QpStatus::Optimal) << trial;
     EXPECT_LT((x1 - x2).cwiseAbs().maxCoeff(), 1e-9) << trial;
   }
