@@ -245,8 +245,7 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
     --nd;
   }
   dense_ = nd;
-  L_.setZero();
-  J_.setZero();
+  J_.setZero();  // L_ and R_ are only read where written (triangles, the diagonal tail)
   auto L1 = L_.topLeftCorner(nd, nd);
   L1 = p.H.topLeftCorner(nd, nd);
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L1);
@@ -261,7 +260,6 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
   if (nd > 0) llt.solveInPlace(x.head(nd));
   for (int i = nd; i < n_; ++i) x[i] /= p.H(i, i);
   f_ = 0.5 * p.g.dot(x);
-  R_.setZero();
 
   // Equalities: all at once when independent, else in order, where a dependent one is
   // redundant when already satisfied and infeasible when not.
