@@ -96,3 +96,13 @@ target_compile_definitions(wbc_tests PRIVATE
   WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
 add_dependencies(wbc_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set wbc_plugin_qp_solver)
 gtest_discover_tests(wbc_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
+
+add_executable(walk_tests wbc/test_walk.cpp)
+target_include_directories(walk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(walk_tests PRIVATE wbc_host_core wbc_lipm GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(walk_tests PRIVATE
+  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
+add_dependencies(walk_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set
+  wbc_plugin_qp_solver wbc_plugin_lipm_planner)
+gtest_discover_tests(walk_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")

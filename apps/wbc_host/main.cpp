@@ -195,6 +195,11 @@ int run(const HostOptions& o) {
         if (error.empty()) error = "component '" + inst->name + "' failed in summarize: " + e.what();
       }
     }
+    // success: not fell and every planned step completed (when both are known).
+    if (const std::string* fell = s.raw("fell"))
+      if (const std::string* planned = s.raw("steps_planned"))
+        if (const std::string* done = s.raw("steps_completed"))
+          s.set("success", *fell == "false" && *planned == *done);
     add_timing(s, "tick_us", exec.tick_timing());
     add_timing(s, "control_tick_us", exec.control_timing());
     std::string per = "{";

@@ -1,6 +1,7 @@
 #include "task_set.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -247,10 +248,12 @@ void TaskSet::update(const Tick& tick) {
     const Eigen::Vector3d ps = frame_position(m, d, ft);
     const Eigen::Vector3d fk = Rs * Eigen::Vector3d(s.foot_wrench[k].force.data());
     const Eigen::Vector3d tk = Rs * Eigen::Vector3d(s.foot_wrench[k].torque.data());
-    F += fk;
-    M0 += tk + ps.cross(fk);
     st.foot_fz[k] = s.foot_wrench[k].force[2];
-    if (s.foot_contact[k]) {
+    // Only a loaded foot (F/T z above the paper's 10 N contact threshold) bears the ZMP; an
+    // airborne foot's F/T reads its own weight and inertia.
+    if (s.foot_wrench[k].force[2] > 10.0) {
+      F += fk;
+      M0 += tk + ps.cross(fk);
       z0 += frame_position(m, d, sole_[k]).z();
       ++nsup;
     }
@@ -264,6 +267,25 @@ void TaskSet::update(const Tick& tick) {
     st.com_vel[i] = c_dot[i];
     st.com_ref[i] = cd[i];
   }
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d pos = frame_position(m, d, sole_[k]);
+    const Vector6d vel = frame_velocity(m, d, sole_[k]);
+    const Eigen::Matrix3d R = frame_rotation(m, d, sole_[k]);
+    const bool swinging = sw.foot == k && !supported[k];
+    if (!swinging && held_swing_[k]) foot_hold_[k] = pos;  // touchdown: hold where it landed
+    if (!started_hold_) foot_hold_[k] = pos;
+    held_swing_[k] = swinging;
+    for (int i = 0; i < 3; ++i) {
+      st.foot_pos[k][i] = pos[i];
+      st.foot_vel[k][i] = vel[i];
+      st.foot_des[k][i] = swinging ? sw.pos[i] : foot_hold_[k][i];
+      st.foot_des_vel[k][i] = swinging ? sw.vel[i] : 0.0;
+    }
+    // Roll-pitch-yaw (x-y-z fixed axes) of the sole.
+    st.foot_rpy[k] = {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                      std::atan2(R(1, 0), R(0, 0))};
+  }
+  started_hold_ = true;
 }
 
 }  // namespace wbc::plugins

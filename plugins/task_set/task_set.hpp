@@ -65,7 +65,9 @@ class TaskSet : public Component {
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_des_ = Eigen::Matrix3d::Identity();  // upright, initial heading
   Eigen::Vector3d angmom_integral_ = Eigen::Vector3d::Zero();
-  bool started_ = false;
+  bool started_ = false, started_hold_ = false;
+  Eigen::Vector3d foot_hold_[2];
+  bool held_swing_[2] = {false, false};
 };
 
 }  // namespace wbc::plugins

@@ -39,6 +39,9 @@ struct TaskSetStatus {
   std::array<double, 3> com{}, com_vel{}, com_ref{};
   std::array<double, 3> zmp{};  // ZMP of the measured foot wrenches (z: ground height)
   std::array<double, 2> foot_fz{};
+  // Per foot (sole frame): actual position, velocity, roll-pitch-yaw; desired position and
+  // velocity (the swing reference, or where a support foot is held).
+  std::array<std::array<double, 3>, 2> foot_pos{}, foot_vel{}, foot_rpy{}, foot_des{}, foot_des_vel{};
 };
 
 }  // namespace wbc
@@ -97,11 +100,18 @@ struct wbc::PortTraits<wbc::TaskSetStatus> {
     for (const char* n : {"com_x", "com_y", "com_z", "com_vx", "com_vy", "com_vz", "ref_x", "ref_y",
                           "ref_z", "zmp_x", "zmp_y", "zmp_z", "left_fz", "right_fz"})
       c.push_back(n);
+    for (const char* foot : {"left", "right"})
+      for (const char* q : {"_x", "_y", "_z", "_vx", "_vy", "_vz", "_roll", "_pitch", "_yaw", "_des_x",
+                            "_des_y", "_des_z", "_des_vx", "_des_vy", "_des_vz"})
+        c.push_back(std::string(foot) + q);
   }
   static void write(const wbc::TaskSetStatus& s, double* o) {
     for (const auto* a : {&s.com, &s.com_vel, &s.com_ref, &s.zmp})
       for (double v : *a) *o++ = v;
     *o++ = s.foot_fz[0];
     *o++ = s.foot_fz[1];
+    for (int k = 0; k < 2; ++k)
+      for (const auto* a : {&s.foot_pos[k], &s.foot_vel[k], &s.foot_rpy[k], &s.foot_des[k], &s.foot_des_vel[k]})
+        for (double v : *a) *o++ = v;
   }
 };

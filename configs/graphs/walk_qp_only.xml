@@ -1,0 +1,19 @@
+<!-- The paper's baseline: LIPM preview-control walking tracked by the whole-body QP, no impedance
+     compensator. Runs until the plan ends plus planner.settle_time (2 s) of standing. -->
+<graph rate="1000">
+  <component name="sim" type="Simulator"/>
+  <component name="planner" type="LipmPlanner"/>
+  <component name="tasks" type="TaskSet"/>
+  <component name="qp" type="QpSolver"/>
+  <component name="torque" type="TaskTorque"/>
+  <connect from="sim.state" to="planner.state"/>
+  <connect from="sim.state" to="tasks.state"/>
+  <connect from="planner.com_ref" to="tasks.com_ref"/>
+  <connect from="planner.support" to="tasks.support"/>
+  <connect from="planner.swing_ref" to="tasks.swing_ref"/>
+  <connect from="tasks.problem" to="qp.problem"/>
+  <connect from="tasks.problem" to="torque.problem"/>
+  <connect from="qp.solution" to="torque.solution"/>
+  <connect from="sim.state" to="torque.state"/>
+  <connect from="torque.command" to="sim.command" delay="1"/>
+</graph>

@@ -1,0 +1,234 @@
+#include "lipm_planner.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "wbc/data_path.hpp"
+#include "wbc/error.hpp"
+
+namespace wbc::plugins {
+
+void LipmPlanner::declare(Interface& io) {
+  io.doc("LIPM preview-control walking pattern: footsteps, CoM, swing feet, support phases");
+  io.input("state", state_);
+  io.output("com_ref", com_ref_).doc("CoM position, velocity, acceleration and ZMP reference");
+  io.output("support", support_).doc("support phase, feet in support, step index");
+  io.output("swing_ref", swing_).doc("swing-foot sole reference");
+  io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
+  io.param("steps", steps_, 6).range(1, 1000).doc("number of footsteps");
+  io.param("stride", stride_, 0.35).unit("m").range(-0.6, 0.6).doc("advance of each footstep along x");
+  io.param("step_time", step_time_, 0.7).unit("s").range(0.2, 5).doc("duration of one step");
+  io.param("double_support_time", ds_time_, 0.14).unit("s").range(0.01, 4).doc("double support of a step");
+  io.param("initial_double_support", initial_ds_, 1.0).unit("s").range(0.1, 10)
+      .doc("double support before the first step");
+  io.param("settle_time", settle_, 2.0).unit("s").range(0, 100).doc("standing after the last step");
+  io.param("lift_height", lift_, 0.06).unit("m").range(0, 0.4).doc("swing-foot apex above the higher end");
+  io.param("touchdown_velocity", touchdown_velocity_, -0.1).unit("m/s").range(-2, 0)
+      .doc("planned vertical sole velocity at touchdown");
+  io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");
+  io.param("preview_time", preview_time_, 1.6).unit("s").range(0.1, 5).doc("preview horizon");
+  io.param("qe", qe_, 1.0).min(1e-12).doc("preview control: weight of the ZMP error");
+  io.param("r", r_, 1e-6).min(1e-15).doc("preview control: weight of the CoM jerk");
+  io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
+      .doc("LIPM height above the soles; 0: from the standing posture");
+}
+
+void LipmPlanner::configure() {
+  if (ds_time_ >= step_time_) throw ParamError("double_support_time", "must be shorter than step_time");
+  std::string path = find_data_file(robot_file_);
+  if (path.empty()) throw ParamError("robot", "robot file '" + robot_file_ + "' not found");
+  model_ = build_model(load_robot_description(path));
+  data_ = std::make_unique<Data>(model_);
+  q_.setZero(model_.nq);
+  dt_ = period();
+  first_ = first_foot_ == "left" ? 0 : 1;
+  const double plan_time = initial_ds_ + steps_ * step_time_ + settle_ + preview_time_ + 1.0;
+  zmp_.assign(static_cast<size_t>(std::ceil(plan_time / dt_)) + 2, Eigen::Vector2d::Zero());
+  targets_.assign(steps_, Eigen::Vector3d::Zero());
+  step_foot_.assign(steps_, 0);
+  // The preview gains need the CoM height: from the parameter, or from the standing keyframe.
+  forward_kinematics(model_, *data_, model_.description.q_stand);
+  double sole_z = 0;
+  for (const auto& f : model_.description.feet)
+    sole_z += frame_position(model_, *data_, model_.frame(model_.description.sites[f.sole_site].name)).z() / 2;
+  zc_ = com_height_ > 0 ? com_height_ : data_->com.z() - sole_z;
+  gains_ = compute_preview_gains(dt_, zc_, -model_.gravity.z(), preview_time_, qe_, r_);
+}
+
+Eigen::Vector3d LipmPlanner::sole_position(const RobotState& s, int foot) {
+  const auto& d = model_.description;
+  return frame_position(model_, *data_, model_.frame(d.sites[d.feet[foot].sole_site].name));
+}
+
+void LipmPlanner::make_plan(const RobotState& s) {
+  for (int i = 0; i < 3; ++i) q_[i] = s.base_pos[i];
+  for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
+  for (int j = 0; j < s.nj; ++j) q_[model_.description.joints[j].qadr] = s.q[j];
+  forward_kinematics(model_, *data_, q_);
+  com0_ = data_->com;
+  base0_ = Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]);
+  for (int k = 0; k < 2; ++k) {
+    foot_pos_[k] = sole_position(s, k);
+    const auto& d = model_.description;
+    const Eigen::Matrix3d R = frame_rotation(model_, *data_, model_.frame(d.sites[d.feet[k].sole_site].name));
+    foot_quat_[k] = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(R(1, 0), R(0, 0)), Eigen::Vector3d::UnitZ()));
+  }
+  ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
+  const double x0 = 0.5 * (foot_pos_[0].x() + foot_pos_[1].x());
+  Eigen::Vector3d pos[2] = {foot_pos_[0], foot_pos_[1]};
+  for (int k = 0; k < steps_; ++k) {
+    const int f = (first_ + k) % 2;
+    step_foot_[k] = f;
+    const double x = x0 + (k + 1 < steps_ ? k + 1 : std::max(k, 0)) * stride_;
+    targets_[k] = Eigen::Vector3d(steps_ == 1 ? x0 + stride_ : x, pos[f].y(), ground_z_);
+    pos[f] = targets_[k];
+  }
+  // ZMP reference per tick: ramps in double support, the support foot in single support.
+  auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
+  // Transitions follow a smoothstep (zero rate at both ends): the ZMP reference is C1, so the
+  // LIPM starts and changes support without jerk spikes.
+  auto smooth = [](double a) { return a * a * (3.0 - 2.0 * a); };
+  Eigen::Vector2d feet[2] = {xy(foot_pos_[0]), xy(foot_pos_[1])};
+  const double tss = step_time_ - ds_time_;
+  for (size_t i = 0; i < zmp_.size(); ++i) {
+    const double t = static_cast<double>(i) * dt_;
+    Eigen::Vector2d f[2] = {feet[0], feet[1]};
+    Eigen::Vector2d z;
+    if (t < initial_ds_) {
+      // From under the CoM (where the ZMP of the standing robot is) to the first support foot.
+      const double a = smooth(t / initial_ds_);
+      const Eigen::Vector2d start(com0_.x(), com0_.y());
+      z = start + a * (f[1 - first_] - start);
+    } else {
+      const int k = std::min(static_cast<int>((t - initial_ds_) / step_time_), steps_);
+      for (int j = 0; j < k; ++j) f[step_foot_[j]] = xy(targets_[j]);
+      if (k >= steps_) {
+        z = 0.5 * (f[0] + f[1]);
+      } else {
+        const double ts = t - initial_ds_ - k * step_time_;
+        const Eigen::Vector2d support = f[1 - step_foot_[k]];
+        if (ts < tss) {
+          z = support;
+        } else {
+          const double a = smooth((ts - tss) / ds_time_);
+          const Eigen::Vector2d next = k + 1 < steps_ ? xy(targets_[k]) : 0.5 * (support + xy(targets_[k]));
+          z = support + a * (next - support);
+        }
+      }
+    }
+    zmp_[i] = z;
+  }
+  lipm_x_ << com0_.x(), 0, 0;
+  lipm_y_ << com0_.y(), 0, 0;
+  // Pre-roll: run the preview controller through `preview_time` of standing before t = 0, so it
+  // has anticipated the first ZMP move the way it anticipates every later one (starting it at
+  // rest with the move inside its horizon gives a jerk transient).
+  const long pre = static_cast<long>(gains_.Gp.size());
+  for (long k = -pre; k < 0; ++k) preview_step(k);
+  end_tick_ = std::llround((initial_ds_ + steps_ * step_time_ + settle_) / dt_);
+  planned_ = true;
+}
+
+Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
+  if (i < 0) return Eigen::Vector2d(com0_.x(), com0_.y());  // standing before the plan
+  return zmp_[std::min(i, static_cast<long>(zmp_.size()) - 1)];
+}
+
+// One step of the preview servo from tick k to k + 1 (both axes).
+void LipmPlanner::preview_step(long k) {
+  const Eigen::Vector2d pk = zmp_at(k);
+  err_x_ += gains_.C.dot(lipm_x_) - pk.x();
+  err_y_ += gains_.C.dot(lipm_y_) - pk.y();
+  double preview_x = 0, preview_y = 0;
+  const int N = static_cast<int>(gains_.Gp.size());
+  for (int j = 1; j <= N; ++j) {
+    const Eigen::Vector2d p = zmp_at(k + j);
+    preview_x += gains_.Gp[j - 1] * p.x();
+    preview_y += gains_.Gp[j - 1] * p.y();
+  }
+  const Eigen::Vector2d pN = zmp_at(k + N);
+  preview_x += gains_.Gtail * pN.x();
+  preview_y += gains_.Gtail * pN.y();
+  const double ux = -gains_.Gi * err_x_ - gains_.Gx.dot(lipm_x_) - preview_x;
+  const double uy = -gains_.Gi * err_y_ - gains_.Gx.dot(lipm_y_) - preview_y;
+  lipm_x_ = gains_.A * lipm_x_ + gains_.B * ux;
+  lipm_y_ = gains_.A * lipm_y_ + gains_.B * uy;
+}
+
+Eigen::Vector2d LipmPlanner::zmp_reference(double t) const {
+  const long i = std::clamp<long>(std::lround(t / dt_), 0, static_cast<long>(zmp_.size()) - 1);
+  return zmp_[i];
+}
+
+void LipmPlanner::update(const Tick& tick) {
+  const RobotState& s = *state_;
+  if (!planned_) make_plan(s);
+  const long k = static_cast<long>(tick.index);
+  const Eigen::Vector2d pk = zmp_at(k);
+  CentroidalReference& r = *com_ref_;
+  r.valid = true;
+  r.com = {lipm_x_[0], lipm_y_[0], com0_.z()};
+  r.com_vel = {lipm_x_[1], lipm_y_[1], 0};
+  r.com_acc = {lipm_x_[2], lipm_y_[2], 0};
+  r.zmp = {pk.x(), pk.y(), ground_z_};
+  preview_step(k);
+
+  // Support phase and swing foot.
+  Support& sup = *support_;
+  SwingFootReference& sw = *swing_;
+  sup.valid = true;
+  sw.foot = -1;
+  const double t = tick.time;
+  const double tss = step_time_ - ds_time_;
+  const int step = t < initial_ds_ ? -1 : static_cast<int>((t - initial_ds_) / step_time_);
+  sup.step = std::max(step, 0);
+  sup.plan_done = step >= steps_;
+  sup.in_support = {true, true};
+  sup.phase = SupportPhase::Double;
+  if (step >= 0 && step < steps_) {
+    const double ts = t - initial_ds_ - step * step_time_;
+    const int f = step_foot_[step];
+    if (ts < tss) {
+      if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
+        for (int i = 0; i < 3; ++i) q_[i] = s.base_pos[i];
+        for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
+        for (int j = 0; j < s.nj; ++j) q_[model_.description.joints[j].qadr] = s.q[j];
+        forward_kinematics(model_, *data_, q_);
+        swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_);
+        swing_step_ = step;
+      }
+      sup.in_support[f] = false;
+      sup.phase = f == 0 ? SupportPhase::RightSupport : SupportPhase::LeftSupport;
+      Eigen::Vector3d p, v, a;
+      swing_traj_.eval(ts, p, v, a);
+      sw.foot = f;
+      for (int i = 0; i < 3; ++i) {
+        sw.pos[i] = p[i];
+        sw.vel[i] = v[i];
+        sw.acc[i] = a[i];
+        sw.ang_vel[i] = sw.ang_acc[i] = 0;
+      }
+      const Eigen::Quaterniond& qf = foot_quat_[f];
+      sw.quat = {qf.w(), qf.x(), qf.y(), qf.z()};
+    }
+  }
+  // A step is completed when its foot is on the ground at the end of the following double
+  // support.
+  for (int j = checked_step_ + 1; j < steps_; ++j) {
+    const long due = std::llround((initial_ds_ + (j + 1) * step_time_) / dt_) - 1;
+    if (k < due) break;
+    if (s.foot_contact[step_foot_[j]]) ++steps_completed_;
+    checked_step_ = j;
+  }
+  if (k + 1 >= end_tick_) tick.request_stop("plan done");
+}
+
+void LipmPlanner::summarize(Summary& s) const {
+  s.set("steps_planned", steps_);
+  s.set("steps_completed", steps_completed_);
+  const double advance = steps_ == 1 ? stride_ : (steps_ - 1) * stride_;
+  s.set("planned_final_base_pos", std::vector<double>{base0_.x() + advance, base0_.y(), base0_.z()});
+  s.set("lipm_com_height_m", zc_);
+}
+
+}  // namespace wbc::plugins

@@ -1,0 +1,79 @@
+#pragma once
+// The walking pattern of the paper: footsteps straight along x, the CoM by ZMP preview control on
+// the LIPM, swing-foot trajectories from the foot's actual pose at lift-off, and the support-phase
+// state machine.
+//
+// ZMP transitions are smoothsteps. Timeline: initial double support (`initial_double_support` s) while the ZMP moves from under the
+// CoM to the first support foot; then per step single support (step_time − double_support_time) with the other
+// foot swinging, and double support while the ZMP moves to the foot that landed. Step k places
+// the swing foot at x0 + (k + 1)·stride (the last step closes beside the other foot), keeping its
+// y. After the last step the ZMP goes to the middle of the feet; the run ends `settle_time` later.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "preview_control.hpp"
+#include "swing_trajectory.hpp"
+#include "wbc/component.hpp"
+#include "wbc/model/model.hpp"
+#include "wbc/types/references.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::plugins {
+
+class LipmPlanner : public Component {
+ public:
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+  void summarize(Summary& s) const override;
+
+  // For tests: the ZMP reference at time t (after the first update).
+  Eigen::Vector2d zmp_reference(double t) const;
+  const PreviewGains& gains() const { return gains_; }
+
+ private:
+  void make_plan(const RobotState& s);
+  Eigen::Vector2d zmp_at(long tick) const;
+  void preview_step(long tick);
+  Eigen::Vector3d sole_position(const RobotState& s, int foot);
+
+  Input<RobotState> state_;
+  Output<CentroidalReference> com_ref_;
+  Output<Support> support_;
+  Output<SwingFootReference> swing_;
+
+  // parameters
+  std::string robot_file_, first_foot_;
+  int steps_ = 6;
+  double stride_ = 0.35, step_time_ = 0.7, ds_time_ = 0.14, initial_ds_ = 1.0, settle_ = 2.0;
+  double lift_ = 0.06, touchdown_velocity_ = -0.1, preview_time_ = 1.6, qe_ = 1.0, r_ = 1e-6;
+  double com_height_ = 0.0;
+
+  Model model_;
+  std::unique_ptr<Data> data_;
+  Eigen::VectorXd q_;
+  PreviewGains gains_;
+  int first_ = 0;  // foot of the first step
+  double zc_ = 0, ground_z_ = 0, dt_ = 0.001;
+
+  // plan (sized in configure, filled at the first tick)
+  bool planned_ = false;
+  std::vector<Eigen::Vector2d> zmp_;      // ZMP reference per tick, plus the preview horizon
+  std::vector<Eigen::Vector3d> targets_;  // sole target of each step
+  std::vector<int> step_foot_;
+  Eigen::Vector3d foot_pos_[2];           // nominal sole positions (updated at landing)
+  Eigen::Quaterniond foot_quat_[2];
+  Eigen::Vector3d lipm_x_ = Eigen::Vector3d::Zero(), lipm_y_ = Eigen::Vector3d::Zero();
+  double err_x_ = 0, err_y_ = 0;
+  Eigen::Vector3d com0_ = Eigen::Vector3d::Zero(), base0_ = Eigen::Vector3d::Zero();
+  SwingTrajectory swing_traj_;
+  int swing_step_ = -1;                   // step whose swing is planned
+  int steps_completed_ = 0;
+  int checked_step_ = -1;
+  long long end_tick_ = 0;
+};
+
+}  // namespace wbc::plugins

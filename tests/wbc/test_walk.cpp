@@ -1,0 +1,258 @@
+// Flat-ground walking with the paper's baseline (configs/graphs/walk_qp_only.xml) through the real
+// host: 6 and 20 steps without falling, the pelvis where the plan ends, the measured ZMP inside
+// the support polygon; the planner's preview gains, ZMP tracking and swing trajectories.
+#include <Eigen/LU>
+
+#include "preview_control.hpp"
+#include "support/test_util.hpp"
+#include "swing_trajectory.hpp"
+#include "support/walk_log.hpp"
+
+using namespace wbc;
+using namespace wbc::test;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+
+double summary_number(const std::string& s, const std::string& key, int index = -1) {
+  auto p = s.find("\"" + key + "\": ");
+  if (p == std::string::npos) return NAN;
+  p += key.size() + 4;
+  if (index >= 0) {
+    p = s.find('[', p) + 1;
+    for (int i = 0; i < index; ++i) p = s.find(',', p) + 1;
+  }
+  return std::strtod(s.c_str() + p, nullptr);
+}
+
+struct Walk {
+  RunResult r;
+  std::string summary;
+  std::filesystem::path log;
+};
+
+Walk walk(const std::string& name, const std::string& args) {
+  Walk w;
+  auto dir = temp_dir("walk_" + name);
+  w.log = dir / "log";
+  w.r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_qp_only.xml --quiet --summary " +
+                    (dir / "s.json").string() + " --log " + w.log.string() + " " + args);
+  w.summary = read_file(dir / "s.json");
+  return w;
+}
+
+void expect_reached_plan_end(const Walk& w) {
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(summary_number(w.summary, "base_final_pos", i), summary_number(w.summary, "planned_final_base_pos", i),
+                0.05)
+        << "axis " << i;
+}
+
+// Samples where the ZMP of the measured foot wrenches leaves the support polygon (hull of the
+// soles of the feet in contact), not counting `impact` seconds after any contact change.
+int zmp_outside_support(const std::filesystem::path& log, double impact) {
+  Columns st = read_csv((log / "tasks.status.csv").string());
+  Columns sim = read_csv((log / "sim.state.csv").string());
+  const auto& t = st["time"];
+  int outside = 0;
+  double last_change = 0;
+  bool prev[2] = {true, true};
+  for (size_t i = 0; i < t.size(); ++i) {
+    const bool c[2] = {sim["left_contact"][i] > 0.5, sim["right_contact"][i] > 0.5};
+    if (c[0] != prev[0] || c[1] != prev[1]) last_change = t[i];
+    prev[0] = c[0];
+    prev[1] = c[1];
+    if (t[i] - last_change < impact || (!c[0] && !c[1])) continue;
+    // Convex hull of the contacting soles' corners (monotone chain), then a point test.
+    std::vector<Eigen::Vector2d> pts;
+    for (int k = 0; k < 2; ++k) {
+      if (!c[k]) continue;
+      const std::string f = k == 0 ? "left" : "right";
+      for (double sx : {-1.0, 1.0})
+        for (double sy : {-1.0, 1.0}) pts.emplace_back(st[f + "_x"][i] + sx * 0.11, st[f + "_y"][i] + sy * 0.06);
+    }
+    std::sort(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    std::vector<Eigen::Vector2d> hull;
+    for (int pass = 0; pass < 2; ++pass) {
+      const size_t base = hull.size();
+      for (size_t j = 0; j < pts.size(); ++j) {
+        const auto& p = pass == 0 ? pts[j] : pts[pts.size() - 1 - j];
+        while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
+        hull.push_back(p);
+      }
+      hull.pop_back();
+    }
+    const Eigen::Vector2d z(st["zmp_x"][i], st["zmp_y"][i]);
+    for (size_t j = 0; j < hull.size(); ++j)
+      if (cross(hull[j], hull[(j + 1) % hull.size()], z) < -1e-9) {
+        ++outside;
+        break;
+      }
+  }
+  return outside;
+}
+
+TEST(Walk, SixStepsOnFlatGround) {
+  Walk w = walk("6", "");
+  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
+  EXPECT_THAT(w.summary, HasSubstr("\"steps_planned\": 6"));
+  EXPECT_THAT(w.summary, HasSubstr("\"steps_completed\": 6"));
+  EXPECT_THAT(w.summary, HasSubstr("\"stop_reason\": \"plan done\""));
+  expect_reached_plan_end(w);
+  // 1 s initial double support + 6 x 0.7 s + 2 s standing.
+  EXPECT_NEAR(summary_number(w.summary, "sim_time_s"), 7.2, 1e-9);
+  EXPECT_EQ(zmp_outside_support(w.log, 0.02), 0);
+}
+
+TEST(Walk, TwentyStepsOnFlatGround) {
+  Walk w = walk("20", "--set planner.steps=20");
+  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
+  EXPECT_THAT(w.summary, HasSubstr("\"steps_completed\": 20"));
+  expect_reached_plan_end(w);
+  EXPECT_NEAR(summary_number(w.summary, "base_final_pos", 0), 19 * 0.35, 0.05);
+  EXPECT_EQ(zmp_outside_support(w.log, 0.02), 0);
+}
+
+TEST(Walk, LogHoldsWhatTheFiguresNeed) {
+  Walk w = walk("log", "--set planner.steps=2");
+  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  Columns ref = read_csv((w.log / "planner.com_ref.csv").string());
+  Columns sup = read_csv((w.log / "planner.support.csv").string());
+  Columns st = read_csv((w.log / "tasks.status.csv").string());
+  Columns sim = read_csv((w.log / "sim.state.csv").string());
+  for (const char* c : {"com_x", "zmp_x", "acc_y"}) EXPECT_TRUE(ref.count(c)) << c;
+  EXPECT_TRUE(sup.count("phase"));
+  for (const char* c : {"com_x", "zmp_y", "left_z", "right_vz", "left_des_z", "right_roll", "left_fz"})
+    EXPECT_TRUE(st.count(c)) << c;
+  for (const char* c : {"left_fz", "right_tx", "tau0", "q21"}) EXPECT_TRUE(sim.count(c)) << c;
+  // The plotting script draws an overview from it.
+  RunResult p = run_command("/usr/bin/python3 " + kRoot + "/tools/plot_walk.py " + w.log.string() + " -o " +
+                            (w.log / "walk.png").string());
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_GT(std::filesystem::file_size(w.log / "walk.png"), 20000u);
+  // The swing reference starts at the foot's actual position at lift-off.
+  Columns sw = read_csv((w.log / "planner.swing_ref.csv").string());
+  for (size_t i = 1; i < sw["foot"].size(); ++i)
+    if (sw["foot"][i] >= 0 && sw["foot"][i - 1] < 0) {
+      const std::string f = sw["foot"][i] == 0 ? "left" : "right";
+      EXPECT_NEAR(sw["x"][i], st[f + "_x"][i - 1], 2e-3);
+      EXPECT_NEAR(sw["z"][i], st[f + "_z"][i - 1], 2e-3);
+      break;
+    }
+}
+
+TEST(Walk, Deterministic) {
+  Walk a = walk("det_a", "--set planner.steps=2");
+  Walk b = walk("det_b", "--set planner.steps=2");
+  ASSERT_EQ(a.r.exit_code, 0);
+  const std::string sa = read_file(a.log / "sim.state.csv");
+  EXPECT_GT(sa.size(), 100000u);
+  EXPECT_TRUE(sa == read_file(b.log / "sim.state.csv"));
+}
+
+// Preview gains by a plain Riccati iteration, independent of the doubling algorithm.
+TEST(Planner, PreviewGainsMatchAnIndependentRiccatiSolution) {
+  const double dt = 0.005, zc = 0.8, g = 9.81;
+  PreviewGains k = compute_preview_gains(dt, zc, g, 1.6, 1.0, 1e-6);
+  Eigen::Matrix3d A;
+  A << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
+  Eigen::Vector3d B(dt * dt * dt / 6, dt * dt / 2, dt);
+  Eigen::RowVector3d C(1, 0, -zc / g);
+  Eigen::Matrix4d At = Eigen::Matrix4d::Zero();
+  At(0, 0) = 1;
+  At.block<1, 3>(0, 1) = C * A;
+  At.block<3, 3>(1, 1) = A;
+  Eigen::Vector4d Bt;
+  Bt << C * B, B;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q(0, 0) = 1;
+  const double R = 1e-6;
+  Eigen::Matrix4d P = Q;
+  for (int it = 0; it < 200000; ++it) {
+    const double s = R + Bt.dot(P * Bt);
+    Eigen::Matrix4d Pn = At.transpose() * P * At - (At.transpose() * P * Bt) * (Bt.transpose() * P * At) / s + Q;
+    if ((Pn - P).norm() < 1e-13 * Pn.norm()) {
+      P = Pn;
+      break;
+    }
+    P = Pn;
+  }
+  const double s = R + Bt.dot(P * Bt);
+  Eigen::RowVector4d K = Bt.transpose() * P * At / s;
+  EXPECT_NEAR(k.Gi, K(0), 1e-6 * std::fabs(K(0)));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(k.Gx(i), K(1 + i), 1e-6 * std::fabs(K(1 + i)));
+  // Preview gains by their definition: the response of the closed loop to a unit future ZMP.
+  Eigen::Matrix4d Ac = At - Bt * K;
+  Eigen::Vector4d X = -Ac.transpose() * P * Eigen::Vector4d::UnitX();
+  ASSERT_EQ(k.Gp.size(), 320u);
+  EXPECT_NEAR(k.Gp[0], -K(0), 1e-6 * std::fabs(K(0)));
+  for (int j = 1; j < 320; ++j) {
+    const double ref = Bt.dot(X) / s;
+    EXPECT_NEAR(k.Gp[j], ref, 1e-6 * std::fabs(k.Gp[1]) + 1e-9) << j;
+    X = Ac.transpose() * X;
+  }
+  // They decay: the far future matters little.
+  EXPECT_LT(std::fabs(k.Gp[319]), 0.01 * std::fabs(k.Gp[1]));
+}
+
+TEST(Planner, LipmZmpFollowsTheFootstepReference) {
+  Walk w = walk("zmp", "");
+  ASSERT_EQ(w.r.exit_code, 0);
+  Columns ref = read_csv((w.log / "planner.com_ref.csv").string());
+  const double zc = summary_number(w.summary, "lipm_com_height_m");
+  double sq = 0, worst = 0;
+  const size_t n = ref["time"].size();
+  for (size_t i = 0; i < n; ++i) {
+    const double ex = ref["com_x"][i] - zc / 9.81 * ref["acc_x"][i] - ref["zmp_x"][i];
+    const double ey = ref["com_y"][i] - zc / 9.81 * ref["acc_y"][i] - ref["zmp_y"][i];
+    sq += ex * ex + ey * ey;
+    worst = std::max(worst, std::hypot(ex, ey));
+  }
+  std::printf("LIPM ZMP vs reference: RMS %.2f mm, max %.2f mm\n", 1e3 * std::sqrt(sq / n), 1e3 * worst);
+  EXPECT_LT(std::sqrt(sq / n), 0.01);
+  EXPECT_LT(worst, 0.05);  // the largest errors are where the reference jumps between feet
+}
+
+TEST(Planner, SwingTrajectoryIsC2) {
+  SwingTrajectory s;
+  const Eigen::Vector3d a(0.1, 0.09, 0.0), b(0.8, 0.09, 0.0);
+  s.plan(a, b, 0.56, 0.06, -0.1);
+  Eigen::Vector3d p, v, acc, p0, v0, a0;
+  s.eval(0, p, v, acc);
+  EXPECT_LT((p - a).norm(), 1e-12);
+  EXPECT_LT(v.norm(), 1e-12);
+  EXPECT_LT(acc.norm(), 1e-12);
+  s.eval(0.56, p, v, acc);
+  EXPECT_LT((p - b).norm(), 1e-12);
+  EXPECT_NEAR(v.z(), -0.1, 1e-12);
+  EXPECT_NEAR(v.x(), 0, 1e-12);
+  EXPECT_LT(acc.norm(), 1e-9);
+  s.eval(0.28, p, v, acc);
+  EXPECT_NEAR(p.z(), 0.06, 1e-12);
+  // Continuity: finite differences match the analytic derivatives everywhere, across mid-swing.
+  const double h = 1e-6;
+  double worst_v = 0, worst_a = 0, worst_jump = 0;
+  s.eval(0, p0, v0, a0);
+  for (double t = h; t <= 0.56; t += 1e-3) {
+    Eigen::Vector3d pm, vm, am, pp, vp, ap;
+    s.eval(t - h, pm, vm, am);
+    s.eval(t + h, pp, vp, ap);
+    s.eval(t, p, v, acc);
+    worst_v = std::max(worst_v, ((pp - pm) / (2 * h) - v).norm());
+    worst_a = std::max(worst_a, ((vp - vm) / (2 * h) - acc).norm());
+    worst_jump = std::max(worst_jump, (ap - am).norm());
+  }
+  EXPECT_LT(worst_v, 1e-5);
+  EXPECT_LT(worst_a, 1e-3);
+  EXPECT_LT(worst_jump, 1e-3);  // no acceleration step, also at mid-swing
+}
+
+}  // namespace

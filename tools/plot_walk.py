@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Walking overview from a wbc_host --log directory: CoM and ZMP (reference and measured), foot
+heights (desired and actual), vertical foot forces, with the support phases shaded.
+
+    /usr/bin/python3 tools/plot_walk.py LOG_DIR [-o walk.png]
+"""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path) as f:
+        rows = csv.reader(f)
+        names = next(rows)
+        cols = {n: [] for n in names}
+        for r in rows:
+            for n, v in zip(names, r):
+                cols[n].append(float(v))
+    return cols
+
+
+def find(log, suffix):
+    for name in sorted(os.listdir(log)):
+        if name.endswith(suffix):
+            return os.path.join(log, name)
+    sys.exit(f"plot_walk: no *{suffix} in {log} (run wbc_host with --log {log})")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("log")
+    ap.add_argument("-o", "--output", default=None, help="PNG file (default LOG/walk_overview.png)")
+    a = ap.parse_args()
+    ref = read(find(a.log, ".com_ref.csv"))
+    sup = read(find(a.log, ".support.csv"))
+    st = read(find(a.log, "tasks.status.csv"))
+    t = st["time"]
+
+    fig, ax = plt.subplots(5, 1, figsize=(11, 13), sharex=True)
+    for axis in ax:  # single support shaded: blue left support, orange right support
+        start, phase = None, 0
+        for ti, ph in zip(sup["time"] + [sup["time"][-1]], sup["phase"] + [0]):
+            if ph != phase:
+                if phase:
+                    axis.axvspan(start, ti, color="tab:blue" if phase == 1 else "tab:orange", alpha=0.08)
+                start, phase = ti, ph
+    ax[0].plot(ref["time"], ref["com_x"], "k--", label="CoM x ref")
+    ax[0].plot(t, st["com_x"], "k", label="CoM x")
+    ax[0].plot(ref["time"], ref["zmp_x"], "r--", label="ZMP x ref")
+    ax[0].plot(t, st["zmp_x"], "r", lw=0.6, label="ZMP x measured")
+    ax[0].set_ylabel("x [m]")
+    ax[1].plot(ref["time"], ref["com_y"], "k--", label="CoM y ref")
+    ax[1].plot(t, st["com_y"], "k", label="CoM y")
+    ax[1].plot(ref["time"], ref["zmp_y"], "r--", label="ZMP y ref")
+    ax[1].plot(t, st["zmp_y"], "r", lw=0.6, label="ZMP y measured")
+    ax[1].set_ylabel("y [m]")
+    for foot, c in (("left", "tab:blue"), ("right", "tab:orange")):
+        ax[2].plot(t, st[foot + "_des_z"], "--", color=c, label=foot + " sole z desired")
+        ax[2].plot(t, st[foot + "_z"], color=c, label=foot + " sole z")
+        ax[3].plot(t, st[foot + "_vz"], color=c, label=foot + " sole vz")
+        ax[3].plot(t, st[foot + "_des_vz"], "--", color=c, label=foot + " sole vz desired")
+        ax[4].plot(t, st[foot + "_fz"], color=c, label=foot + " F/T z")
+    ax[2].set_ylabel("z [m]")
+    ax[3].set_ylabel("vz [m/s]")
+    ax[4].set_ylabel("force [N]")
+    ax[4].set_xlabel("time [s]")
+    for axis in ax:
+        axis.grid(alpha=0.3)
+        axis.legend(loc="upper left", fontsize=7, ncol=4)
+    fig.suptitle("walking overview: " + os.path.abspath(a.log))
+    fig.tight_layout()
+    out = a.output or os.path.join(a.log, "walk_overview.png")
+    fig.savefig(out, dpi=90)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
