@@ -6,6 +6,10 @@ project(wbc VERSION 0.1.0 LANGUAGES C CXX)
 
 option(WBC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WBC_BUILD_BENCH "Build the Google Benchmark binaries in bench/" ON)
+# Eigen vectorises for the instruction set it is compiled for; the default x86-64 target stops at
+# SSE2. ON: tune for the build machine (the controller runs where it is built); turn OFF for
+# binaries that must run on other CPUs.
+option(WBC_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -14,6 +18,13 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+if(WBC_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native WBC_HAS_MARCH_NATIVE)
+  if(WBC_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

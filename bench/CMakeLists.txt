@@ -12,3 +12,8 @@ add_executable(bench_qp qp_bench.cpp)
 target_link_libraries(bench_qp PRIVATE wbc_host_core wbc_qp benchmark::benchmark)
 target_compile_definitions(bench_qp PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WBC_BENCH_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+
+add_executable(bench_walk walk_bench.cpp)
+target_link_libraries(bench_walk PRIVATE wbc_host_core benchmark::benchmark)
+target_compile_definitions(bench_walk PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WBC_BENCH_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

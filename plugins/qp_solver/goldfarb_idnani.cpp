@@ -13,7 +13,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 }  // namespace
 
 void GoldfarbIdnani::resize(int n, int meq, int mineq) {
-  n_ = n;
+  cap_ = n_ = n;
   meq_ = meq;
   mineq_ = mineq;
   mi_ = mineq + 2 * n;
@@ -26,7 +26,6 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   r_.setZero(n);
   u_.setZero(n + 1);
   work_.setZero(n);
-  x0_.setZero(n);
   res_.setZero(std::max(meq, 1));
   D_.setZero(n, std::max(meq, 1));
   eq_rows_.reserve(meq);
@@ -39,29 +38,46 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   mu_.setZero(mineq);
   mu_lb_.setZero(n);
   mu_ub_.setZero(n);
+  // Workspace of the reduced problem (fixed variables taken out).
+  Hr_.setZero(n, n);
+  Ar_.setZero(meq, n);
+  Cr_.setZero(mineq, n);
+  gr_.setZero(n);
+  br_.setZero(meq);
+  dr_.setZero(mineq);
+  lbr_.setZero(n);
+  ubr_.setZero(n);
+  xr_.setZero(n);
+  xfull_.setZero(n);
+  free_of_.assign(n, 0);
+  index_of_free_.assign(n, 0);
 }
 
-double GoldfarbIdnani::normal_dot(const QpProblem& p, int k, const Eigen::VectorXd& v) const {
+template <class V>
+double GoldfarbIdnani::normal_dot(const View& p, int k, const V& v) const {
   if (k < mineq_) return p.C.row(k).dot(v);
   if (k < mineq_ + n_) return v[k - mineq_];
   return -v[k - mineq_ - n_];
 }
 
-double GoldfarbIdnani::slack(const QpProblem& p, int k, const Eigen::VectorXd& x) const {
+template <class V>
+double GoldfarbIdnani::slack(const View& p, int k, const V& x) const {
   if (k < mineq_) return p.C.row(k).dot(x) - p.d[k];
   if (k < mineq_ + n_) return x[k - mineq_] - p.lb[k - mineq_];
   return p.ub[k - mineq_ - n_] - x[k - mineq_ - n_];
 }
 
-void GoldfarbIdnani::normal_times_J(const QpProblem& p, int k) {
-  if (k < mineq_) d_.noalias() = J_.transpose() * p.C.row(k).transpose();
-  else if (k < mineq_ + n_) d_ = J_.row(k - mineq_).transpose();
-  else d_ = -J_.row(k - mineq_ - n_).transpose();
+void GoldfarbIdnani::normal_times_J(const View& p, int k) {
+  auto J = J_.topLeftCorner(n_, n_);
+  auto d = d_.head(n_);
+  if (k < mineq_) d.noalias() = J.transpose() * p.C.row(k).transpose();
+  else if (k < mineq_ + n_) d = J.row(k - mineq_).transpose();
+  else d = -J.row(k - mineq_ - n_).transpose();
 }
 
 void GoldfarbIdnani::step_direction() {
   const int m = n_ - q_;
-  z_.noalias() = J_.rightCols(m) * d_.tail(m);
+  z_.head(n_).noalias() = J_.block(0, q_, n_, m) * d_.segment(q_, m);
   if (q_ > 0) {
     r_.head(q_) = d_.head(q_);
     R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
@@ -86,11 +102,12 @@ bool GoldfarbIdnani::add_constraint() {
       d_[j - 1] = h;
     }
     // Rotate columns j-1, j of J (vectorised): a = c t1 + s t2, t2' = s t1 − c t2.
-    auto c1 = J_.col(j - 1).array();
-    auto c2 = J_.col(j).array();
-    work_.array() = c * c1 + s * c2;
+    auto c1 = J_.col(j - 1).head(n_).array();
+    auto c2 = J_.col(j).head(n_).array();
+    auto w = work_.head(n_).array();
+    w = c * c1 + s * c2;
     c2 = s * c1 - c * c2;
-    c1 = work_.array();
+    c1 = w;
   }
   R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
   ++q_;
@@ -139,15 +156,16 @@ void GoldfarbIdnani::delete_constraint(int constraint) {
       R_(j, k) = c * t1 + s * t2;
       R_(j + 1, k) = s * t1 - c * t2;
     }
-    auto c1 = J_.col(j).array();
-    auto c2 = J_.col(j + 1).array();
-    work_.array() = c * c1 + s * c2;
+    auto c1 = J_.col(j).head(n_).array();
+    auto c2 = J_.col(j + 1).head(n_).array();
+    auto w = work_.head(n_).array();
+    w = c * c1 + s * c2;
     c2 = s * c1 - c * c2;
-    c1 = work_.array();
+    c1 = w;
   }
 }
 
-bool GoldfarbIdnani::add_equalities_block(const QpProblem& p, Eigen::VectorXd& x) {
+bool GoldfarbIdnani::add_equalities_block(const View& p, Eigen::Ref<Eigen::VectorXd> x) {
   // Rows that are exactly zero are trivially satisfied (b = 0) or infeasible (left to the
   // sequential path, which reports it).
   eq_rows_.clear();
@@ -168,8 +186,15 @@ bool GoldfarbIdnani::add_equalities_block(const QpProblem& p, Eigen::VectorXd& x
   for (int a = 1; a < k; ++a)  // insertion sort by support end, stable
     for (int b = a; b > 0 && support_end(eq_rows_[b]) < support_end(eq_rows_[b - 1]); --b)
       std::swap(eq_rows_[b], eq_rows_[b - 1]);
-  auto D = D_.leftCols(k);
-  for (int j = 0; j < k; ++j) D.col(j).noalias() = J_.transpose() * p.A.row(eq_rows_[j]).transpose();
+  auto D = D_.topLeftCorner(n_, k);
+  auto J = J_.topLeftCorner(n_, n_);
+  // J is still L⁻ᵀ here: upper triangular on the dense block, diagonal after it.
+  const int nd = dense_;
+  for (int j = 0; j < k; ++j) {
+    const auto a = p.A.row(eq_rows_[j]).transpose();
+    D.col(j).head(nd).noalias() = J.topLeftCorner(nd, nd).triangularView<Eigen::Upper>().transpose() * a.head(nd);
+    D.col(j).tail(n_ - nd) = J.diagonal().tail(n_ - nd).cwiseProduct(a.tail(n_ - nd));
+  }
   // Householder QR of D; the same reflections applied to J from the right keep Jᵀ N_A = [R; 0].
   double rmax = 0.0;
   for (int j = 0; j < k; ++j) {
@@ -180,13 +205,13 @@ bool GoldfarbIdnani::add_equalities_block(const QpProblem& p, Eigen::VectorXd& x
     D(j, j) = beta;
     if (j + 1 < k)
       D.block(j, j + 1, len, k - j - 1).applyHouseholderOnTheLeft(col.tail(len - 1), tau, work_.data());
-    J_.middleCols(j, len).applyHouseholderOnTheRight(col.tail(len - 1), tau, work_.data());
+    J.middleCols(j, len).applyHouseholderOnTheRight(col.tail(len - 1), tau, work_.data());
     rmax = std::max(rmax, std::fabs(beta));
   }
   for (int j = 0; j < k; ++j)
     if (std::fabs(D(j, j)) <= 1e-12 * std::max(1.0, rmax)) {
       // Rank deficient: undo by refactoring J from scratch and let the sequential path decide.
-      J_.setZero();
+      J.setZero();
       auto J1 = J_.topLeftCorner(dense_, dense_);
       J1.setIdentity();
       L_.topLeftCorner(dense_, dense_).triangularView<Eigen::Lower>().transpose().solveInPlace(J1);
@@ -198,19 +223,20 @@ bool GoldfarbIdnani::add_equalities_block(const QpProblem& p, Eigen::VectorXd& x
   auto res = res_.head(k);
   for (int j = 0; j < k; ++j) res[j] = p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x);
   R_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(res);
-  x.noalias() += J_.leftCols(k) * res;
+  x.noalias() += J.leftCols(k) * res;
   R_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(res);
   u_.head(k) = res;
   for (int j = 0; j < k; ++j) active_[j] = -1 - eq_rows_[j];
   q_ = k;
   r_norm_ = std::max(1.0, rmax);
-  z_.noalias() = p.H * x;
-  f_ = 0.5 * x.dot(z_) + p.g.dot(x);
+  z_.head(n_).noalias() = p.H * x;
+  f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
   iterations_ += k;
   return true;
 }
 
-void GoldfarbIdnani::collect_multipliers(const QpProblem&) {
+void GoldfarbIdnani::collect_multipliers() {
+  // In the view's numbering (bounds of free variable i at index i); solve() maps them back.
   lambda_eq_.setZero();
   mu_.setZero();
   mu_lb_.setZero();
@@ -224,17 +250,94 @@ void GoldfarbIdnani::collect_multipliers(const QpProblem&) {
   }
 }
 
-QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x_out, bool warm) {
+QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd> x_out, bool warm) {
   iterations_ = 0;
+  if (!full.H.allFinite() || !full.g.allFinite()) return QpStatus::NumericalFailure;
+  // Variables with lb == ub are fixed: solve for the others (a smaller problem, and no bound
+  // additions for them), then recover their bound multipliers from the stationarity residual.
+  nfixed_ = 0;
+  for (int i = 0; i < cap_; ++i) {
+    const bool fixed = full.lb[i] == full.ub[i];
+    if (fixed) {
+      ++nfixed_;
+      free_of_[i] = -1;
+    }
+  }
+  if (nfixed_ == cap_) {  // nothing to optimise
+    x_out = full.lb;
+    xr_.noalias() = full.H * x_out;
+    f_ = 0.5 * x_out.dot(xr_) + full.g.dot(x_out);
+    if (meq_ > 0 && (full.A * x_out - full.b).cwiseAbs().maxCoeff() > 1e-9) return QpStatus::Infeasible;
+    return QpStatus::Optimal;
+  }
+  QpStatus st;
+  if (nfixed_ == 0) {
+    n_ = cap_;
+    mi_ = mineq_ + 2 * n_;
+    View v{full.H, full.A, full.C, full.g, full.b, full.d, full.lb, full.ub};
+    st = solve_view(v, x_out.head(n_), warm);
+    if (st == QpStatus::Optimal) collect_multipliers();
+    return st;
+  }
+  // Gather the free variables' problem.
+  int nf = 0;
+  for (int i = 0; i < cap_; ++i)
+    if (full.lb[i] != full.ub[i]) {
+      free_of_[i] = nf;
+      index_of_free_[nf++] = i;
+    }
+  n_ = nf;
+  mi_ = mineq_ + 2 * n_;
+  for (int i = 0; i < cap_; ++i) xfull_[i] = free_of_[i] < 0 ? full.lb[i] : 0.0;
+  for (int c = 0; c < nf; ++c) {
+    const int jc = index_of_free_[c];
+    for (int r = 0; r < nf; ++r) Hr_(r, c) = full.H(index_of_free_[r], jc);
+    Ar_.col(c).head(meq_) = full.A.col(jc);
+    Cr_.col(c).head(mineq_) = full.C.col(jc);
+    gr_[c] = full.g[jc] + full.H.row(jc).dot(xfull_);
+    lbr_[c] = full.lb[jc];
+    ubr_[c] = full.ub[jc];
+  }
+  br_.head(meq_).noalias() = full.b - full.A * xfull_;
+  dr_.head(mineq_).noalias() = full.d - full.C * xfull_;
+  View v{Hr_.topLeftCorner(nf, nf), Ar_.topLeftCorner(meq_, nf), Cr_.topLeftCorner(mineq_, nf), gr_.head(nf),
+         br_.head(meq_), dr_.head(mineq_), lbr_.head(nf), ubr_.head(nf)};
+  st = solve_view(v, xr_.head(nf), warm);
+  if (st != QpStatus::Optimal) return st;
+  for (int c = 0; c < nf; ++c) xfull_[index_of_free_[c]] = xr_[c];
+  x_out = xfull_;
+  collect_multipliers();
+  // Multipliers in the full problem's numbering; a fixed variable's bound multiplier is its
+  // stationarity residual, H x + g − Aᵀλ − Cᵀμ (positive: the lower bound holds it).
+  Eigen::VectorXd& res = xr_;  // reuse as scratch (cap_ long)
+  res.noalias() = full.H * xfull_;
+  res += full.g;
+  res.noalias() -= full.A.transpose() * lambda_eq_;
+  res.noalias() -= full.C.transpose() * mu_;
+  for (int i = cap_ - 1; i >= 0; --i) {
+    if (free_of_[i] >= 0) {
+      mu_lb_[i] = mu_lb_[free_of_[i]];
+      mu_ub_[i] = mu_ub_[free_of_[i]];
+    }
+  }
+  for (int i = 0; i < cap_; ++i)
+    if (free_of_[i] < 0) {
+      mu_lb_[i] = std::max(0.0, res[i]);
+      mu_ub_[i] = std::max(0.0, -res[i]);
+    }
+  res.noalias() = full.H * xfull_;
+  f_ = 0.5 * xfull_.dot(res) + full.g.dot(xfull_);
+  return st;
+}
+
+QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x_out, bool warm) {
   q_ = 0;
   r_norm_ = 1.0;
-  std::fill(is_active_.begin(), is_active_.end(), 0);
-  std::fill(excluded_.begin(), excluded_.end(), 0);
-  if (!p.H.allFinite() || !p.g.allFinite()) return QpStatus::NumericalFailure;
+  std::fill(is_active_.begin(), is_active_.begin() + mi_, 0);
+  std::fill(excluded_.begin(), excluded_.begin() + mi_, 0);
 
-  // H = L Lᵀ, J = L⁻ᵀ, x = −H⁻¹ g.
-  // Cost structures of whole-body QPs have a diagonal trailing block (force regularisation):
-  // factor only the dense leading block nd x nd, the rest is a square root.
+  // H = L Lᵀ, J = L⁻ᵀ, x = −H⁻¹ g. Cost structures of whole-body QPs have a diagonal trailing
+  // block (force regularisation): factor only the dense leading block nd x nd.
   int nd = n_;
   while (nd > 0) {
     const int c = nd - 1;
@@ -245,7 +348,7 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
     --nd;
   }
   dense_ = nd;
-  J_.setZero();  // L_ and R_ are only read where written (triangles, the diagonal tail)
+  J_.topLeftCorner(n_, n_).setZero();  // L_ and R_ are only read where written
   auto L1 = L_.topLeftCorner(nd, nd);
   L1 = p.H.topLeftCorner(nd, nd);
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L1);
@@ -255,7 +358,8 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
   J1.setIdentity();
   if (nd > 0) L1.triangularView<Eigen::Lower>().transpose().solveInPlace(J1);  // J = L⁻ᵀ
   for (int i = nd; i < n_; ++i) J_(i, i) = 1.0 / L_(i, i);
-  Eigen::VectorXd& x = xw_;
+  auto x = xw_.head(n_);
+  auto z = z_.head(n_);
   x = -p.g;
   if (nd > 0) llt.solveInPlace(x.head(nd));
   for (int i = nd; i < n_; ++i) x[i] /= p.H(i, i);
@@ -265,13 +369,13 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
   // redundant when already satisfied and infeasible when not.
   const bool block = add_equalities_block(p, x);
   for (int i = 0; i < meq_ && !block; ++i) {
-    d_.noalias() = J_.transpose() * p.A.row(i).transpose();
+    d_.head(n_).noalias() = J_.topLeftCorner(n_, n_).transpose() * p.A.row(i).transpose();
     step_direction();
     const double s = p.A.row(i).dot(x) - p.b[i];
-    const double zn = z_.dot(p.A.row(i));
+    const double zn = z.dot(p.A.row(i));
     double t2 = 0.0;
     if (std::fabs(zn) > kEps * std::max(1.0, p.A.row(i).squaredNorm())) t2 = -s / zn;
-    x += t2 * z_;
+    x += t2 * z;
     u_[q_] = t2;
     if (q_ > 0) u_.head(q_) -= t2 * r_.head(q_);
     f_ += 0.5 * t2 * t2 * zn;
@@ -296,7 +400,7 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
   };
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;
-  if (!warm) warm_set.clear();
+  if (!warm || warm_n_ != n_) warm_set.clear();
 
   while (true) {
     if (iterations_ > max_iterations) return QpStatus::IterationLimit;
@@ -341,8 +445,8 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
           l = active_[j];
         }
       // Primal (full) step: makes constraint ip active.
-      const double zn = normal_dot(p, ip, z_);
-      const double t2 = std::fabs(z_.dot(z_)) > kEps ? -sp / zn : kInf;
+      const double zn = normal_dot(p, ip, z);
+      const double t2 = std::fabs(z.dot(z)) > kEps ? -sp / zn : kInf;
       const double t = std::min(t1, t2);
       if (!std::isfinite(t)) {
         // ip depends on the active set and no multiplier can give way. Violated beyond rounding:
@@ -359,7 +463,7 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
         delete_constraint(l);
         continue;
       }
-      x += t * z_;
+      x += t * z;
       f_ += t * zn * (0.5 * t + u_[q_]);
       if (q_ > 0) u_.head(q_) -= t * r_.head(q_);
       u_[q_] += t;
@@ -380,8 +484,8 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x
     if (!x.allFinite()) return QpStatus::NumericalFailure;
   }
   x_out = x;
-  collect_multipliers(p);
   warm_set.clear();
+  warm_n_ = n_;
   for (int i = 0; i < q_; ++i)
     if (active_[i] >= 0) warm_set.push_back(active_[i]);
   return QpStatus::Optimal;

@@ -31,19 +31,33 @@ class GoldfarbIdnani : public DenseQpSolver {
   int max_iterations = 1000;
 
  private:
+  // The problem the core works on: the caller's, or the free variables' when some are fixed.
+  using MatRef = Eigen::Ref<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+  using VecRef = Eigen::Ref<const Eigen::VectorXd>;
+  struct View {
+    MatRef H, A, C;
+    VecRef g, b, d, lb, ub;
+  };
+  QpStatus solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x, bool warm_start);
   // Inequality k: 0..mineq-1 rows of C; mineq + i: x_i ≥ lb_i; mineq + n + i: x_i ≤ ub_i.
-  double slack(const QpProblem& p, int k, const Eigen::VectorXd& x) const;
-  double normal_dot(const QpProblem& p, int k, const Eigen::VectorXd& v) const;
-  void normal_times_J(const QpProblem& p, int k);  // d = Jᵀ n_k
+  template <class V>
+  double slack(const View& p, int k, const V& x) const;
+  template <class V>
+  double normal_dot(const View& p, int k, const V& v) const;
+  void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
   bool add_constraint();
   // All equalities at once: QR of Jᵀ Aᵀ by Householder reflections (J follows); false when they
   // are rank deficient, and the caller falls back to adding them one by one.
-  bool add_equalities_block(const QpProblem& p, Eigen::VectorXd& x);
+  bool add_equalities_block(const View& p, Eigen::Ref<Eigen::VectorXd> x);
   void delete_constraint(int constraint);
-  void collect_multipliers(const QpProblem& p);
+  void collect_multipliers();
 
-  int n_ = 0, meq_ = 0, mineq_ = 0, mi_ = 0;
+  int cap_ = 0, n_ = 0, meq_ = 0, mineq_ = 0, mi_ = 0;  // n_: variables of the current view
+  int nfixed_ = 0, warm_n_ = -1;
+  Eigen::MatrixXd Hr_, Ar_, Cr_;
+  Eigen::VectorXd gr_, br_, dr_, lbr_, ubr_, xr_, xfull_;
+  std::vector<int> free_of_, index_of_free_;
   Eigen::MatrixXd L_, J_, R_;
   Eigen::VectorXd xw_, d_, z_, r_, u_, work_, x0_, res_;
   Eigen::MatrixXd D_;  // n x meq: Jᵀ Aᵀ, then its QR

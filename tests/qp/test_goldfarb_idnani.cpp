@@ -73,6 +73,10 @@ QpProblem random_qp(Random& r, int n, int meq, int mineq) {
   for (int k = 0; k < mineq; ++k)
     if (r.i(0, 2) > 0) p.d[k] -= r.u(0, 0.5);
   for (int k = 0; k < n; ++k) {
+    if (r.i(0, 9) == 0) {  // a fixed variable (lb == ub), as the task set's off-support forces
+      p.lb[k] = p.ub[k] = xf[k];
+      continue;
+    }
     int kind = r.i(0, 3);
     if (kind == 1 || kind == 3) p.lb[k] = xf[k] - (r.i(0, 2) ? r.u(0, 0.5) : 0.0);
     if (kind == 2 || kind == 3) p.ub[k] = xf[k] + (r.i(0, 2) ? r.u(0, 0.5) : 0.0);
