@@ -10,6 +10,11 @@ target_include_directories(wbc_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(wbc_framework PUBLIC cxx_std_20)
+# Eigen's fixed-size types change alignment with the instruction set; everything that shares them
+# with the framework (plugins built with the SDK included) must be compiled the same way.
+if(WBC_NATIVE AND WBC_HAS_MARCH_NATIVE)
+  target_compile_options(wbc_framework PUBLIC -march=native)
+endif()
 set_target_properties(wbc_framework PROPERTIES EXPORT_NAME framework)
 install(TARGETS wbc_framework EXPORT wbcTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
