@@ -106,3 +106,11 @@ target_compile_definitions(walk_tests PRIVATE
 add_dependencies(walk_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set
   wbc_plugin_qp_solver wbc_plugin_lipm_planner)
 gtest_discover_tests(walk_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
+
+add_executable(impedance_tests wbc/test_impedance.cpp ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
+target_include_directories(impedance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator)
+target_link_libraries(impedance_tests PRIVATE wbc_host_core Eigen3::Eigen GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+add_dependencies(impedance_tests wbc_plugin_impedance_compensator)
+gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)

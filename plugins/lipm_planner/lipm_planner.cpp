@@ -202,6 +202,7 @@ void LipmPlanner::update(const Tick& tick) {
       Eigen::Vector3d p, v, a;
       swing_traj_.eval(ts, p, v, a);
       sw.foot = f;
+      sw.phase = ts / tss;
       for (int i = 0; i < 3; ++i) {
         sw.pos[i] = p[i];
         sw.vel[i] = v[i];

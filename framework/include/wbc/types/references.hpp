@@ -29,6 +29,7 @@ struct Support {
 
 struct SwingFootReference {
   int foot = -1;  // 0 left, 1 right, -1 none
+  double phase = 0;  // progress of the swing, 0 at lift-off, 1 at the planned touchdown
   std::array<double, 3> pos{}, vel{}, acc{};
   std::array<double, 4> quat{1, 0, 0, 0};
   std::array<double, 3> ang_vel{}, ang_acc{};
@@ -78,12 +79,13 @@ template <>
 struct wbc::PortTraits<wbc::SwingFootReference> {
   static constexpr const char* name = "SwingFootReference";
   static void columns(const wbc::SwingFootReference&, std::vector<std::string>& c) {
-    for (const char* n : {"foot", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "qw", "qx",
+    for (const char* n : {"foot", "phase", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "qw", "qx",
                           "qy", "qz", "wx", "wy", "wz", "dwx", "dwy", "dwz"})
       c.push_back(n);
   }
   static void write(const wbc::SwingFootReference& r, double* o) {
     *o++ = r.foot;
+    *o++ = r.phase;
     for (double v : r.pos) *o++ = v;
     for (double v : r.vel) *o++ = v;
     for (double v : r.acc) *o++ = v;

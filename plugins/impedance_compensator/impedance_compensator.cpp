@@ -1,0 +1,102 @@
+#include "impedance_compensator.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "wbc/data_path.hpp"
+#include "wbc/error.hpp"
+
+namespace wbc::plugins {
+
+void ImpedanceCompensator::declare(Interface& io) {
+  io.doc("Soft landing: impedance-modified swing-foot reference (eq. 1-3) from the ankle F/T");
+  io.input("state", state_).doc("F/T wrenches of the feet");
+  io.input("support", support_).doc("which feet are in support (resets the modification)");
+  io.input("plan", plan_).doc("the planned swing-foot reference");
+  io.output("swing_ref", out_).doc("the modified reference x_m, ẋ_m, ẍ_m");
+  io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
+  io.param("m_z", m_z_, 5.0).unit("kg").min(1e-6).doc("M_d on z");
+  io.param("b_z", b_z_, 300.0).unit("N s/m").min(0).doc("B_d on z");
+  io.param("k_z", k_z_, 2000.0).unit("N/m").min(0).doc("K_d on z");
+  io.param("m_rot", m_rot_, 0.05).unit("kg m^2").min(1e-9).doc("M_d on roll and pitch");
+  io.param("b_rot", b_rot_, 3.0).unit("N m s/rad").min(0).doc("B_d on roll and pitch");
+  io.param("k_rot", k_rot_, 30.0).unit("N m/rad").min(0).doc("K_d on roll and pitch");
+  io.param("force_threshold", force_threshold_, 10.0).unit("N").min(0).doc("contact when |F_z| exceeds it");
+  io.param("torque_threshold", torque_threshold_, 3.0).unit("N m").min(0)
+      .doc("contact when |τ_x| or |τ_y| at the sole exceeds it");
+  io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
+}
+
+void ImpedanceCompensator::configure() {
+  std::string path = find_data_file(robot_file_);
+  if (path.empty()) throw ParamError("robot", "robot file '" + robot_file_ + "' not found");
+  robot_ = load_robot_description(path);
+  for (int k = 0; k < 2; ++k) {
+    const SiteDesc& ft = robot_.sites[robot_.feet[k].ft_site];
+    const SiteDesc& sole = robot_.sites[robot_.feet[k].sole_site];
+    // Both sites are on the foot body: the sensor frame in the sole (contact) frame.
+    const Eigen::Matrix3d Rsole = sole.quat.toRotationMatrix();
+    sensor_to_foot_[k] = Rsole.transpose() * ft.quat.toRotationMatrix();
+    sensor_in_sole_[k] = Rsole.transpose() * (ft.pos - sole.pos);
+  }
+  filter_[0].configure(m_z_, b_z_, k_z_, period());
+  filter_[1].configure(m_rot_, b_rot_, k_rot_, period());
+  filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
+}
+
+void ImpedanceCompensator::update(const Tick& tick) {
+  const SwingFootReference& plan = *plan_;
+  SwingFootReference& out = *out_;
+  out = plan;
+  const int k = plan.foot;
+  const bool swinging = k >= 0 && k < 2 && !(support_->valid && support_->in_support[k]);
+  if (!swinging || k != swing_foot_) {
+    // In support (or a new swing): the modification resets to the plan.
+    for (auto& f : filter_) f.reset();
+    engaged_ = false;
+    swing_foot_ = swinging ? k : -1;
+  }
+  if (!swinging) return;
+  (void)tick;
+
+  // λ: the wrench on the foot in its contact frame, torques about the sole centre.
+  const Wrench& w = state_->foot_wrench[k];
+  const Eigen::Vector3d F = sensor_to_foot_[k] * Eigen::Vector3d(w.force.data());
+  const Eigen::Vector3d T = sensor_to_foot_[k] * Eigen::Vector3d(w.torque.data()) + sensor_in_sole_[k].cross(F);
+  const double lambda[3] = {F.z(), T.x(), T.y()};
+  if (!engaged_ && plan.phase >= detect_after_ &&
+      (std::fabs(lambda[0]) > force_threshold_ || std::fabs(lambda[1]) > torque_threshold_ ||
+       std::fabs(lambda[2]) > torque_threshold_)) {
+    engaged_ = true;
+    ++contacts_detected_;
+  }
+  if (!engaged_) return;  // no contact in swing: the plan goes in unchanged
+
+  double delta[3], rate[3], acc[3];
+  for (int a = 0; a < 3; ++a) {
+    delta[a] = filter_[a].offset();
+    rate[a] = filter_[a].rate();
+    acc[a] = filter_[a].step(lambda[a]);
+  }
+  out.pos[2] += delta[0];
+  out.vel[2] += rate[0];
+  out.acc[2] += acc[0];
+  // Roll and pitch about the contact frame's x and y axes.
+  const Eigen::Quaterniond qd(plan.quat[0], plan.quat[1], plan.quat[2], plan.quat[3]);
+  const Eigen::Matrix3d Rd = qd.normalized().toRotationMatrix();
+  const Eigen::Quaterniond qm(Rd * Eigen::AngleAxisd(delta[1], Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(delta[2], Eigen::Vector3d::UnitY()));
+  out.quat = {qm.w(), qm.x(), qm.y(), qm.z()};
+  const Eigen::Vector3d w_add = Rd * Eigen::Vector3d(rate[1], rate[2], 0);
+  const Eigen::Vector3d a_add = Rd * Eigen::Vector3d(acc[1], acc[2], 0);
+  for (int i = 0; i < 3; ++i) {
+    out.ang_vel[i] += w_add[i];
+    out.ang_acc[i] += a_add[i];
+  }
+}
+
+void ImpedanceCompensator::summarize(Summary& s) const {
+  s.set("impedance_contacts_detected", contacts_detected_);
+}
+
+}  // namespace wbc::plugins

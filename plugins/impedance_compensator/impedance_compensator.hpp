@@ -1,0 +1,54 @@
+#pragma once
+// The paper's soft-landing compensator (eq. 1–3) between the planner and the task set. On the
+// swing foot's contact frame (its sole) it modifies z, roll and pitch of the planned reference
+// with the desired impedance (M_d, B_d, K_d per axis) driven by the ankle F/T wrench λ:
+//   ẍ_m = ẍ_d + M_d⁻¹(λ − B_d δ̇ − K_d δ),  δ = x_m − x_d  (eq. 2, admittance form),
+// and hands (x_m, ẋ_m, ẍ_m) to the task set, whose swing task applies eq. 3,
+// ẍ_r = ẍ_m + K_v (ẋ_m − ẋ) + K_p (x_m − x) (tasks.swing_kp / swing_kd).
+// Contact: |F_z| > 10 N or |τ_x|, |τ_y| > 3 N·m at the sole, checked from `detect_after` of the
+// swing on (early contact checks start after half the swing); once seen, the compensator stays
+// engaged until the foot is in support, where the modification resets to the plan. Before that
+// the plan passes unchanged.
+//
+// Why δ = x_m − x_d and not the paper's e = x_d − x (measured): the filter then depends only on
+// λ, not on the QP's tracking error, which eq. 3 already feeds back; using the measured x would
+// count that error twice and couple the impedance with the tracking gains.
+
+#include <memory>
+#include <string>
+
+#include "impedance_filter.hpp"
+#include "wbc/component.hpp"
+#include "wbc/model/model.hpp"
+#include "wbc/types/references.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::plugins {
+
+class ImpedanceCompensator : public Component {
+ public:
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+  void summarize(Summary& s) const override;
+
+ private:
+  Input<RobotState> state_;
+  Input<Support> support_;
+  Input<SwingFootReference> plan_;
+  Output<SwingFootReference> out_;
+  std::string robot_file_;
+  double m_z_ = 5, b_z_ = 300, k_z_ = 2000;
+  double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
+  double force_threshold_ = 10, torque_threshold_ = 3, detect_after_ = 0.5;
+  RobotDescription robot_;
+  ImpedanceFilter filter_[3];  // z, roll, pitch
+  Eigen::Vector3d sensor_in_sole_[2];  // F/T origin relative to the sole centre, foot frame
+  Eigen::Matrix3d sensor_to_foot_[2];
+  int swing_foot_ = -1;
+  double swing_start_ = 0, swing_length_ = 0;
+  bool engaged_ = false;
+  long long contacts_detected_ = 0;
+};
+
+}  // namespace wbc::plugins

@@ -1,0 +1,151 @@
+// The impedance compensator alone (eq. 1-3): the filter's step response against the closed-form
+// solution, the plan passing unchanged below the contact thresholds and before half the swing,
+// the modification while in contact, its reset in support.
+#include <cmath>
+
+#include "impedance_filter.hpp"
+#include "wbc/types/references.hpp"
+#include "support/test_util.hpp"
+
+using namespace wbc;
+using namespace wbc::test;
+
+namespace {
+
+// M δ̈ + B δ̇ + K δ = λ0 from rest, closed form (underdamped).
+double step_response(double M, double B, double K, double lambda0, double t) {
+  const double wn = std::sqrt(K / M), zeta = B / (2 * std::sqrt(K * M));
+  const double wd = wn * std::sqrt(1 - zeta * zeta);
+  return lambda0 / K * (1 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
+}
+
+TEST(ImpedanceFilter, StepResponseMatchesTheClosedForm) {
+  const double M = 5, B = 100, K = 2000, dt = 1e-3, lambda0 = 150;  // ζ = 0.5
+  ImpedanceFilter f;
+  f.configure(M, B, K, dt);
+  double worst = 0;
+  for (int k = 1; k <= 1000; ++k) {
+    f.step(lambda0);
+    worst = std::max(worst, std::fabs(f.offset() - step_response(M, B, K, lambda0, k * dt)));
+  }
+  EXPECT_LT(worst, 1e-12);                        // exact discretisation: no integration error
+  EXPECT_NEAR(f.offset(), lambda0 / K, 1e-3);     // settles at λ/K
+  // The acceleration of eq. 2 at rest is λ/M.
+  f.reset();
+  EXPECT_NEAR(f.acceleration(lambda0), lambda0 / M, 1e-12);
+  EXPECT_THROW(f.configure(0, B, K, dt), std::invalid_argument);
+}
+
+struct Compensator {
+  TypeRegistry reg;
+  std::unique_ptr<PluginLoader> loader;
+  ComponentPtr c{nullptr, nullptr};
+  Interface io;
+  RobotState state;
+  Support support;
+  SwingFootReference plan;
+  Compensator() {
+    loader = std::make_unique<PluginLoader>(reg);
+    loader->load_dir(WBC_TEST_PLUGIN_DIR, true);
+    c = reg.create(*reg.find("ImpedanceCompensator"));
+    c->declare(io);
+    wire("state", &state);
+    wire("support", &support);
+    wire("plan", &plan);
+    set_component_period(*c, 1e-3);
+    state.nj = 22;
+    support.valid = true;
+    support.in_support = {true, false};  // right foot swinging
+    plan.foot = 1;
+    plan.pos = {0.7, -0.09, 0.02};
+    plan.vel = {0.5, 0, -0.1};
+    plan.acc = {0, 0, 1};
+    c->configure();
+  }
+  void wire(const char* port, const void* value) {
+    const PortSpec* p = io.find_port(port);
+    *p->input_slot = value;
+    *p->input_connected = true;
+  }
+  const SwingFootReference& out() {
+    return *static_cast<const SwingFootReference*>(io.find_port("swing_ref")->output_value);
+  }
+  void tick(int k) {
+    const char* reason = nullptr;
+    Tick t(&reason);
+    t.index = k;
+    t.time = k * 1e-3;
+    t.dt = 1e-3;
+    c->update(t);
+  }
+};
+
+bool same(const SwingFootReference& a, const SwingFootReference& b) {
+  return a.foot == b.foot && a.pos == b.pos && a.vel == b.vel && a.acc == b.acc && a.quat == b.quat &&
+         a.ang_vel == b.ang_vel && a.ang_acc == b.ang_acc;
+}
+
+TEST(ImpedanceCompensator, BelowThresholdThePlanPassesUnchanged) {
+  Compensator c;
+  c.plan.phase = 0.8;
+  c.state.foot_wrench[1].force = {0, 0, 9.0};    // < 10 N
+  c.state.foot_wrench[1].torque = {2.5, -2.5, 0};  // < 3 N m (sensor 5 cm above the sole centre)
+  for (int k = 0; k < 50; ++k) {
+    c.tick(k);
+    EXPECT_TRUE(same(c.out(), c.plan)) << k;
+  }
+}
+
+TEST(ImpedanceCompensator, ContactBeforeHalfTheSwingIsIgnored) {
+  Compensator c;
+  c.plan.phase = 0.3;
+  c.state.foot_wrench[1].force = {0, 0, 200};
+  c.tick(0);
+  EXPECT_TRUE(same(c.out(), c.plan));
+}
+
+TEST(ImpedanceCompensator, ContactRaisesTheReferenceByTheImpedanceAndResetsInSupport) {
+  Compensator c;
+  c.plan.phase = 0.7;
+  // A push up under the sole centre (0.03 m ahead of and 0.02 m below the F/T sensor): at the
+  // sensor it reads as 200 N up and −6 N m of pitch torque.
+  c.state.foot_wrench[1].force = {0, 0, 200};
+  c.state.foot_wrench[1].torque = {0, -6, 0};
+  ImpedanceFilter ref;
+  ref.configure(5, 300, 2000, 1e-3);  // the defaults m_z, b_z, k_z
+  for (int k = 0; k < 100; ++k) {
+    c.tick(k);
+    // Output at tick k: the offset before this tick's step.
+    EXPECT_NEAR(c.out().pos[2], c.plan.pos[2] + ref.offset(), 1e-12) << k;
+    EXPECT_NEAR(c.out().vel[2], c.plan.vel[2] + ref.rate(), 1e-12) << k;
+    EXPECT_NEAR(c.out().acc[2], c.plan.acc[2] + ref.acceleration(200), 1e-9) << k;
+    ref.step(200);
+    EXPECT_EQ(c.out().pos[0], c.plan.pos[0]);  // x and y are not modified
+  }
+  EXPECT_GT(c.out().pos[2], c.plan.pos[2] + 0.01);  // the foot yields upward
+  // A pure z force at the sole centre gives no roll or pitch.
+  EXPECT_NEAR(c.out().quat[0], 1.0, 1e-12);
+  // In support the modification resets to the plan...
+  c.support.in_support = {true, true};
+  c.tick(100);
+  EXPECT_TRUE(same(c.out(), c.plan));
+  // ...and the next swing starts from the plan again.
+  c.support.in_support = {true, false};
+  c.state.foot_wrench[1] = Wrench{};
+  c.tick(101);
+  EXPECT_TRUE(same(c.out(), c.plan));
+}
+
+TEST(ImpedanceCompensator, TorqueAboutTheSoleTiltsTheFoot) {
+  Compensator c;
+  c.plan.phase = 0.9;
+  c.state.foot_wrench[1].force = {0, 0, 0};
+  c.state.foot_wrench[1].torque = {0, -20, 0};  // a push under the toe pitches the foot toe-up
+  for (int k = 0; k < 50; ++k) c.tick(k);
+  const SwingFootReference& o = c.out();
+  const double pitch = 2 * std::atan2(o.quat[2], o.quat[0]);
+  EXPECT_LT(pitch, -0.05);
+  EXPECT_LT(o.ang_vel[1], 0);
+}
+
+}  // namespace
