@@ -85,6 +85,7 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(qp_tests qp/test_goldfarb_idnani.cpp)
 target_link_libraries(qp_tests PRIVATE wbc_qp GTest::gtest GTest::gtest_main)
+target_include_directories(qp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(wbc_tests wbc/test_stand.cpp)

@@ -200,3 +200,35 @@ RobotDescription load_robot_description(const std::string& path) {
 }
 
 }  // namespace wbc
+
+#include "wbc/data_path.hpp"
+#include "wbc/parameter.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc {
+
+RobotDescription load_robot_parameter(const std::string& file, const char* param) {
+  const std::string path = find_data_file(file);
+  if (path.empty())
+    throw ParamError(param, "robot file '" + file + "' not found (looked in " + data_search_text(file) + ")");
+  try {
+    return load_robot_description(path);
+  } catch (const ConfigError& e) {
+    throw ParamError(param, e.what());
+  }
+}
+
+void state_to_configuration(const RobotDescription& robot, const RobotState& s, Eigen::Ref<Eigen::VectorXd> q,
+                            Eigen::VectorXd* v) {
+  for (int i = 0; i < 3; ++i) q[i] = s.base_pos[i];
+  for (int i = 0; i < 4; ++i) q[3 + i] = s.base_quat[i];
+  for (int j = 0; j < s.nj; ++j) q[robot.joints[j].qadr] = s.q[j];
+  if (!v) return;
+  for (int i = 0; i < 3; ++i) {
+    (*v)[i] = s.base_linvel[i];
+    (*v)[3 + i] = s.base_angvel[i];
+  }
+  for (int j = 0; j < s.nj; ++j) (*v)[robot.joints[j].vadr] = s.qd[j];
+}
+
+}  // namespace wbc

@@ -28,9 +28,7 @@ void ImpedanceCompensator::declare(Interface& io) {
 }
 
 void ImpedanceCompensator::configure() {
-  std::string path = find_data_file(robot_file_);
-  if (path.empty()) throw ParamError("robot", "robot file '" + robot_file_ + "' not found");
-  robot_ = load_robot_description(path);
+  robot_ = load_robot_parameter(robot_file_);
   for (int k = 0; k < 2; ++k) {
     const SiteDesc& ft = robot_.sites[robot_.feet[k].ft_site];
     const SiteDesc& sole = robot_.sites[robot_.feet[k].sole_site];

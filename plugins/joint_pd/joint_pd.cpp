@@ -18,16 +18,7 @@ void JointPD::declare(Interface& io) {
 }
 
 void JointPD::configure() {
-  std::string path = find_data_file(robot_file_);
-  if (path.empty())
-    throw ParamError("robot", "robot file '" + robot_file_ + "' not found (looked in " +
-                                  data_search_text(robot_file_) + ")");
-  RobotDescription r;
-  try {
-    r = load_robot_description(path);
-  } catch (const ConfigError& e) {
-    throw ParamError("robot", e.what());
-  }
+  const RobotDescription r = load_robot_parameter(robot_file_);
   nj_ = static_cast<int>(r.joints.size());
   q_ref_.resize(nj_);
   kp_j_.resize(nj_);

@@ -35,9 +35,7 @@ void LipmPlanner::declare(Interface& io) {
 
 void LipmPlanner::configure() {
   if (ds_time_ >= step_time_) throw ParamError("double_support_time", "must be shorter than step_time");
-  std::string path = find_data_file(robot_file_);
-  if (path.empty()) throw ParamError("robot", "robot file '" + robot_file_ + "' not found");
-  model_ = build_model(load_robot_description(path));
+  model_ = build_model(load_robot_parameter(robot_file_));
   data_ = std::make_unique<Data>(model_);
   q_.setZero(model_.nq);
   dt_ = period();
@@ -61,9 +59,7 @@ Eigen::Vector3d LipmPlanner::sole_position(const RobotState& s, int foot) {
 }
 
 void LipmPlanner::make_plan(const RobotState& s) {
-  for (int i = 0; i < 3; ++i) q_[i] = s.base_pos[i];
-  for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
-  for (int j = 0; j < s.nj; ++j) q_[model_.description.joints[j].qadr] = s.q[j];
+  state_to_configuration(model_.description, s, q_, nullptr);
   forward_kinematics(model_, *data_, q_);
   com0_ = data_->com;
   base0_ = Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]);
@@ -190,9 +186,7 @@ void LipmPlanner::update(const Tick& tick) {
     const int f = step_foot_[step];
     if (ts < tss) {
       if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
-        for (int i = 0; i < 3; ++i) q_[i] = s.base_pos[i];
-        for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
-        for (int j = 0; j < s.nj; ++j) q_[model_.description.joints[j].qadr] = s.q[j];
+        state_to_configuration(model_.description, s, q_, nullptr);
         forward_kinematics(model_, *data_, q_);
         swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_);
         swing_step_ = step;

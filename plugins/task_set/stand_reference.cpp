@@ -20,9 +20,7 @@ void StandReference::declare(Interface& io) {
 }
 
 void StandReference::configure() {
-  std::string path = find_data_file(robot_file_);
-  if (path.empty()) throw ParamError("robot", "robot file '" + robot_file_ + "' not found");
-  model_ = build_model(load_robot_description(path));
+  model_ = build_model(load_robot_parameter(robot_file_));
   data_ = std::make_unique<Data>(model_);
   q_.setZero(model_.nq);
   axis_index_ = axis_ == "x" ? 0 : axis_ == "y" ? 1 : 2;
@@ -31,9 +29,7 @@ void StandReference::configure() {
 void StandReference::update(const Tick& tick) {
   if (!have_com0_) {
     const RobotState& s = *state_;
-    for (int i = 0; i < 3; ++i) q_[i] = s.base_pos[i];
-    for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
-    for (int j = 0; j < s.nj; ++j) q_[model_.description.joints[j].qadr] = s.q[j];
+    state_to_configuration(model_.description, s, q_, nullptr);
     forward_kinematics(model_, *data_, q_);
     com0_ = data_->com;
     have_com0_ = true;

@@ -46,15 +46,7 @@ void TaskSet::declare(Interface& io) {
 }
 
 void TaskSet::configure() {
-  std::string path = find_data_file(robot_file_);
-  if (path.empty())
-    throw ParamError("robot", "robot file '" + robot_file_ + "' not found (looked in " +
-                                  data_search_text(robot_file_) + ")");
-  try {
-    model_ = build_model(load_robot_description(path));
-  } catch (const ConfigError& e) {
-    throw ParamError("robot", e.what());
-  }
+  model_ = build_model(load_robot_parameter(robot_file_));
   const RobotDescription& r = model_.description;
   data_ = std::make_unique<Data>(model_);
   nv_ = model_.nv;
@@ -89,20 +81,6 @@ void TaskSet::configure() {
   for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
 }
 
-void TaskSet::state_to_model(const RobotState& s) {
-  for (int i = 0; i < 3; ++i) {
-    q_[i] = s.base_pos[i];
-    v_[i] = s.base_linvel[i];
-    v_[3 + i] = s.base_angvel[i];
-  }
-  for (int i = 0; i < 4; ++i) q_[3 + i] = s.base_quat[i];
-  for (int j = 0; j < nj_; ++j) {
-    const JointDesc& jd = model_.description.joints[j];
-    q_[jd.qadr] = s.q[j];
-    v_[jd.vadr] = s.qd[j];
-  }
-}
-
 void TaskSet::add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi,
                        const Eigen::Ref<const Eigen::VectorXd>& b, double w) {
   QpProblem& p = *problem_;
@@ -118,7 +96,7 @@ Eigen::Vector3d TaskSet::orientation_acc(const Eigen::Matrix3d& R, const Eigen::
 
 void TaskSet::update(const Tick& tick) {
   const RobotState& s = *state_;
-  state_to_model(s);
+  state_to_configuration(model_.description, s, q_, &v_);
   const Model& m = model_;
   Data& d = *data_;
   compute_all(m, d, q_, v_);

@@ -27,7 +27,6 @@ class TaskSet : public Component {
   void update(const Tick& tick) override;
 
  private:
-  void state_to_model(const RobotState& s);
   void add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi, const Eigen::Ref<const Eigen::VectorXd>& b,
                 double weight);  // on ξ̈ only
   Eigen::Vector3d orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd,

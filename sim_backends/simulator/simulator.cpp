@@ -59,15 +59,7 @@ void Simulator::configure() {
     throw ParamError("timestep", "timestep " + Summary::number(timestep_) +
                                      " s does not divide the component period " +
                                      Summary::number(period()) + " s");
-  std::string robot_path = find_data_file(robot_file_);
-  if (robot_path.empty())
-    throw ParamError("robot", "robot file '" + robot_file_ + "' not found (looked in " +
-                                  data_search_text(robot_file_) + ")");
-  try {
-    robot_ = load_robot_description(robot_path);
-  } catch (const ConfigError& e) {
-    throw ParamError("robot", e.what());
-  }
+  robot_ = load_robot_parameter(robot_file_);
   std::string scene_path = find_data_file(scene_file_);
   if (scene_path.empty())
     throw ParamError("scene", "scene file '" + scene_file_ + "' not found (looked in " +

@@ -11,18 +11,7 @@
 
 #include "goldfarb_idnani.hpp"
 
-static std::atomic<bool> g_count{false};
-static std::atomic<long> g_allocs{0};
-void* operator new(std::size_t n) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace wbc;
 
@@ -300,10 +289,10 @@ TEST(GoldfarbIdnani, NoAllocationPerSolve) {
   Eigen::VectorXd x(60);
   ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal);
   g_allocs = 0;
-  g_count = true;
+  g_count_allocs = true;
   QpStatus a = s.solve(p, x, true);
   QpStatus b = s.solve(p, x, false);
-  g_count = false;
+  g_count_allocs = false;
   EXPECT_EQ(a, QpStatus::Optimal);
   EXPECT_EQ(b, QpStatus::Optimal);
   EXPECT_EQ(g_allocs.load(), 0);

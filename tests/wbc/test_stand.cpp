@@ -14,18 +14,7 @@
 
 #include "goldfarb_idnani.hpp"
 
-static std::atomic<bool> g_count{false};
-static std::atomic<long> g_allocs{0};
-void* operator new(std::size_t n) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace wbc;
 using namespace wbc::test;
@@ -160,9 +149,9 @@ TEST(Stand, NoAllocationInAControllerTick) {
   ex.start();
   for (int i = 0; i < 50; ++i) ex.step();
   g_allocs = 0;
-  g_count = true;
+  g_count_allocs = true;
   for (int i = 0; i < 500; ++i) ex.step();
-  g_count = false;
+  g_count_allocs = false;
   EXPECT_EQ(g_allocs.load(), 0) << "allocations in 500 ticks of stand.xml (simulator included)";
   ex.stop();
 }

@@ -97,3 +97,18 @@ struct RobotDescription {
 RobotDescription load_robot_description(const std::string& mjcf_path);
 
 }  // namespace wbc
+
+namespace wbc {
+
+struct RobotState;
+
+// For components with a `robot` parameter: finds the file (wbc/data_path.hpp) and compiles it;
+// failures become a ParamError on that parameter (reported at the file:line it was set).
+RobotDescription load_robot_parameter(const std::string& file, const char* param = "robot");
+
+// The model's q (nq) and v (nv) from a RobotState, in the description's joint order; q and v
+// must already have the right sizes (no allocation). v may be null.
+void state_to_configuration(const RobotDescription& robot, const RobotState& s, Eigen::Ref<Eigen::VectorXd> q,
+                            Eigen::VectorXd* v);
+
+}  // namespace wbc
