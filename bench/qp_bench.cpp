@@ -53,6 +53,7 @@ Recorded& recorded() {
 void BM_QpCold(benchmark::State& state) {
   auto& qps = recorded().qps;
   wbc::GoldfarbIdnani s;
+  s.use_fast_path = state.range(0) != 0;
   const auto& p0 = qps[0].problem;
   s.resize(p0.n(), p0.b.size(), p0.d.size());
   Eigen::VectorXd x(p0.n());
@@ -65,8 +66,9 @@ void BM_QpCold(benchmark::State& state) {
   }
   state.counters["iterations"] = static_cast<double>(iters) / state.iterations();
   state.counters["n"] = p0.n();
+  state.SetLabel(s.use_fast_path ? "equality fast path on" : "fast path off (pure Goldfarb-Idnani)");
 }
-BENCHMARK(BM_QpCold);
+BENCHMARK(BM_QpCold)->Arg(1)->Arg(0);
 
 void BM_QpWarm(benchmark::State& state) {
   auto& qps = recorded().qps;

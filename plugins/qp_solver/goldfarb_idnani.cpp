@@ -27,6 +27,7 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   u_.setZero(n + 1);
   work_.setZero(n);
   res_.setZero(std::max(meq, 1));
+  ineq_.setZero(std::max(mineq, 1));
   D_.setZero(n, std::max(meq, 1));
   eq_rows_.reserve(meq);
   active_.assign(n + 1, 0);
@@ -235,6 +236,78 @@ bool GoldfarbIdnani::add_equalities_block(const View& p, Eigen::Ref<Eigen::Vecto
   return true;
 }
 
+bool GoldfarbIdnani::solve_equalities_only(const View& p, const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>& llt,
+                                           Eigen::Ref<Eigen::VectorXd> x) {
+  eq_rows_.clear();
+  if (meq_ > 0) {
+    auto rowmax = res_.head(meq_);
+    rowmax = p.A.cwiseAbs().rowwise().maxCoeff();
+    for (int i = 0; i < meq_; ++i) {
+      if (rowmax[i] > 0.0) eq_rows_.push_back(i);
+      else if (p.b[i] != 0.0) return false;
+    }
+  }
+  const int k = static_cast<int>(eq_rows_.size());
+  if (k > n_) return false;
+  const int nd = dense_;
+  // With H = blockdiag(L Lᵀ, diag h): W = L⁻¹ A₁ᵀ, S = A H⁻¹ Aᵀ = WᵀW + A₂ diag(h)⁻¹ A₂ᵀ,
+  // Y = H⁻¹ Aᵀ = [L⁻ᵀ W; diag(h)⁻¹ A₂ᵀ] — two triangular solves and a rank-k update on blocks.
+  auto At = D_.topLeftCorner(n_, k);  // becomes Y
+  for (int j = 0; j < k; ++j) At.col(j) = p.A.row(eq_rows_[j]).transpose();
+  auto S = R_.topLeftCorner(k, k);
+  auto W = At.topRows(nd);
+  if (nd > 0) {
+    llt.matrixL().solveInPlace(W);
+    S.noalias() = W.transpose() * W;
+    llt.matrixU().solveInPlace(W);  // now L⁻ᵀ L⁻¹ A₁ᵀ = H₁⁻¹ A₁ᵀ
+  } else {
+    S.setZero();
+  }
+  if (nd < n_) {
+    auto A2 = At.bottomRows(n_ - nd);
+    auto hs = work_.head(n_ - nd);
+    hs = p.H.diagonal().tail(n_ - nd).cwiseSqrt();
+    A2.array().colwise() /= hs.array();
+    S.noalias() += A2.transpose() * A2;
+    A2.array().colwise() /= hs.array();  // diag(h)⁻¹ A₂ᵀ
+  }
+  auto Y = At;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> sllt(S);
+  if (k > 0 && sllt.info() != Eigen::Success) return false;
+  auto lam = res_.head(k);
+  for (int j = 0; j < k; ++j) lam[j] = p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x);
+  if (k > 0) {
+    sllt.solveInPlace(lam);
+    // A dependent set (S near singular) is left to the general path.
+    const double dmin = S.diagonal().cwiseAbs().minCoeff(), dmax = S.diagonal().cwiseAbs().maxCoeff();
+    if (!(dmin > 1e-7 * dmax)) return false;
+  }
+  auto xe = xr_.head(n_);  // candidate, kept apart so x still holds x0 if it fails
+  xe = x;
+  if (k > 0) xe.noalias() += Y * lam;
+  if (!xe.allFinite()) return false;
+  auto cx = ineq_.head(mineq_);
+  cx.noalias() = p.C * xe;
+  for (int c = 0; c < mineq_; ++c)
+    if (cx[c] - p.d[c] < -1e-12 * (1.0 + std::fabs(p.d[c]))) return false;
+  for (int i = 0; i < n_; ++i) {
+    if (xe[i] - p.lb[i] < -1e-12 * (1.0 + std::fabs(p.lb[i]))) return false;  // -inf passes
+    if (p.ub[i] - xe[i] < -1e-12 * (1.0 + std::fabs(p.ub[i]))) return false;
+  }
+  x = xe;
+  q_ = k;
+  for (int j = 0; j < k; ++j) {
+    active_[j] = -1 - eq_rows_[j];
+    u_[j] = lam[j];
+  }
+  z_.head(n_).noalias() = p.H * x;
+  f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
+  fast_ = true;
+  warm_.clear();
+  warm_n_ = n_;
+  return true;
+}
+
 void GoldfarbIdnani::collect_multipliers() {
   // In the view's numbering (bounds of free variable i at index i); solve() maps them back.
   lambda_eq_.setZero();
@@ -348,22 +421,32 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
     --nd;
   }
   dense_ = nd;
-  J_.topLeftCorner(n_, n_).setZero();  // L_ and R_ are only read where written
   auto L1 = L_.topLeftCorner(nd, nd);
   L1 = p.H.topLeftCorner(nd, nd);
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L1);
   if (nd > 0 && llt.info() != Eigen::Success) return QpStatus::NumericalFailure;
   for (int i = nd; i < n_; ++i) L_(i, i) = std::sqrt(p.H(i, i));
-  auto J1 = J_.topLeftCorner(nd, nd);
-  J1.setIdentity();
-  if (nd > 0) L1.triangularView<Eigen::Lower>().transpose().solveInPlace(J1);  // J = L⁻ᵀ
-  for (int i = nd; i < n_; ++i) J_(i, i) = 1.0 / L_(i, i);
   auto x = xw_.head(n_);
   auto z = z_.head(n_);
   x = -p.g;
   if (nd > 0) llt.solveInPlace(x.head(nd));
   for (int i = nd; i < n_; ++i) x[i] /= p.H(i, i);
   f_ = 0.5 * p.g.dot(x);
+
+  // Fast path: the equality-constrained optimum. When it violates no inequality it is the
+  // solution (all inequality multipliers zero satisfy the KKT conditions); standing and most
+  // walking ticks end here.
+  fast_ = false;
+  if (use_fast_path && solve_equalities_only(p, llt, x)) {
+    x_out = x;
+    return QpStatus::Optimal;
+  }
+  // The active-set method proper: J = L⁻ᵀ (L_ and R_ are only read where written).
+  J_.topLeftCorner(n_, n_).setZero();
+  auto J1 = J_.topLeftCorner(nd, nd);
+  J1.setIdentity();
+  if (nd > 0) L1.triangularView<Eigen::Lower>().transpose().solveInPlace(J1);
+  for (int i = nd; i < n_; ++i) J_(i, i) = 1.0 / L_(i, i);
 
   // Equalities: all at once when independent, else in order, where a dependent one is
   // redundant when already satisfied and infeasible when not.
@@ -484,6 +567,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
     if (!x.allFinite()) return QpStatus::NumericalFailure;
   }
   x_out = x;
+  fast_ = false;
   warm_set.clear();
   warm_n_ = n_;
   for (int i = 0; i < q_; ++i)

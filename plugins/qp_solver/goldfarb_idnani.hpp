@@ -9,6 +9,7 @@
 // constraint is violated. The factorisation J = L⁻ᵀQ, R (with H = LLᵀ and L⁻¹N_A = Q[R; 0]) is
 // updated with Givens rotations as constraints enter and leave.
 
+#include <Eigen/Cholesky>
 #include <vector>
 
 #include "dense_qp_solver.hpp"
@@ -28,7 +29,10 @@ class GoldfarbIdnani : public DenseQpSolver {
   const Eigen::VectorXd& lower_multipliers() const { return mu_lb_; }
   const Eigen::VectorXd& upper_multipliers() const { return mu_ub_; }
   int active_count() const { return q_; }
+  // Whether the last solve ended on the equality-only fast path.
+  bool fast_path() const { return fast_; }
   int max_iterations = 1000;
+  bool use_fast_path = true;  // try the equality-only optimum first (off: pure Goldfarb–Idnani)
 
  private:
   // The problem the core works on: the caller's, or the free variables' when some are fixed.
@@ -47,6 +51,10 @@ class GoldfarbIdnani : public DenseQpSolver {
   void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
   bool add_constraint();
+  // The equality-constrained optimum by a Schur complement on H's factor; true (and x set) when
+  // it satisfies every inequality.
+  bool solve_equalities_only(const View& p, const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>& llt,
+                             Eigen::Ref<Eigen::VectorXd> x);
   // All equalities at once: QR of Jᵀ Aᵀ by Householder reflections (J follows); false when they
   // are rank deficient, and the caller falls back to adding them one by one.
   bool add_equalities_block(const View& p, Eigen::Ref<Eigen::VectorXd> x);
@@ -55,11 +63,12 @@ class GoldfarbIdnani : public DenseQpSolver {
 
   int cap_ = 0, n_ = 0, meq_ = 0, mineq_ = 0, mi_ = 0;  // n_: variables of the current view
   int nfixed_ = 0, warm_n_ = -1;
+  bool fast_ = false;
   Eigen::MatrixXd Hr_, Ar_, Cr_;
   Eigen::VectorXd gr_, br_, dr_, lbr_, ubr_, xr_, xfull_;
   std::vector<int> free_of_, index_of_free_;
   Eigen::MatrixXd L_, J_, R_;
-  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, x0_, res_;
+  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, x0_, res_, ineq_;
   Eigen::MatrixXd D_;  // n x meq: Jᵀ Aᵀ, then its QR
   std::vector<int> eq_rows_;
   std::vector<int> active_;       // active set, in order; equality i is -1 - i

@@ -18,6 +18,8 @@ void QpSolver::declare(Interface& io) {
   io.output("solution", solution_);
   io.param("warm_start", warm_start_, true).doc("start from the previous tick's active set");
   io.param("max_iterations", max_iterations_, 500).range(1, 100000).doc("per solve");
+  io.param("fast_path", fast_path_, true)
+      .doc("try the equality-constrained optimum first; false: pure Goldfarb-Idnani");
   io.param("record", record_, "").doc("file to write every QP and its solution to (qp_record.hpp)");
 }
 
@@ -25,6 +27,7 @@ void QpSolver::configure() {
   const QpProblem& p = *problem_;
   solver_.resize(p.n(), static_cast<int>(p.b.size()), static_cast<int>(p.d.size()));
   solver_.max_iterations = max_iterations_;
+  solver_.use_fast_path = fast_path_;
   solution_->x.setZero(p.n());
   if (!record_.empty()) {
     record_file_ = std::fopen(record_.c_str(), "w");

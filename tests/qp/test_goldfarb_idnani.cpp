@@ -135,6 +135,34 @@ TEST(GoldfarbIdnani, ThousandRandomFeasibleQps) {
               worst[0], worst[1], worst[2], total_active);
 }
 
+TEST(GoldfarbIdnani, FastPathGivesTheSameSolution) {
+  // The equality-only shortcut must agree with the full active-set method wherever it is taken.
+  Random r(123);
+  int taken = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = r.i(10, 60);
+    QpProblem p = random_qp(r, n, n / 4, r.i(0, 1) ? 0 : n);
+    if (r.i(0, 1)) {  // loose inequalities: the equality optimum often satisfies them
+      p.d.array() -= 10.0;
+      p.lb.array() -= 10.0;
+      p.ub.array() += 10.0;
+    }
+    GoldfarbIdnani fast, full;
+    fast.resize(n, n / 4, p.d.size());
+    full.resize(n, n / 4, p.d.size());
+    full.use_fast_path = false;
+    Eigen::VectorXd xf(n), xg(n);
+    ASSERT_EQ(fast.solve(p, xf, false), QpStatus::Optimal);
+    ASSERT_EQ(full.solve(p, xg, false), QpStatus::Optimal);
+    EXPECT_LT((xf - xg).cwiseAbs().maxCoeff(), 1e-9) << trial;
+    EXPECT_LT((fast.eq_multipliers() - full.eq_multipliers()).cwiseAbs().maxCoeff(), 1e-7) << trial;
+    EXPECT_FALSE(full.fast_path());
+    taken += fast.fast_path();
+  }
+  EXPECT_GT(taken, 50);
+  EXPECT_LT(taken, 300);
+}
+
 TEST(GoldfarbIdnani, MatchesTheUnconstrainedAndEqualityOptimum) {
   Random r(3);
   const int n = 12, meq = 4;

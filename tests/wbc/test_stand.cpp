@@ -108,8 +108,9 @@ TEST(Stand, Survives50NPushAlongY) {
 }
 
 TEST(Stand, FailedQpUsesTheFallbackAndNoNanReachesTheSimulator) {
-  // One iteration is never enough: every solve ends at the iteration limit.
-  HostRun h = run_stand("fail", "--duration 0.3 --set qp.max_iterations=1");
+  // Without the equality fast path one iteration is never enough: every solve ends at the
+  // iteration limit.
+  HostRun h = run_stand("fail", "--duration 0.3 --set qp.fast_path=false --set qp.max_iterations=1");
   ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
   EXPECT_THAT(h.summary, HasSubstr("\"qp\": {\"solves\": 300, \"failures\": 300,"));
   EXPECT_THAT(h.summary, HasSubstr("\"first_failure\": {\"step\": 0, \"status\": \"iteration limit\"}"));
