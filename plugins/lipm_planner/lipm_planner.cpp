@@ -156,6 +156,11 @@ Eigen::Vector2d LipmPlanner::zmp_reference(double t) const {
   return zmp_[i];
 }
 
+void LipmPlanner::start() {
+  // The plan and the preview pre-roll (~3 ms) from the initial state, before the loop starts.
+  make_plan(*state_);
+}
+
 void LipmPlanner::update(const Tick& tick) {
   const RobotState& s = *state_;
   if (!planned_) make_plan(s);

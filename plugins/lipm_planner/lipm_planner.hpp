@@ -27,6 +27,7 @@ class LipmPlanner : public Component {
  public:
   void declare(Interface& io) override;
   void configure() override;
+  void start() override;
   void update(const Tick& tick) override;
   void summarize(Summary& s) const override;
 
