@@ -147,9 +147,12 @@ int run(const HostOptions& o) {
         next = now + std::chrono::seconds(1);
         double sim = static_cast<double>(exec.progress()) / graph.rate_hz;
         double wall = std::chrono::duration<double>(now - t0).count();
-        std::fprintf(stderr, "[wbc_host] sim %.2f s%s  real-time factor %.1f\n", sim,
+        std::string notes;
+        for (const auto& inst : graph.instances)
+          if (const char* p = inst->component->progress()) notes += std::string("  ") + inst->name + ": " + p;
+        std::fprintf(stderr, "[wbc_host] sim %.2f s%s  real-time factor %.1f%s\n", sim,
                      duration ? (" / " + Summary::number(*duration) + " s").c_str() : "",
-                     sim / wall);
+                     sim / wall, notes.c_str());
       }
     });
 

@@ -220,6 +220,11 @@ void LipmPlanner::update(const Tick& tick) {
     if (s.foot_contact[step_foot_[j]]) ++steps_completed_;
     checked_step_ = j;
   }
+  phase_text_.store(sup.plan_done                           ? "standing after the plan"
+                    : sup.phase == SupportPhase::LeftSupport  ? "left support"
+                    : sup.phase == SupportPhase::RightSupport ? "right support"
+                                                              : "double support",
+                    std::memory_order_relaxed);
   if (k + 1 >= end_tick_) tick.request_stop("plan done");
 }
 

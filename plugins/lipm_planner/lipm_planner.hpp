@@ -10,6 +10,7 @@
 // y. After the last step the ZMP goes to the middle of the feet; the run ends `settle_time` later.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ class LipmPlanner : public Component {
   void start() override;
   void update(const Tick& tick) override;
   void summarize(Summary& s) const override;
+  const char* progress() const override { return phase_text_.load(std::memory_order_relaxed); }
 
   // For tests: the ZMP reference at time t (after the first update).
   Eigen::Vector2d zmp_reference(double t) const;
@@ -75,6 +77,7 @@ class LipmPlanner : public Component {
   int steps_completed_ = 0;
   int checked_step_ = -1;
   long long end_tick_ = 0;
+  std::atomic<const char*> phase_text_{"not started"};
 };
 
 }  // namespace wbc::plugins

@@ -149,6 +149,15 @@ TEST(Walk, LogHoldsWhatTheFiguresNeed) {
     }
 }
 
+TEST(Walk, ProgressLineShowsThePhase) {
+  // Progress starts after 2 s of wall time; --realtime makes the run last that long.
+  RunResult r = run_command("cd " + kRoot + " && " + kHost +
+                            " configs/graphs/walk_qp_only.xml --realtime --duration 2.6");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("[wbc_host] sim 2."));
+  EXPECT_THAT(r.err, ::testing::ContainsRegex("planner: (double|left|right) support"));
+}
+
 TEST(Walk, Deterministic) {
   Walk a = walk("det_a", "--set planner.steps=2");
   Walk b = walk("det_b", "--set planner.steps=2");

@@ -41,6 +41,10 @@ class Component {
   virtual void stop() {}
   // Keys this component adds to the run summary.
   virtual void summarize(Summary&) const {}
+  // A short word on where the run is ("left support", ...) for the host's progress line, or
+  // null. Called from another thread while update() runs: return a string literal kept in an
+  // std::atomic<const char*>, nothing else.
+  virtual const char* progress() const { return nullptr; }
 
  protected:
   // Seconds between two updates of this component (graph rate / its rate); set before configure.
