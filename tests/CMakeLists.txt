@@ -95,7 +95,8 @@ target_compile_definitions(wbc_tests PRIVATE
   WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
   WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
-add_dependencies(wbc_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set wbc_plugin_qp_solver)
+add_dependencies(wbc_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set wbc_plugin_qp_solver
+  wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
 gtest_discover_tests(wbc_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
 
 add_executable(walk_tests wbc/test_walk.cpp)

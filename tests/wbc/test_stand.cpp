@@ -137,6 +137,29 @@ TEST(Stand, RecordWritesEveryQp) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Walk, NoAllocationWhileWalking) {
+  // Through lift-offs, single and double support, touchdowns: walk_impedance (which includes
+  // walk_qp_only) from the first swing to the third step.
+  TypeRegistry reg;
+  PluginLoader loader(reg);
+  loader.load_dir(WBC_TEST_PLUGIN_DIR, true);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(kRoot);
+  Graph g = build_graph(load_graph_file("configs/graphs/walk_impedance.xml"), reg);
+  configure_graph(g);
+  std::filesystem::current_path(cwd);
+  Executor ex(g, ExecutorOptions{});
+  ex.start();
+  for (int i = 0; i < 900; ++i) ex.step();
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int i = 0; i < 2000; ++i) ex.step();  // t = 0.9 ... 2.9 s: steps 1 to 3
+  g_count_allocs = false;
+  EXPECT_EQ(g_allocs.load(), 0) << "allocations in 2000 walking ticks";
+  EXPECT_EQ(ex.stop_reason(), nullptr);
+  ex.stop();
+}
+
 TEST(Stand, NoAllocationInAControllerTick) {
   TypeRegistry reg;
   PluginLoader loader(reg);
