@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +79,18 @@ inline RunResult run_command(const std::string& cmd) {
   r.err = read_file(dir / "err");
   std::filesystem::remove_all(dir);
   return r;
+}
+
+// A number from a summary JSON text: "key": N, or element `index` of "key": [a, b, c].
+inline double summary_number(const std::string& s, const std::string& key, int index = -1) {
+  auto p = s.find("\"" + key + "\": ");
+  if (p == std::string::npos) return NAN;
+  p += key.size() + 4;
+  if (index >= 0) {
+    p = s.find('[', p) + 1;
+    for (int i = 0; i < index; ++i) p = s.find(',', p) + 1;
+  }
+  return std::strtod(s.c_str() + p, nullptr);
 }
 
 }  // namespace wbc::test

@@ -15,6 +15,7 @@
 #include "goldfarb_idnani.hpp"
 
 #include "support/counting_new.hpp"
+#include "support/walk_log.hpp"
 
 using namespace wbc;
 using namespace wbc::test;
@@ -40,12 +41,6 @@ HostRun run_stand(const std::string& name, const std::string& args) {
   return h;
 }
 
-double summary_number(const std::string& s, const std::string& key) {
-  auto p = s.find("\"" + key + "\": ");
-  if (p == std::string::npos) return NAN;
-  return std::strtod(s.c_str() + p + key.size() + 4, nullptr);
-}
-
 TEST(Stand, TwentySecondsOnFlatGround) {
   HostRun h = run_stand("20s", "");
   ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
@@ -55,29 +50,12 @@ TEST(Stand, TwentySecondsOnFlatGround) {
   EXPECT_LT(summary_number(h.summary, "max_base_tilt_deg"), 1.0);
 }
 
-// Columns of a --log CSV by name.
-std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  std::string line;
-  std::getline(f, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(f, line)) {
-    std::stringstream ls(line);
-    std::string v;
-    for (size_t i = 0; i < names.size() && std::getline(ls, v, ','); ++i) cols[names[i]].push_back(std::stod(v));
-  }
-  return cols;
-}
-
 TEST(Stand, TracksALateralCoMSine) {
   auto log = temp_dir("stand_sine_log");
   HostRun h = run_stand("sine", "--duration 10 --set ref.amplitude=0.02 --set ref.frequency=0.5 --log " + log.string());
   ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
   EXPECT_THAT(h.summary, HasSubstr("\"fell\": false"));
-  auto c = read_csv(log / "tasks.status.csv");
+  Columns c = read_csv((log / "tasks.status.csv").string());
   ASSERT_EQ(c["time"].size(), 10000u);
   double sq = 0, ymin = 1, ymax = -1;
   for (size_t i = 0; i < c["time"].size(); ++i) {

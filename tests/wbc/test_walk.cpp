@@ -17,17 +17,6 @@ namespace {
 const std::string kRoot = WBC_TEST_SOURCE_DIR;
 const std::string kHost = WBC_TEST_HOST;
 
-double summary_number(const std::string& s, const std::string& key, int index = -1) {
-  auto p = s.find("\"" + key + "\": ");
-  if (p == std::string::npos) return NAN;
-  p += key.size() + 4;
-  if (index >= 0) {
-    p = s.find('[', p) + 1;
-    for (int i = 0; i < index; ++i) p = s.find(',', p) + 1;
-  }
-  return std::strtod(s.c_str() + p, nullptr);
-}
-
 struct Walk {
   RunResult r;
   std::string summary;
