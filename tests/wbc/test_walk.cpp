@@ -147,6 +147,25 @@ TEST(Walk, ProgressLineShowsThePhase) {
   EXPECT_THAT(r.err, ::testing::ContainsRegex("planner: (double|left|right) support"));
 }
 
+TEST(Walk, PaperFiguresAndTableFromTwoLogs) {
+  Walk qp = walk("fig_qp", "--set planner.steps=2");
+  auto dir = temp_dir("fig_imp");
+  RunResult imp = run_command("cd " + kRoot + " && " + kHost +
+                              " configs/graphs/walk_impedance.xml --quiet --set planner.steps=2 --log " +
+                              (dir / "log").string());
+  ASSERT_EQ(qp.r.exit_code, 0);
+  ASSERT_EQ(imp.exit_code, 0) << imp.err;
+  RunResult r = run_command("/usr/bin/python3 " + kRoot + "/tools/paper_figures.py " + qp.log.string() + " " +
+                            (dir / "log").string() + " -o " + (dir / "fig").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"fig4_contact_force.png", "fig5_swing_z.png", "fig6_foot_roll.png"})
+    EXPECT_GT(std::filesystem::file_size(dir / "fig" / f), 20000u) << f;
+  const std::string table = read_file(dir / "fig" / "table.md");
+  EXPECT_THAT(table, ::testing::ContainsRegex("\\| QP only \\| [0-9]+\\.[0-9] \\| [0-9]+ \\| 4\\.40 \\|"));
+  EXPECT_THAT(table, HasSubstr("| with impedance |"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Walk, Deterministic) {
   Walk a = walk("det_a", "--set planner.steps=2");
   Walk b = walk("det_b", "--set planner.steps=2");
