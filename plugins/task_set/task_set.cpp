@@ -22,7 +22,8 @@ void TaskSet::declare(Interface& io) {
   io.param("mu", mu_, 0.7).range(0.01, 5).doc("friction coefficient of the pyramids (eq. 8)");
   io.param("edges", edges_, 4).range(3, 16).doc("pyramid edges m per contact point (eq. 8)");
   io.param("w_com", w_com_, 10.0).min(0).doc("weight of the linear momentum rate task (W1)");
-  io.param("w_angmom", w_angmom_, 0.1).min(0).doc("weight of the angular momentum rate task (W1)");
+  io.param("w_angmom", w_angmom_, 2.0).min(0)
+      .doc("weight of the angular momentum rate task (W1); it holds the CoP to the plan");
   io.param("w_pelvis", w_pelvis_, 10.0).min(0).doc("weight of the pelvis (body) orientation task");
   io.param("w_torso", w_torso_, 2.0).min(0).doc("weight of the torso (trunk) orientation task");
   io.param("w_swing", w_swing_, 100.0).min(0).doc("weight of the swing-foot task");

@@ -166,6 +166,50 @@ TEST(Walk, PaperFiguresAndTableFromTwoLogs) {
   std::filesystem::remove_all(dir);
 }
 
+// The obstacle experiments (configs/scenes/step_obstacle.xml: a box under the right foot's
+// first landing, unknown to the controller). The paper: QP only 4 cm, with impedance 5 cm.
+Walk obstacle(const std::string& name, const std::string& graph, double height) {
+  Walk w;
+  auto dir = temp_dir("obstacle_" + name);
+  w.log = dir / "log";
+  w.r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/" + graph +
+                    " --quiet --set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=" +
+                    std::to_string(height) + " --summary " + (dir / "s.json").string());
+  w.summary = read_file(dir / "s.json");
+  return w;
+}
+
+TEST(Obstacle, WithImpedanceFiveCentimetres) {
+  Walk w = obstacle("imp5", "walk_impedance.xml", 0.05);
+  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
+  EXPECT_GE(summary_number(w.summary, "impedance_contacts_detected"), 1);
+}
+
+TEST(Obstacle, QpOnlyThreeCentimetres) {
+  // Our baseline's margin today (the paper's is 4 cm; see README "Obstacle sweeps").
+  Walk w = obstacle("qp3", "walk_qp_only.xml", 0.03);
+  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
+}
+
+TEST(Obstacle, ImpedanceSoftensTheLanding) {
+  // Same 2 cm box, both controllers succeed; the compensator lowers the peak contact force.
+  Walk qp = obstacle("soft_qp", "walk_qp_only.xml", 0.02);
+  Walk imp = obstacle("soft_imp", "walk_impedance.xml", 0.02);
+  ASSERT_THAT(qp.summary, HasSubstr("\"success\": true"));
+  ASSERT_THAT(imp.summary, HasSubstr("\"success\": true"));
+  auto peak = [](const std::string& s) {
+    auto p = s.find("\"peak_foot_force_z_n\": {\"left\": ");
+    double left = std::strtod(s.c_str() + p + 31, nullptr);
+    double right = std::strtod(s.c_str() + s.find("\"right\": ", p) + 9, nullptr);
+    return std::max(left, right);
+  };
+  const double pq = peak(qp.summary), pi = peak(imp.summary);
+  std::printf("peak F/T z on a 2 cm box: QP only %.0f N, with impedance %.0f N\n", pq, pi);
+  EXPECT_LT(pi, 0.8 * pq);
+}
+
 TEST(Walk, Deterministic) {
   Walk a = walk("det_a", "--set planner.steps=2");
   Walk b = walk("det_b", "--set planner.steps=2");
