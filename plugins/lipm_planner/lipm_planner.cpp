@@ -22,7 +22,7 @@ void LipmPlanner::declare(Interface& io) {
   io.param("initial_double_support", initial_ds_, 1.0).unit("s").range(0.1, 10)
       .doc("double support before the first step");
   io.param("settle_time", settle_, 2.0).unit("s").range(0, 100).doc("standing after the last step");
-  io.param("lift_height", lift_, 0.06).unit("m").range(0, 0.4).doc("swing-foot apex above the higher end");
+  io.param("lift_height", lift_, 0.12).unit("m").range(0, 0.4).doc("swing-foot apex above the higher end");
   io.param("touchdown_velocity", touchdown_velocity_, -0.1).unit("m/s").range(-2, 0)
       .doc("planned vertical sole velocity at touchdown");
   io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");

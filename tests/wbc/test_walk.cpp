@@ -186,6 +186,20 @@ TEST(Obstacle, WithImpedanceFiveCentimetres) {
   EXPECT_GE(summary_number(w.summary, "impedance_contacts_detected"), 1);
 }
 
+TEST(Obstacle, WithImpedanceFiveCentimetresTilted) {
+  // 5 cm boxes tilted ±20° about x, −20° and 10° about y. +20° about y (the near edge 10 cm
+  // up) still falls, see the README.
+  for (const char* tilt : {"tilt_x_deg=20", "tilt_x_deg=-20", "tilt_y_deg=-20", "tilt_y_deg=10"}) {
+    auto dir = temp_dir(std::string("tilt_") + tilt);
+    RunResult r = run_command("cd " + kRoot + " && " + kHost +
+                              " configs/graphs/walk_impedance.xml --quiet --set sim.scene=configs/scenes/step_obstacle.xml"
+                              " --set sim.scene.obstacle.height=0.05 --set sim.scene.obstacle." + tilt +
+                              " --summary " + (dir / "s.json").string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(read_file(dir / "s.json"), HasSubstr("\"success\": true")) << tilt;
+  }
+}
+
 TEST(Obstacle, QpOnlyThreeCentimetres) {
   // Our baseline's margin today (the paper's is 4 cm; see README "Obstacle sweeps").
   Walk w = obstacle("qp3", "walk_qp_only.xml", 0.03);
