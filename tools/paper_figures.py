@@ -10,27 +10,16 @@ OUT/fig6_foot_roll.png (sole roll angle, rate, acceleration) and OUT/table.md (e
 sum |tau . qd| dt over the run and peak F/T z force per controller).
 """
 import argparse
-import csv
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from wbc_log import read_columns as read  # noqa: E402
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    if not os.path.exists(path):
-        sys.exit(f"paper_figures: {path} not found (run wbc_host with --log)")
-    with open(path) as f:
-        rows = csv.reader(f)
-        names = next(rows)
-        cols = {n: [] for n in names}
-        for r in rows:
-            for n, v in zip(names, r):
-                cols[n].append(float(v))
-    return cols
 
 
 def derivative(t, x):

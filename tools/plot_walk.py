@@ -5,25 +5,16 @@ heights (desired and actual), vertical foot forces, with the support phases shad
     /usr/bin/python3 tools/plot_walk.py LOG_DIR [-o walk.png]
 """
 import argparse
-import csv
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from wbc_log import read_columns as read  # noqa: E402
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path) as f:
-        rows = csv.reader(f)
-        names = next(rows)
-        cols = {n: [] for n in names}
-        for r in rows:
-            for n, v in zip(names, r):
-                cols[n].append(float(v))
-    return cols
 
 
 def find(log, suffix):

@@ -50,8 +50,7 @@ class Reader {
  public:
   explicit Reader(GraphSpec& out) : out_(out) {}
 
-  void read_text(const std::string& text, const std::string& name, const std::string& base_dir,
-                 bool top) {
+  void read_text(const std::string& text, const std::string& name, const std::string& base_dir) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
       // "XML_ERROR_MISMATCHED_ELEMENT" -> "mismatched element", then tinyxml2's detail, if any.
@@ -68,10 +67,10 @@ class Reader {
     }
     const XMLElement* root = doc.RootElement();
     if (!root) throw ConfigError({name, 1, ""}, "malformed XML: no root element");
-    read_graph(*root, name, base_dir, top);
+    read_graph(*root, name, base_dir);
   }
 
-  void read_file(const std::string& path, const SourceLoc* from, bool top) {
+  void read_file(const std::string& path, const SourceLoc* from) {
     std::error_code ec;
     fs::path p = fs::absolute(path, ec).lexically_normal();
     if (!fs::is_regular_file(p, ec)) {
@@ -88,7 +87,7 @@ class Reader {
     while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
     std::fclose(f);
     stack_.push_back(p.string());
-    read_text(text, from ? display_name(p) : path, p.parent_path().string(), top);
+    read_text(text, from ? display_name(p) : path, p.parent_path().string());
     stack_.pop_back();
   }
 
@@ -171,8 +170,7 @@ class Reader {
     c->params[o.target.substr(dot + 1)] = {o.value, o.loc};
   }
 
-  void read_graph(const XMLElement& root, const std::string& file, const std::string& base_dir,
-                  bool top) {
+  void read_graph(const XMLElement& root, const std::string& file, const std::string& base_dir) {
     if (std::string(root.Name()) != "graph")
       throw ConfigError(loc(file, root),
                         "root element must be <graph>, got <" + std::string(root.Name()) + ">");
@@ -195,7 +193,7 @@ class Reader {
         fs::path p = required(*e, file, "file");
         if (p.is_relative()) p = fs::path(base_dir) / p;
         SourceLoc at = loc(file, *e);
-        read_file(p.string(), &at, false);
+        read_file(p.string(), &at);
         for (const XMLElement* s = e->FirstChildElement(); s; s = s->NextSiblingElement()) {
           if (std::string(s->Name()) != "set")
             throw ConfigError(loc(file, *s), "unknown element <" + std::string(s->Name()) +
@@ -243,7 +241,6 @@ class Reader {
     for (const auto& s : sets) apply(s);
     if (rate) out_.rate_hz = *rate;
     if (duration) out_.duration_s = duration;
-    (void)top;
   }
 
   void read_component(const XMLElement& e, const std::string& file) {
@@ -286,7 +283,7 @@ class Reader {
 GraphSpec load_graph_file(const std::string& path) {
   GraphSpec spec;
   spec.file = path;
-  Reader(spec).read_file(path, nullptr, true);
+  Reader(spec).read_file(path, nullptr);
   return spec;
 }
 
@@ -294,7 +291,7 @@ GraphSpec load_graph_text(const std::string& text, const std::string& name,
                           const std::string& base_dir) {
   GraphSpec spec;
   spec.file = name;
-  Reader(spec).read_text(text, name, base_dir, true);
+  Reader(spec).read_text(text, name, base_dir);
   return spec;
 }
 

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc::plugins {

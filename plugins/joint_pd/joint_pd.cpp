@@ -1,6 +1,5 @@
 #include "joint_pd.hpp"
 
-#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 #include "wbc/model/robot_description.hpp"
 

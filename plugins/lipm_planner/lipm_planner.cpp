@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc::plugins {
@@ -122,7 +121,6 @@ void LipmPlanner::make_plan(const RobotState& s) {
   const long pre = static_cast<long>(gains_.Gp.size());
   for (long k = -pre; k < 0; ++k) preview_step(k);
   end_tick_ = std::llround((initial_ds_ + steps_ * step_time_ + settle_) / dt_);
-  planned_ = true;
 }
 
 Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
@@ -163,7 +161,6 @@ void LipmPlanner::start() {
 
 void LipmPlanner::update(const Tick& tick) {
   const RobotState& s = *state_;
-  if (!planned_) make_plan(s);
   const long k = static_cast<long>(tick.index);
   const Eigen::Vector2d pk = zmp_at(k);
   CentroidalReference& r = *com_ref_;

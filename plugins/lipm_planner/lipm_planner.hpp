@@ -63,7 +63,6 @@ class LipmPlanner : public Component {
   double zc_ = 0, ground_z_ = 0, dt_ = 0.001;
 
   // plan (sized in configure, filled at the first tick)
-  bool planned_ = false;
   std::vector<Eigen::Vector2d> zmp_;      // ZMP reference per tick, plus the preview horizon
   std::vector<Eigen::Vector3d> targets_;  // sole target of each step
   std::vector<int> step_foot_;

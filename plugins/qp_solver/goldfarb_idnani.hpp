@@ -68,7 +68,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::VectorXd gr_, br_, dr_, lbr_, ubr_, xr_, xfull_;
   std::vector<int> free_of_, index_of_free_;
   Eigen::MatrixXd L_, J_, R_;
-  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, x0_, res_, ineq_;
+  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_;
   Eigen::MatrixXd D_;  // n x meq: Jᵀ Aᵀ, then its QR
   std::vector<int> eq_rows_;
   std::vector<int> active_;       // active set, in order; equality i is -1 - i

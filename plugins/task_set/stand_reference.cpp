@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc::plugins {

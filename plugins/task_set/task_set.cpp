@@ -5,7 +5,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc::plugins {
@@ -62,6 +61,7 @@ void TaskSet::configure() {
   for (int k = 0; k < 2; ++k) {
     const FootDesc& f = r.feet[k];
     sole_[k] = model_.frame(r.sites[f.sole_site].name);
+    ft_[k] = model_.frame(r.sites[f.ft_site].name);
     for (int c = 0; c < 4; ++c) corner_[k][c] = FrameRef{f.body, f.contacts[c], Eigen::Matrix3d::Identity()};
   }
   q_.setZero(model_.nq);
@@ -220,9 +220,7 @@ void TaskSet::update(const Tick& tick) {
   double z0 = 0;
   int nsup = 0;
   for (int k = 0; k < 2; ++k) {
-    const FrameRef ft{m.description.sites[m.description.feet[k].ft_site].body,
-                      m.description.sites[m.description.feet[k].ft_site].pos,
-                      m.description.sites[m.description.feet[k].ft_site].quat.toRotationMatrix()};
+    const FrameRef& ft = ft_[k];
     const Eigen::Matrix3d Rs = frame_rotation(m, d, ft);
     const Eigen::Vector3d ps = frame_position(m, d, ft);
     const Eigen::Vector3d fk = Rs * Eigen::Vector3d(s.foot_wrench[k].force.data());

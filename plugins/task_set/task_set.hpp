@@ -54,7 +54,7 @@ class TaskSet : public Component {
   Model model_;
   std::unique_ptr<Data> data_;
   int nv_ = 0, nj_ = 0, nb_ = 0, n_ = 0;
-  FrameRef pelvis_, torso_, sole_[2], corner_[2][4];
+  FrameRef pelvis_, torso_, sole_[2], ft_[2], corner_[2][4];
   Eigen::VectorXd q_, v_, qref_;
   Matrix6Xd J6_;
   Eigen::MatrixXd Jc_, JcU_;          // one corner's 3 x nv; all corners' Jᵀ U (nv x nb)

@@ -81,6 +81,26 @@ inline RunResult run_command(const std::string& cmd) {
   return r;
 }
 
+// A run of the real wbc_host from the source tree: DIR/s.json is the summary, DIR/log the
+// --log directory when asked for.
+struct GraphRun {
+  RunResult r;
+  std::string summary;
+  std::filesystem::path dir, log;
+};
+
+inline GraphRun run_graph(const std::string& root, const std::string& host, const std::string& graph,
+                          const std::string& name, const std::string& args, bool with_log) {
+  GraphRun g;
+  g.dir = temp_dir(name);
+  g.log = g.dir / "log";
+  g.r = run_command("cd " + root + " && " + host + " " + graph + " --quiet --summary " +
+                    (g.dir / "s.json").string() + (with_log ? " --log " + g.log.string() : std::string()) +
+                    " " + args);
+  g.summary = read_file(g.dir / "s.json");
+  return g;
+}
+
 // A number from a summary JSON text: "key": N, or element `index` of "key": [a, b, c].
 inline double summary_number(const std::string& s, const std::string& key, int index = -1) {
   auto p = s.find("\"" + key + "\": ");

@@ -26,19 +26,10 @@ namespace {
 const std::string kRoot = WBC_TEST_SOURCE_DIR;
 const std::string kHost = WBC_TEST_HOST;
 
-struct HostRun {
-  RunResult r;
-  std::string summary;
-  std::filesystem::path dir;
-};
+using HostRun = GraphRun;
 
 HostRun run_stand(const std::string& name, const std::string& args) {
-  HostRun h;
-  h.dir = temp_dir("stand_" + name);
-  h.r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/stand.xml --quiet --summary " +
-                    (h.dir / "s.json").string() + " " + args);
-  h.summary = read_file(h.dir / "s.json");
-  return h;
+  return run_graph(kRoot, kHost, "configs/graphs/stand.xml", "stand_" + name, args, false);
 }
 
 TEST(Stand, TwentySecondsOnFlatGround) {

@@ -17,20 +17,10 @@ namespace {
 const std::string kRoot = WBC_TEST_SOURCE_DIR;
 const std::string kHost = WBC_TEST_HOST;
 
-struct Walk {
-  RunResult r;
-  std::string summary;
-  std::filesystem::path log;
-};
+using Walk = GraphRun;
 
 Walk walk(const std::string& name, const std::string& args) {
-  Walk w;
-  auto dir = temp_dir("walk_" + name);
-  w.log = dir / "log";
-  w.r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_qp_only.xml --quiet --summary " +
-                    (dir / "s.json").string() + " --log " + w.log.string() + " " + args);
-  w.summary = read_file(dir / "s.json");
-  return w;
+  return run_graph(kRoot, kHost, "configs/graphs/walk_qp_only.xml", "walk_" + name, args, true);
 }
 
 void expect_reached_plan_end(const Walk& w) {
@@ -169,14 +159,10 @@ TEST(Walk, PaperFiguresAndTableFromTwoLogs) {
 // The obstacle experiments (configs/scenes/step_obstacle.xml: a box under the right foot's
 // first landing, unknown to the controller). The paper: QP only 4 cm, with impedance 5 cm.
 Walk obstacle(const std::string& name, const std::string& graph, double height) {
-  Walk w;
-  auto dir = temp_dir("obstacle_" + name);
-  w.log = dir / "log";
-  w.r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/" + graph +
-                    " --quiet --set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=" +
-                    std::to_string(height) + " --summary " + (dir / "s.json").string());
-  w.summary = read_file(dir / "s.json");
-  return w;
+  return run_graph(kRoot, kHost, "configs/graphs/" + graph, "obstacle_" + name,
+                   "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=" +
+                       std::to_string(height),
+                   false);
 }
 
 TEST(Obstacle, WithImpedanceFiveCentimetres) {
