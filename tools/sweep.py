@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Obstacle sweep over wbc_host runs: a grid of obstacle height x tilt_x x tilt_y x controller x
 backend on configs/scenes/step_obstacle.xml, run in parallel on all cores, with a progress line.
+A negative height is a step-down: configs/scenes/step_down.xml with the pit that deep (untilted
+only; tilted negative heights are skipped).
 Writes OUT/sweep.csv (one summary per run), OUT/margins.md (per controller, tilt and backend: the
 largest height up to which every run succeeded) and OUT/heatmap.png (success and peak force /
 weight).
 
     /usr/bin/python3 tools/sweep.py --heights 0,0.01,0.02,0.03,0.04,0.05 --out out/sweep
     /usr/bin/python3 tools/sweep.py --heights 0.05 --tilt-x 0,10,20 --controllers impedance
+    /usr/bin/python3 tools/sweep.py --heights=-0.04,-0.03,-0.02,-0.01,0   # step-downs
     /usr/bin/python3 tools/sweep.py ... --set tasks.swing_kp=100 --set tasks.swing_kd=20
 
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
@@ -34,12 +37,14 @@ def floats(text):
 def run_one(host, job, extra, tmp):
     h, tx, ty, ctrl, backend = job
     summary = os.path.join(tmp, f"{ctrl}_{backend}_{h}_{tx}_{ty}.json")
-    cmd = [host, GRAPHS[ctrl], "--quiet", "--summary", summary,
-           "--set", "sim.scene=configs/scenes/step_obstacle.xml",
-           "--set", f"sim.scene.obstacle.height={h}",
-           "--set", f"sim.scene.obstacle.tilt_x_deg={tx}",
-           "--set", f"sim.scene.obstacle.tilt_y_deg={ty}",
-           "--set", f"sim.backend={backend}"]
+    cmd = [host, GRAPHS[ctrl], "--quiet", "--summary", summary, "--set", f"sim.backend={backend}"]
+    if h < 0:
+        cmd += ["--set", "sim.scene=configs/scenes/step_down.xml", "--set", f"sim.scene.ground_z={h}"]
+    else:
+        cmd += ["--set", "sim.scene=configs/scenes/step_obstacle.xml",
+                "--set", f"sim.scene.obstacle.height={h}",
+                "--set", f"sim.scene.obstacle.tilt_x_deg={tx}",
+                "--set", f"sim.scene.obstacle.tilt_y_deg={ty}"]
     for s in extra:
         cmd += ["--set", s]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
@@ -63,21 +68,27 @@ def run_one(host, job, extra, tmp):
 
 
 def margins(rows):
-    """Per controller, backend and tilt: the margin (the largest height such that every height up
-    to it succeeded) and every height that succeeded."""
-    out = ["| controller | backend | tilt x (deg) | tilt y (deg) | margin: all heights up to (m) | succeeded at (m) |",
-           "|---|---|---|---|---|---|"]
+    """Per controller, backend and tilt: the margin (the largest height such that every height from
+    0 up to it succeeded; for step-downs the deepest pit such that every depth down to it
+    succeeded) and every height that succeeded."""
+    out = ["| controller | backend | tilt x (deg) | tilt y (deg) | margin: all heights up to (m) | "
+           "step-down margin: all depths down to (m) | succeeded at (m) |",
+           "|---|---|---|---|---|---|---|"]
     keys = sorted({(r["controller"], r["backend"], r["tilt_x_deg"], r["tilt_y_deg"]) for r in rows})
     for k in keys:
         runs = sorted((r["height_m"], bool(r.get("success"))) for r in rows
                       if (r["controller"], r["backend"], r["tilt_x_deg"], r["tilt_y_deg"]) == k)
-        margin = None
-        for h, ok in runs:
-            if not ok:
-                break
-            margin = h
+        def reach(seq):
+            m = None
+            for h, ok in seq:
+                if not ok:
+                    break
+                m = h
+            return "none" if m is None else f"{m:g}"
+        up = reach([r for r in runs if r[0] >= 0])
+        down = reach([r for r in reversed(runs) if r[0] <= 0]) if any(h < 0 for h, _ in runs) else "-"
         good = ", ".join(f"{h:g}" for h, ok in runs if ok) or "none"
-        out.append(f"| {k[0]} | {k[1]} | {k[2]:g} | {k[3]:g} | {'none' if margin is None else f'{margin:g}'} | {good} |")
+        out.append(f"| {k[0]} | {k[1]} | {k[2]:g} | {k[3]:g} | {up} | {down} | {good} |")
     return "\n".join(out) + "\n"
 
 
@@ -102,7 +113,7 @@ def heatmap(rows, path):
                            vmin=0 if mi == 0 else None, vmax=1 if mi == 0 else None)
             ax.set_xticks(range(len(heights)), [f"{h:g}" for h in heights])
             ax.set_yticks(range(len(tilts)), [f"{a:g},{b:g}" for a, b in tilts])
-            ax.set_xlabel("obstacle height [m]")
+            ax.set_xlabel("obstacle height [m] (< 0: step-down)")
             ax.set_ylabel("tilt x,y [deg]")
             ax.set_title(f"{g[0]} / {g[1]}: {'success' if mi == 0 else 'peak force / weight'}", fontsize=9)
             fig.colorbar(im, ax=ax)
@@ -128,7 +139,8 @@ def main():
             sys.exit(f"--controllers: unknown controller '{c}' (known: {', '.join(GRAPHS)})")
     if not os.path.exists(a.host):
         sys.exit(f"--host: {a.host} not found (build first)")
-    jobs = list(itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls, a.backends.split(",")))
+    jobs = [j for j in itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls,
+                                         a.backends.split(",")) if j[0] >= 0 or (j[1] == 0 and j[2] == 0)]
     os.makedirs(a.out, exist_ok=True)
     rows, t0 = [], time.time()
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as pool:

@@ -56,9 +56,9 @@ void MujocoBackend::load(const RobotDescription& robot, const Scene& scene, cons
     g->SetAttribute("rgba", "0.6 0.55 0.5 1");
     world->InsertFirstChild(g);
   };
-  add_geom("ground", "plane", "0 0 1", "0 0 0", "1 0 0 0");
+  add_geom("ground", "plane", "0 0 1", "0 0 " + fmt(scene.ground_z), "1 0 0 0");
   for (const auto& b : scene.boxes) {
-    BoxSolid solid = box_solid(b);
+    BoxSolid solid = box_solid(b, scene.ground_z);
     Eigen::Quaterniond q(solid.rotation);
     add_geom("box_" + b.name, "box", fmt3(solid.half_size), fmt3(solid.centre),
              fmt(q.w()) + " " + fmt(q.x()) + " " + fmt(q.y()) + " " + fmt(q.z()));

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -17,17 +18,31 @@ SceneBox* Scene::find(const std::string& name) {
   return nullptr;
 }
 
-BoxSolid box_solid(const SceneBox& b) {
+BoxSolid box_solid(const SceneBox& b, double ground_z) {
   const double deg = std::numbers::pi / 180.0;
   Eigen::Matrix3d R = (Eigen::AngleAxisd(b.tilt_y_deg * deg, Eigen::Vector3d::UnitY()) *
                        Eigen::AngleAxisd(b.tilt_x_deg * deg, Eigen::Vector3d::UnitX()))
                           .toRotationMatrix();
-  const double hz = 0.5 * kBoxDepth;
+  const double hz = 0.5 * (kBoxDepth + std::max(0.0, -ground_z));
   Eigen::Vector3d top(b.x, b.y, b.height);
   return {top - R * Eigen::Vector3d(0, 0, hz), Eigen::Vector3d(0.5 * b.size_x, 0.5 * b.size_y, hz), R};
 }
 
 namespace {
+
+constexpr double kGroundMin = -0.3, kGroundMax = 0.0;
+
+std::string parse_number(const std::string& what, const std::string& text, double min, double max, double& out) {
+  double v = 0;
+  auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
+    return what + " expects a number, got '" + text + "'";
+  if (v < min || v > max)
+    return what + " = " + text + " is out of range [" + std::to_string(min).substr(0, 6) + ", " +
+           std::to_string(max).substr(0, 6) + "]" + (min > 0 ? " (sizes must be positive)" : "");
+  out = v;
+  return {};
+}
 
 struct Attr {
   const char* name;
@@ -37,7 +52,7 @@ struct Attr {
 const Attr kAttrs[] = {
     {"x", &SceneBox::x, -1e3, 1e3},
     {"y", &SceneBox::y, -1e3, 1e3},
-    {"height", &SceneBox::height, -0.25, 1.0},
+    {"height", &SceneBox::height, -0.3, 1.0},
     {"size_x", &SceneBox::size_x, 1e-3, 100},
     {"size_y", &SceneBox::size_y, 1e-3, 100},
     {"tilt_x_deg", &SceneBox::tilt_x_deg, -60, 60},
@@ -47,16 +62,7 @@ const Attr kAttrs[] = {
 std::string set_attr(SceneBox& box, const std::string& attr, const std::string& text) {
   for (const auto& a : kAttrs) {
     if (attr != a.name) continue;
-    double v = 0;
-    auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
-      return "box '" + box.name + "' " + attr + " expects a number, got '" + text + "'";
-    if (v < a.min || v > a.max)
-      return "box '" + box.name + "' " + attr + " = " + text + " is out of range [" +
-             std::to_string(a.min).substr(0, 6) + ", " + std::to_string(a.max).substr(0, 6) + "]" +
-             (a.min > 0 ? " (sizes must be positive)" : "");
-    box.*a.field = v;
-    return {};
+    return parse_number("box '" + box.name + "' " + attr, text, a.min, a.max, box.*a.field);
   }
   std::string list;
   for (const auto& a : kAttrs) list += (list.empty() ? "" : ", ") + std::string(a.name);
@@ -66,8 +72,9 @@ std::string set_attr(SceneBox& box, const std::string& attr, const std::string& 
 }  // namespace
 
 std::string set_box_attribute(Scene& scene, const std::string& box_attr, const std::string& value) {
+  if (box_attr == "ground_z") return parse_number("scene ground_z", value, kGroundMin, kGroundMax, scene.ground_z);
   size_t dot = box_attr.find('.');
-  if (dot == std::string::npos) return "expects scene.BOX.ATTRIBUTE";
+  if (dot == std::string::npos) return "expects scene.BOX.ATTRIBUTE or scene.ground_z";
   std::string name = box_attr.substr(0, dot);
   SceneBox* b = scene.find(name);
   if (!b) {
@@ -92,9 +99,13 @@ Scene load_scene(const std::string& path) {
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "scene")
     throw ConfigError(SourceLoc{path, root->GetLineNum(), ""}, "root element must be <scene>");
-  if (root->FirstAttribute())
-    throw ConfigError(SourceLoc{path, root->GetLineNum(), ""},
-                      "unknown attribute '" + std::string(root->FirstAttribute()->Name()) + "' on <scene>");
+  for (auto* a = root->FirstAttribute(); a; a = a->Next()) {
+    SourceLoc at{path, root->GetLineNum(), ""};
+    if (std::string(a->Name()) != "ground_z")
+      throw ConfigError(at, "unknown attribute '" + std::string(a->Name()) + "' on <scene> (allowed: ground_z)");
+    std::string err = parse_number("scene ground_z", a->Value(), kGroundMin, kGroundMax, s.ground_z);
+    if (!err.empty()) throw ConfigError(at, err);
+  }
   for (const auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     SourceLoc at{path, e->GetLineNum(), ""};
     if (std::string(e->Name()) != "box")

@@ -171,6 +171,23 @@ TEST(SceneFile, BoxGeometryAndOverrides) {
   EXPECT_THAT(set_box_attribute(s, "obstacle.size_x", "-0.1"), HasSubstr("out of range"));
 }
 
+TEST(SceneFile, GroundBelowZeroMakesAPit) {
+  Scene s = load_scene(kConfigs + "/scenes/step_down.xml");
+  EXPECT_DOUBLE_EQ(s.ground_z, -0.02);
+  ASSERT_EQ(s.boxes.size(), 4u);
+  EXPECT_EQ(set_box_attribute(s, "ground_z", "-0.1"), "");
+  EXPECT_DOUBLE_EQ(s.ground_z, -0.1);
+  for (const auto& box : s.boxes) {
+    // Platforms keep their tops at 0 and reach down past the lowered ground.
+    BoxSolid b = box_solid(box, s.ground_z);
+    EXPECT_NEAR(b.centre.z() + b.half_size.z(), 0.0, 1e-12) << box.name;
+    EXPECT_LT(b.centre.z() - b.half_size.z(), s.ground_z - 0.1) << box.name;
+  }
+  EXPECT_THAT(set_box_attribute(s, "ground_z", "0.1"), HasSubstr("scene ground_z = 0.1 is out of range"));
+  EXPECT_THAT(set_box_attribute(s, "ground_z", "deep"), HasSubstr("scene ground_z expects a number"));
+  EXPECT_THAT(set_box_attribute(s, "height", "1"), HasSubstr("expects scene.BOX.ATTRIBUTE or scene.ground_z"));
+}
+
 // Bad robot and scene files, through the real host: exit 2, one line naming file:line.
 RunResult host_run(const std::string& args) {
   return run_command("cd " + kConfigs + "/.. && " + kHost + " configs/graphs/pd_hold.xml --quiet --duration 0.01 " + args);

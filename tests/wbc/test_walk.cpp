@@ -187,10 +187,34 @@ TEST(Obstacle, WithImpedanceFiveCentimetresTilted) {
 }
 
 TEST(Obstacle, QpOnlyThreeCentimetres) {
-  // Our baseline's margin today (the paper's is 4 cm; see README "Obstacle sweeps").
+  // The baseline's margin with the default weights (see README "Obstacle sweeps").
   Walk w = obstacle("qp3", "walk_qp_only.xml", 0.03);
   ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
   EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
+}
+
+TEST(Obstacle, QpOnlyFourCentimetresWithTheStifferDoubleSupport) {
+  // The paper's baseline margin: 4 cm overcome, 5 cm not, with the angular momentum weight
+  // doubled in double support only (tasks.w_angmom_double=4; README "Obstacle sweeps").
+  for (double h : {0.04, 0.05}) {
+    Walk w = run_graph(kRoot, kHost, "configs/graphs/walk_qp_only.xml", "obstacle_qp_ds" + std::to_string(h),
+                       "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=" +
+                           std::to_string(h) + " --set tasks.w_angmom_double=4",
+                       false);
+    ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+    EXPECT_THAT(w.summary, HasSubstr(h < 0.045 ? "\"success\": true" : "\"success\": false")) << h;
+  }
+}
+
+TEST(Obstacle, StepDownOneCentimetre) {
+  // configs/scenes/step_down.xml: the right foot's first landing is 1 cm lower than planned.
+  // Both controllers recover (deeper pits: README "Step-down").
+  for (const char* graph : {"walk_qp_only.xml", "walk_impedance.xml"}) {
+    Walk w = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph, std::string("step_down_") + graph,
+                       "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=-0.01", false);
+    ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+    EXPECT_THAT(w.summary, HasSubstr("\"success\": true")) << graph;
+  }
 }
 
 TEST(Obstacle, ImpedanceSoftensTheLanding) {

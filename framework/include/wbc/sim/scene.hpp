@@ -1,6 +1,7 @@
 #pragma once
-// A simulated scene: flat ground at z = 0 plus named boxes (obstacles). Every backend builds the
-// same scene from this description.
+// A simulated scene: a flat ground plane (z = ground_z, 0 by default) plus named boxes (obstacles,
+// platforms). Every backend builds the same scene from this description. A ground below 0 with
+// platform boxes whose tops are at 0 makes a pit: a landing lower than planned.
 
 #include <Eigen/Core>
 #include <string>
@@ -11,7 +12,7 @@ namespace wbc {
 struct SceneBox {
   std::string name;
   double x = 0, y = 0;           // centre of the top face, m
-  double height = 0.04;          // top face centre above the ground, m
+  double height = 0.04;          // world z of the top face centre, m (the ground is at ground_z)
   double size_x = 0.3, size_y = 0.3;  // top face, m
   double tilt_x_deg = 0, tilt_y_deg = 0;  // about the world x, then the world y axis
   int line = 0;                  // where the scene file defines it
@@ -19,25 +20,27 @@ struct SceneBox {
 
 struct Scene {
   std::string file;
+  double ground_z = 0;           // world z of the ground plane, m
   std::vector<SceneBox> boxes;
   SceneBox* find(const std::string& name);
 };
 
-// A box as a solid: it reaches kBoxDepth below its top face so it stands on (in) the ground.
+// A box as a solid: it reaches kBoxDepth (plus the ground's depth below 0) below its top face, so
+// it stands on (in) the ground.
 struct BoxSolid {
   Eigen::Vector3d centre;
   Eigen::Vector3d half_size;
   Eigen::Matrix3d rotation;
 };
 inline constexpr double kBoxDepth = 0.3;
-BoxSolid box_solid(const SceneBox& box);
+BoxSolid box_solid(const SceneBox& box, double ground_z = 0);
 
-// Reads a scene file:  <scene> <box name="obstacle" x=".." y=".." height=".." size_x=".."
+// Reads a scene file:  <scene [ground_z=".."]> <box name="obstacle" x=".." y=".." height=".." size_x=".."
 // size_y=".." tilt_x_deg=".." tilt_y_deg=".."/> ... </scene>. Throws ConfigError("file:line: ...")
 // on malformed XML, unknown elements or attributes, non-numbers, negative sizes, duplicate names.
 Scene load_scene(const std::string& path);
-// Applies "BOX.attr" = value (the sim.scene.BOX.attr parameters). Returns an error message, or an
-// empty string.
+// Applies "BOX.attr" = value, or "ground_z" = value (the sim.scene.* parameters). Returns an error
+// message, or an empty string.
 std::string set_box_attribute(Scene& scene, const std::string& box_attr, const std::string& value);
 
 }  // namespace wbc
