@@ -23,7 +23,15 @@ wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_fil
   impedance_compensator/impedance_compensator.cpp impedance_compensator/plugin.cpp LIBRARIES wbc_model)
 target_include_directories(wbc_plugin_impedance_compensator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/impedance_compensator)
 
+# Fast DDS: the link library (settings, participant and topics, converters) and its plugin.
+add_library(wbc_dds SHARED dds_bridge/dds_settings.cpp dds_bridge/dds_link.cpp dds_bridge/message_convert.cpp)
+target_include_directories(wbc_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds_bridge)
+target_link_libraries(wbc_dds PUBLIC wbc_framework wbc_idl Eigen3::Eigen)
+install(TARGETS wbc_dds wbc_idl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+wbc_add_plugin(dds_bridge SOURCES dds_bridge/link_params.cpp dds_bridge/dds_sim_link.cpp
+  dds_bridge/dds_controller_link.cpp dds_bridge/plugin.cpp LIBRARIES wbc_dds)
+
 install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint_pd
   wbc_plugin_qp_solver wbc_plugin_task_set wbc_plugin_lipm_planner
-  wbc_plugin_impedance_compensator
+  wbc_plugin_impedance_compensator wbc_plugin_dds_bridge
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

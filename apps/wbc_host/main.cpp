@@ -178,7 +178,7 @@ int run(const HostOptions& o) {
   if (progress.joinable()) progress.join();
   if (logger) logger->finish();
 
-  if (!o.summary_file.empty()) {
+  {
     Summary s;
     s.set("graph", o.graph);
     s.set("sim_time_s", exec.sim_time());
@@ -213,11 +213,20 @@ int run(const HostOptions& o) {
              ", \"max\": " + Summary::number(h.max_us()) + "}";
     }
     s.set_json("component_update_us", per + "}");
-    std::ofstream f(o.summary_file);
-    f << s.to_json();
-    if (!f) {
-      std::fprintf(stderr, "--summary %s: cannot write\n", o.summary_file.c_str());
-      return 1;
+    for (auto& inst : graph.instances) {
+      try {
+        inst->component->finish(s);
+      } catch (const std::exception& e) {
+        if (error.empty()) error = "component '" + inst->name + "' failed in finish: " + e.what();
+      }
+    }
+    if (!o.summary_file.empty()) {
+      std::ofstream f(o.summary_file);
+      f << s.to_json();
+      if (!f) {
+        std::fprintf(stderr, "--summary %s: cannot write\n", o.summary_file.c_str());
+        return 1;
+      }
     }
   }
   if (!error.empty()) {

@@ -41,6 +41,9 @@ class Component {
   virtual void stop() {}
   // Keys this component adds to the run summary.
   virtual void summarize(Summary&) const {}
+  // Called once when the run summary is complete (every component's keys and the host's), before
+  // the process exits; not real-time. A bridge forwards it to its peer process.
+  virtual void finish(const Summary&) {}
   // A short word on where the run is ("left support", ...) for the host's progress line, or
   // null. Called from another thread while update() runs: return a string literal kept in an
   // std::atomic<const char*>, nothing else.

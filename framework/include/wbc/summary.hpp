@@ -26,6 +26,8 @@ class Summary {
   bool has(const std::string& key) const;
   const std::string* raw(const std::string& key) const;  // the JSON text of a key, or null
   std::string to_json() const;                            // pretty-printed, ends with '\n'
+  // Every key with its JSON text, in insertion order.
+  const std::vector<std::pair<std::string, std::string>>& entries() const { return entries_; }
 
   static std::string number(double v);  // shortest round-trip form; NaN/inf become null
   static std::string quote(const std::string& s);

@@ -1,0 +1,126 @@
+#include "dds_controller_link.hpp"
+
+#include <cstdio>
+
+#include "message_convert.hpp"
+#include "wbc/error.hpp"
+#include "wbc/parameter.hpp"
+
+namespace wbc::dds {
+
+using namespace std::chrono;
+
+void DdsControllerLink::declare(Interface& io) {
+  io.doc("Controller end of the lockstep DDS link: state in, command back, stops when the simulator is gone");
+  io.output("state", state_).doc("the simulator's state of this tick");
+  io.input("command", command_).doc("the command of the previous tick (from torque.command, delay 1)");
+  io.input("support", support_).optional().doc("walking phase, for the controller status");
+  io.input("qp", qp_).optional().doc("QP solution, for the controller status");
+  params_.declare(io);
+  io.plant();  // waiting for the simulator is not control time (summary key control_tick_us)
+}
+
+DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
+  const auto deadline = steady_clock::now() + timeout;
+  for (;;) {
+    if (link_->take(control_msg_, nanoseconds(0)) && control_msg_.command() == msg::SIM_END) return Got::Ended;
+    const auto left = deadline - steady_clock::now();
+    if (left <= nanoseconds(0)) return Got::Nothing;
+    // Wake on a state at once; look at the control topic at least every millisecond.
+    if (!link_->take(state_msg_, std::min<nanoseconds>(duration_cast<nanoseconds>(left), milliseconds(1)))) continue;
+    switch (from_message(state_msg_, nj_, incoming_)) {
+      case SampleCheck::WrongJointCount: ++wrong_size_; continue;
+      case SampleCheck::NotFinite: ++not_finite_; continue;
+      case SampleCheck::Ok: break;
+    }
+    if (nj_ >= 0 && incoming_.step <= last_step_) { ++stale_; continue; }
+    if (nj_ >= 0 && incoming_.step > last_step_ + 1) skipped_ += static_cast<long long>(incoming_.step - last_step_ - 1);
+    received_at_ = steady_clock::now();
+    return Got::State;
+  }
+}
+
+void DdsControllerLink::configure() {
+  const DdsSettings s = params_.settings();
+  try {
+    link_ = std::make_unique<DdsLink>(s, Side::Controller);
+  } catch (const std::exception& e) {
+    throw ParamError("domain", e.what());
+  }
+  // The first state: every controller component configures and starts on it.
+  switch (receive(params_.wait())) {
+    case Got::State: break;
+    case Got::Ended: throw RunError("the simulator's run ended before this controller joined");
+    case Got::Nothing:
+      throw RunError("no simulator state within dds.wait_s = " + Summary::number(params_.wait_s) + " s (domain " +
+                     std::to_string(params_.domain) + ", transport " + params_.transport + ")");
+  }
+  nj_ = incoming_.nj;
+  last_step_ = incoming_.step;
+  *state_ = incoming_;
+  command_msg_.tau().reserve(kMaxJoints);
+}
+
+void DdsControllerLink::update(const Tick& tick) {
+  if (sim_ended_) return;
+  if (tick.index > 0) {
+    to_message(*command_, command_msg_);
+    command_msg_.final_command(false);
+    link_->write(command_msg_);
+    status_msg_.step(last_step_);
+    status_msg_.phase(support_.connected() ? static_cast<int>(support_->phase) : -1);
+    status_msg_.qp_status(qp_.connected() ? static_cast<int>(qp_->status) : -1);
+    status_msg_.tick_us(duration<double, std::micro>(steady_clock::now() - received_at_).count());
+    link_->write(status_msg_);
+    switch (receive(params_.timeout())) {
+      case Got::State:
+        last_step_ = incoming_.step;
+        *state_ = incoming_;
+        return;
+      case Got::Ended:
+        sim_ended_ = true;
+        tick.request_stop("simulator ended");
+        return;
+      case Got::Nothing:
+        sim_lost_ = true;
+        std::fprintf(stderr, "[dds] simulator lost: no state after step %llu within %g ms; commands stopped\n",
+                     static_cast<unsigned long long>(last_step_), params_.timeout_ms);
+        throw RunError("simulator lost: no state after step " + std::to_string(last_step_) + " within " +
+                       Summary::number(params_.timeout_ms) + " ms (dds.timeout_ms); commands stopped");
+    }
+  }
+}
+
+void DdsControllerLink::stop() {
+  // This process ends first (plan done, duration, an error): the last command, marked final.
+  if (!link_ || sim_ended_ || sim_lost_) return;
+  to_message(*command_, command_msg_);
+  command_msg_.step(last_step_);
+  command_msg_.final_command(true);
+  link_->write(command_msg_);
+}
+
+void DdsControllerLink::finish(const Summary& s) {
+  if (!link_ || sim_lost_) return;
+  msg::ControllerStatus st;
+  st.step(last_step_);
+  st.phase(-1);
+  st.qp_status(-1);
+  for (const auto& [key, value] : s.entries()) {
+    st.summary_keys().push_back(key);
+    st.summary_values().push_back(value);
+  }
+  link_->write(st);
+  link_->flush(seconds(2));
+}
+
+void DdsControllerLink::summarize(Summary& s) const {
+  auto n = [](long long v) { return std::to_string(v); };
+  s.set_json("dds", "{\"side\": \"controller\", \"domain\": " + n(params_.domain) + ", \"transport\": " +
+                        Summary::quote(params_.transport) + ", \"states_rejected\": {\"wrong_joint_count\": " +
+                        n(wrong_size_) + ", \"not_finite\": " + n(not_finite_) + ", \"stale\": " + n(stale_) +
+                        "}, \"states_skipped\": " + n(skipped_) + ", \"simulator_lost\": " +
+                        (sim_lost_ ? "true" : "false") + "}");
+}
+
+}  // namespace wbc::dds

@@ -1,0 +1,56 @@
+#pragma once
+// The controller process's end of the lockstep link (named `dds` in dist_controller.xml).
+// configure: waits (dds.wait_s) for the simulator's state, so every controller component configures
+// and starts on it as in-process. Tick k > 0: publish the command of tick k-1 (the graph feeds
+// torque.command here with delay 1) and a ControllerStatus, then wait for the next state and
+// output it. States of the wrong size, with NaN, or not newer than the last are rejected and
+// counted. No state within dds.timeout_ms: the simulator is lost, commanding stops and the run
+// fails with that message. The simulator's end-of-run message ends this run too ("simulator
+// ended"). When this process ends its run first, its last command is marked final, and its summary
+// goes to the simulator process.
+
+#include <chrono>
+#include <memory>
+
+#include "dds_link.hpp"
+#include "link_params.hpp"
+#include "wbc/component.hpp"
+#include "wbc/types/qp.hpp"
+#include "wbc/types/references.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::dds {
+
+class DdsControllerLink : public Component {
+ public:
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+  void stop() override;
+  void finish(const Summary& s) override;
+  void summarize(Summary& s) const override;
+
+ private:
+  enum class Got { State, Ended, Nothing };
+  Got receive(std::chrono::nanoseconds timeout);
+
+  Output<RobotState> state_;
+  Input<JointCommand> command_;
+  Input<Support> support_;
+  Input<QpSolution> qp_;
+  LinkParams params_;
+
+  std::unique_ptr<DdsLink> link_;
+  msg::RobotState state_msg_;
+  msg::JointCommand command_msg_;
+  msg::ControllerStatus status_msg_;
+  msg::SimControl control_msg_;
+  RobotState incoming_;
+  std::uint64_t last_step_ = 0;
+  std::chrono::steady_clock::time_point received_at_{};
+  bool sim_ended_ = false, sim_lost_ = false;
+  int nj_ = -1;  // joints of the first state; -1 before it
+  long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, skipped_ = 0;
+};
+
+}  // namespace wbc::dds

@@ -1,0 +1,50 @@
+#pragma once
+// One process's end of a simulator <-> controller link over Fast DDS: a participant on the
+// settings' domain and transport, and the four topics of idl/ (robot state, joint command,
+// controller status, simulator control), each side writing what it sends and reading the rest.
+// Readers keep the last `history` samples; waiting wakes on arrival (no polling).
+
+#include <chrono>
+#include <memory>
+
+#include "dds_settings.hpp"
+#include "wbc/msg/ControllerStatus.h"
+#include "wbc/msg/JointCommand.h"
+#include "wbc/msg/RobotState.h"
+#include "wbc/msg/SimControl.h"
+
+namespace wbc::dds {
+
+enum class Side { Simulator, Controller };
+
+class DdsLink {
+ public:
+  // Throws std::runtime_error when Fast DDS cannot create the participant or an entity.
+  DdsLink(const DdsSettings& settings, Side side);
+  ~DdsLink();
+  DdsLink(const DdsLink&) = delete;
+  DdsLink& operator=(const DdsLink&) = delete;
+
+  // Simulator side writes state and control, reads command and status; the controller the reverse.
+  bool write(msg::RobotState& m);
+  bool write(msg::JointCommand& m);
+  bool write(msg::ControllerStatus& m);
+  bool write(msg::SimControl& m);
+
+  // Takes the next unread sample, waiting up to `timeout` for one. False on timeout.
+  bool take(msg::RobotState& m, std::chrono::nanoseconds timeout);
+  bool take(msg::JointCommand& m, std::chrono::nanoseconds timeout);
+  bool take(msg::ControllerStatus& m, std::chrono::nanoseconds timeout);
+  bool take(msg::SimControl& m, std::chrono::nanoseconds timeout);
+
+  // Readers on the other side currently matched with this side's writers.
+  int matched_peers() const;
+  // Waits until every sample written so far is acknowledged (reliable) or `timeout` passes.
+  void flush(std::chrono::nanoseconds timeout);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wbc::dds

@@ -1,0 +1,159 @@
+#include "dds_sim_link.hpp"
+
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+
+#include "message_convert.hpp"
+#include "wbc/error.hpp"
+#include "wbc/parameter.hpp"
+
+namespace wbc::dds {
+
+using namespace std::chrono;
+
+void DdsSimLink::declare(Interface& io) {
+  io.doc("Simulator end of the lockstep DDS link: state out, command back, safe mode on controller loss");
+  io.input("state", state_).doc("the simulator's state, published each tick");
+  io.output("command", command_).doc("the controller's answer to this tick's state (to sim.command, delay 1)");
+  params_.declare(io);
+  io.param("on_loss", on_loss_, "end").choices({"end", "hold"})
+      .doc("controller lost: end the run, or hold in safe mode at real time until a controller answers");
+  io.param("safe_kp", safe_kp_, 800.0).unit("N m/rad").min(0).doc("safe mode: PD hold stiffness");
+  io.param("safe_kd", safe_kd_, 20.0).unit("N m s/rad").min(0).doc("safe mode: PD hold damping");
+  io.plant();  // part of the simulator process: waiting for the controller is not control time
+}
+
+void DdsSimLink::configure() {
+  const DdsSettings s = params_.settings();
+  try {
+    link_ = std::make_unique<DdsLink>(s, Side::Simulator);
+  } catch (const std::exception& e) {
+    throw ParamError("domain", e.what());
+  }
+  command_->nj = state_->nj;
+}
+
+// Takes commands until one answers `step` (true) or the time is up (false).
+bool DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds timeout) {
+  const auto deadline = steady_clock::now() + timeout;
+  for (;;) {
+    const auto left = deadline - steady_clock::now();
+    if (!link_->take(command_msg_, left > nanoseconds(0) ? duration_cast<nanoseconds>(left) : nanoseconds(0)))
+      return false;
+    switch (from_message(command_msg_, nj, received_)) {
+      case SampleCheck::WrongJointCount: ++wrong_size_; continue;
+      case SampleCheck::NotFinite: ++not_finite_; continue;
+      case SampleCheck::Ok: break;
+    }
+    if (received_.step < step) { ++stale_; continue; }
+    if (received_.step > step) { ++future_; continue; }
+    return true;
+  }
+}
+
+void DdsSimLink::safe_command() {
+  const RobotState& s = *state_;
+  JointCommand& c = *command_;
+  c.step = s.step;
+  c.nj = s.nj;
+  for (int j = 0; j < s.nj; ++j) c.tau[j] = safe_kp_ * (q_hold_[j] - s.q[j]) - safe_kd_ * s.qd[j];
+  ++safe_ticks_;
+}
+
+void DdsSimLink::update(const Tick& tick) {
+  const RobotState& s = *state_;
+  to_message(s, state_msg_);
+  link_->write(state_msg_);
+  switch (peer_) {
+    case Peer::Waiting:
+    case Peer::Joined: {
+      if (receive(s.step, s.nj, peer_ == Peer::Waiting ? params_.wait() : params_.timeout())) {
+        peer_ = Peer::Joined;
+        *command_ = received_;
+        if (command_msg_.final_command()) {
+          peer_ = Peer::Ended;
+          tick.request_stop("controller ended");
+        }
+        return;
+      }
+      if (peer_ == Peer::Waiting)
+        throw RunError("no controller answered within dds.wait_s = " + Summary::number(params_.wait_s) +
+                       " s (domain " + std::to_string(params_.domain) + ", transport " + params_.transport + ")");
+      peer_ = Peer::Lost;
+      ++losses_;
+      if (first_loss_s_ < 0) first_loss_s_ = s.time;
+      q_hold_ = s.q;
+      std::fprintf(stderr,
+                   "[dds] controller lost at t=%.3f s: no command for step %llu within %g ms; safe mode "
+                   "(joint PD hold, kp %g, kd %g)%s\n",
+                   s.time, static_cast<unsigned long long>(s.step), params_.timeout_ms, safe_kp_, safe_kd_,
+                   on_loss_ == "end" ? ", ending the run" : ", waiting for a controller");
+      if (on_loss_ == "end") tick.request_stop("controller lost");
+      safe_command();
+      return;
+    }
+    case Peer::Lost:
+      // Real time while holding: wait one period for a controller that answers this state.
+      if (receive(s.step, s.nj, duration_cast<nanoseconds>(duration<double>(period())))) {
+        peer_ = Peer::Joined;
+        ++rejoins_;
+        std::fprintf(stderr, "[dds] controller re-joined at t=%.3f s (step %llu)\n", s.time,
+                     static_cast<unsigned long long>(s.step));
+        *command_ = received_;
+        return;
+      }
+      safe_command();
+      return;
+    case Peer::Ended:
+      return;
+  }
+}
+
+void DdsSimLink::stop() {
+  if (!link_) return;
+  if (peer_ != Peer::Ended) {
+    msg::SimControl end;
+    end.command(msg::SIM_END);
+    end.step(state_->step);
+    end.reason("simulator run ended");
+    link_->write(end);
+  }
+  if (peer_ == Peer::Waiting || peer_ == Peer::Lost) return;
+  // The controller answers the end (or its own final command) with its run summary.
+  msg::ControllerStatus st;
+  const auto deadline = steady_clock::now() + seconds(5);
+  while (steady_clock::now() < deadline) {
+    if (!link_->take(st, duration_cast<nanoseconds>(deadline - steady_clock::now()))) break;
+    if (st.summary_keys().empty() || st.summary_keys().size() != st.summary_values().size()) continue;
+    for (size_t i = 0; i < st.summary_keys().size(); ++i)
+      controller_summary_.emplace_back(st.summary_keys()[i], st.summary_values()[i]);
+    break;
+  }
+  if (controller_summary_.empty()) std::fprintf(stderr, "[dds] the controller sent no summary within 5 s\n");
+}
+
+void DdsSimLink::summarize(Summary& s) const {
+  auto n = [](long long v) { return std::to_string(v); };
+  s.set_json("dds", "{\"side\": \"simulator\", \"domain\": " + n(params_.domain) + ", \"transport\": " +
+                        Summary::quote(params_.transport) + ", \"commands_rejected\": {\"wrong_joint_count\": " +
+                        n(wrong_size_) + ", \"not_finite\": " + n(not_finite_) + ", \"stale\": " + n(stale_) +
+                        ", \"future\": " + n(future_) + "}, \"peer_losses\": " + n(losses_) +
+                        ", \"first_loss_s\": " + (first_loss_s_ < 0 ? "null" : Summary::number(first_loss_s_)) +
+                        ", \"rejoins\": " + n(rejoins_) + ", \"safe_mode_ticks\": " + n(safe_ticks_) + "}");
+  // The controller's keys, as an in-process run would have them. The host's own keys stay this
+  // process's; the controller's control timing is the one that means control time.
+  static const std::set<std::string> host_keys = {"graph", "sim_time_s", "wall_time_s", "realtime_factor",
+                                                  "ticks", "rate_hz", "stop_reason", "error", "startup_ms",
+                                                  "success", "tick_us", "control_tick_us", "component_update_us"};
+  for (const auto& [key, value] : controller_summary_) {
+    if (key == "control_tick_us" || key == "component_update_us" || key == "graph" || key == "error")
+      s.set_json("controller_" + key, value);
+    else if (key == "stop_reason" && peer_ == Peer::Ended)
+      s.set_json("stop_reason", value);  // why the controller ended the run ("plan done")
+    else if (!host_keys.count(key) && !s.has(key))
+      s.set_json(key, value);
+  }
+}
+
+}  // namespace wbc::dds

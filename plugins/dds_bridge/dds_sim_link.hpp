@@ -1,0 +1,54 @@
+#pragma once
+// The simulator process's end of the lockstep link (named `dds` in dist_sim.xml). Tick k: publish
+// state k, wait for the command answering step k, output it (the graph feeds it to sim.command
+// with delay 1, as in-process). Commands of the wrong size, with NaN, or for another step are
+// rejected and counted. No answer within dds.timeout_ms: the controller is lost; the joints get
+// the safe mode, a PD hold of the posture at the loss (dds.safe_kp, dds.safe_kd), and either the run
+// ends (dds.on_loss=end) or it goes on at real time until a controller answers again (hold).
+// A command marked final ends the run; the controller's summary keys join this process's summary.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dds_link.hpp"
+#include "link_params.hpp"
+#include "wbc/component.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::dds {
+
+class DdsSimLink : public Component {
+ public:
+  void declare(Interface& io) override;
+  void configure() override;
+  void update(const Tick& tick) override;
+  void stop() override;
+  void summarize(Summary& s) const override;
+
+ private:
+  enum class Peer { Waiting, Joined, Lost, Ended };
+  bool receive(std::uint64_t step, int nj, std::chrono::nanoseconds timeout);
+  void safe_command();
+
+  Input<RobotState> state_;
+  Output<JointCommand> command_;
+  LinkParams params_;
+  std::string on_loss_ = "end";
+  double safe_kp_ = 800, safe_kd_ = 20;
+
+  std::unique_ptr<DdsLink> link_;
+  msg::RobotState state_msg_;
+  msg::JointCommand command_msg_;
+  JointCommand received_;
+  Peer peer_ = Peer::Waiting;
+  std::array<double, kMaxJoints> q_hold_{};
+  long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, future_ = 0, losses_ = 0, rejoins_ = 0,
+            safe_ticks_ = 0;
+  double first_loss_s_ = -1;
+  std::vector<std::pair<std::string, std::string>> controller_summary_;
+};
+
+}  // namespace wbc::dds

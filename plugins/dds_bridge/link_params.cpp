@@ -1,0 +1,32 @@
+#include "link_params.hpp"
+
+#include "wbc/parameter.hpp"
+
+namespace wbc::dds {
+
+void LinkParams::declare(Interface& io) {
+  io.param("domain", domain, 0).range(0, 232).doc("DDS domain id; both processes of a pair use the same");
+  io.param("transport", transport, "shm").choices({"shm", "udp"})
+      .doc("shm: shared memory (same machine); udp: UDPv4 (across machines, or loopback)");
+  io.param("reliability", reliability, "reliable").choices({"reliable", "best_effort"})
+      .doc("QoS reliability of every topic; lockstep needs reliable to survive a lost sample");
+  io.param("history", history, 1).range(1, 1000).doc("QoS KEEP_LAST depth of every writer and reader");
+  io.param("prefix", prefix, "wbc").doc("topic names are PREFIX/robot_state, PREFIX/joint_command, ...");
+  io.param("timeout_ms", timeout_ms, 50.0).unit("ms").range(0.1, 60000)
+      .doc("the peer counts as lost after this long without its answer");
+  io.param("wait_s", wait_s, 30.0).unit("s").range(0, 3600)
+      .doc("how long to wait for the peer to appear (either process may start first)");
+}
+
+DdsSettings LinkParams::settings() const {
+  DdsSettings s;
+  s.domain = domain;
+  if (!parse_transport(transport, s.transport)) throw ParamError("transport", "expects shm or udp");
+  s.reliable = reliability == "reliable";
+  s.history = history;
+  s.prefix = prefix;
+  if (std::string err = s.check(); !err.empty()) throw ParamError("prefix", err);
+  return s;
+}
+
+}  // namespace wbc::dds
