@@ -1,6 +1,7 @@
 #include "dds_controller_link.hpp"
 
 #include <cstdio>
+#include <thread>
 
 #include "message_convert.hpp"
 #include "wbc/error.hpp"
@@ -54,6 +55,13 @@ void DdsControllerLink::configure() {
     case Got::Nothing:
       throw RunError("no simulator state within dds.wait_s = " + Summary::number(params_.wait_s) + " s (domain " +
                      std::to_string(params_.domain) + ", transport " + params_.transport + ")");
+  }
+  // The simulator's command reader may match our writer after its state reached us; a command
+  // written before that match could be missed by it, so wait for the match.
+  const auto until = steady_clock::now() + params_.wait();
+  while (link_->matched_peers() < 1) {
+    if (steady_clock::now() > until) throw RunError("the simulator's command reader did not match within dds.wait_s");
+    std::this_thread::sleep_for(microseconds(200));
   }
   nj_ = incoming_.nj;
   last_step_ = incoming_.step;

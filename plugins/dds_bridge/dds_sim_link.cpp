@@ -1,6 +1,7 @@
 #include "dds_sim_link.hpp"
 
 #include <cstdio>
+#include <thread>
 #include <set>
 #include <stdexcept>
 
@@ -63,6 +64,11 @@ void DdsSimLink::safe_command() {
 
 void DdsSimLink::update(const Tick& tick) {
   const RobotState& s = *state_;
+  if (peer_ == Peer::Waiting) {
+    // Write the first state once a controller's reader has matched, so that it cannot miss it.
+    const auto until = steady_clock::now() + params_.wait();
+    while (link_->matched_peers() < 1 && steady_clock::now() < until) std::this_thread::sleep_for(microseconds(200));
+  }
   to_message(s, state_msg_);
   link_->write(state_msg_);
   switch (peer_) {

@@ -1,0 +1,426 @@
+// The Fast DDS link: converters, and the simulator and controller as two real wbc_host processes
+// (lockstep, bit-identical to in-process, faults). Each test has its own DDS domain.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "dds_link.hpp"
+#include "message_convert.hpp"
+#include "support/process.hpp"
+#include "support/test_util.hpp"
+#include "wbc/model/robot_description.hpp"
+
+using namespace wbc;
+using namespace wbc::dds;
+using namespace wbc::test;
+using namespace std::chrono_literals;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+
+RobotState sample_state(int nj) {
+  RobotState s;
+  s.step = 4321;
+  s.time = 4.321;
+  s.base_pos = {0.1, -0.2, 0.83};
+  s.base_quat = {0.99, 0.01, -0.02, 0.1};
+  s.base_linvel = {0.5, 0.01, -0.02};
+  s.base_angvel = {0.03, -0.04, 0.05};
+  s.nj = nj;
+  for (int j = 0; j < nj; ++j) {
+    s.q[j] = 0.01 * j - 0.1;
+    s.qd[j] = -0.3 + 0.02 * j;
+    s.tau[j] = 10.0 - j;
+  }
+  s.foot_wrench[0].force = {1, 2, 300};
+  s.foot_wrench[1].torque = {-4, 5, -6};
+  s.foot_contact = {true, false};
+  return s;
+}
+
+bool same(const RobotState& a, const RobotState& b) {
+  bool eq = a.step == b.step && a.time == b.time && a.base_pos == b.base_pos && a.base_quat == b.base_quat &&
+            a.base_linvel == b.base_linvel && a.base_angvel == b.base_angvel && a.nj == b.nj &&
+            a.foot_contact == b.foot_contact;
+  for (int j = 0; j < a.nj; ++j) eq = eq && a.q[j] == b.q[j] && a.qd[j] == b.qd[j] && a.tau[j] == b.tau[j];
+  for (int k = 0; k < 2; ++k)
+    eq = eq && a.foot_wrench[k].force == b.foot_wrench[k].force && a.foot_wrench[k].torque == b.foot_wrench[k].torque;
+  return eq;
+}
+
+}  // namespace
+
+TEST(DdsConvert, RobotStateBothWays) {
+  const RobotState s = sample_state(22);
+  msg::RobotState m;
+  to_message(s, m);
+  EXPECT_EQ(m.step(), 4321u);
+  EXPECT_EQ(m.q().size(), 22u);
+  EXPECT_EQ(m.base_pose().orientation().z(), 0.1);
+  EXPECT_EQ(m.foot_wrench()[0].force().v()[2], 300.0);
+  RobotState back;
+  ASSERT_EQ(from_message(m, 22, back), SampleCheck::Ok);
+  EXPECT_TRUE(same(s, back));
+  // Any joint count up to kMaxJoints when none is expected yet.
+  RobotState any;
+  EXPECT_EQ(from_message(m, -1, any), SampleCheck::Ok);
+  EXPECT_EQ(any.nj, 22);
+}
+
+TEST(DdsConvert, JointCommandBothWays) {
+  JointCommand c;
+  c.step = 77;
+  c.nj = 22;
+  for (int j = 0; j < 22; ++j) c.tau[j] = 0.5 * j - 3;
+  msg::JointCommand m;
+  to_message(c, m);
+  EXPECT_EQ(m.tau().size(), 22u);
+  JointCommand back;
+  ASSERT_EQ(from_message(m, 22, back), SampleCheck::Ok);
+  EXPECT_EQ(back.step, 77u);
+  EXPECT_EQ(back.nj, 22);
+  for (int j = 0; j < 22; ++j) EXPECT_EQ(back.tau[j], c.tau[j]);
+}
+
+TEST(DdsConvert, MalformedSamplesAreRejectedAndLeaveTheTargetAlone) {
+  msg::RobotState m;
+  to_message(sample_state(22), m);
+  const RobotState untouched = sample_state(5);
+  auto check = [&](msg::RobotState bad, SampleCheck expected, const char* what) {
+    RobotState out = untouched;
+    EXPECT_EQ(from_message(bad, 22, out), expected) << what;
+    EXPECT_TRUE(same(out, untouched)) << what;
+  };
+  msg::RobotState bad = m;
+  bad.q().pop_back();
+  check(bad, SampleCheck::WrongJointCount, "short q");
+  bad = m;
+  bad.qd().push_back(0);
+  check(bad, SampleCheck::WrongJointCount, "long qd");
+  bad = m;
+  bad.q().resize(40);
+  bad.qd().resize(40);
+  bad.tau().resize(40);
+  RobotState out;
+  EXPECT_EQ(from_message(bad, -1, out), SampleCheck::WrongJointCount) << "more than kMaxJoints";
+  for (int field = 0; field < 6; ++field) {
+    bad = m;
+    const double nan = std::nan("");
+    if (field == 0) bad.time(nan);
+    if (field == 1) bad.base_pose().orientation().x(nan);
+    if (field == 2) bad.base_twist().angular().v()[1] = INFINITY;
+    if (field == 3) bad.q()[7] = nan;
+    if (field == 4) bad.tau()[21] = -INFINITY;
+    if (field == 5) bad.foot_wrench()[1].torque().v()[0] = nan;
+    check(bad, SampleCheck::NotFinite, "non-finite field");
+  }
+  msg::JointCommand c;
+  c.tau(std::vector<double>(22, 1.0));
+  JointCommand cout;
+  c.tau()[3] = std::nan("");
+  EXPECT_EQ(from_message(c, 22, cout), SampleCheck::NotFinite);
+  c.tau(std::vector<double>(21, 1.0));
+  EXPECT_EQ(from_message(c, 22, cout), SampleCheck::WrongJointCount);
+  EXPECT_EQ(cout.nj, 0);
+}
+
+TEST(DdsSettings, ValidatedOnce) {
+  DdsSettings s;
+  EXPECT_EQ(s.check(), "");
+  s.domain = 233;
+  EXPECT_THAT(s.check(), HasSubstr("domain 233 is out of range"));
+  s.domain = 0;
+  s.history = 0;
+  EXPECT_THAT(s.check(), HasSubstr("history 0"));
+  Transport t;
+  EXPECT_TRUE(parse_transport("udp", t));
+  EXPECT_EQ(t, Transport::Udp);
+  EXPECT_FALSE(parse_transport("tcp", t));
+}
+
+TEST(DdsSettings, BadParametersAreOneLineErrors) {
+  RunResult r = run_command("cd " + kRoot + " && " + kHost +
+                            " configs/graphs/dist_sim.xml --quiet --set dds.transport=tcp");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("dds.transport"));
+  r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/dist_controller.xml --quiet --set dds.domain=400");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("dds.domain"));
+}
+
+// ---------------------------------------------------------------- two real processes
+
+namespace {
+
+struct Pair {
+  std::filesystem::path dir;
+  std::unique_ptr<Process> sim, ctrl;
+  std::string sim_summary() const { return read_file(dir / "sim.json"); }
+  std::string ctrl_summary() const { return read_file(dir / "ctrl.json"); }
+  std::string sim_log() const { return read_file(dir / "sim.txt"); }
+  std::string ctrl_log() const { return read_file(dir / "ctrl.txt"); }
+};
+
+std::string host_cmd(const std::string& graph, const std::string& args) {
+  return kHost + " configs/graphs/" + graph + " --quiet " + args;
+}
+
+std::unique_ptr<Process> start_sim(const std::filesystem::path& dir, int domain, const std::string& args) {
+  return std::make_unique<Process>(host_cmd("dist_sim.xml", "--set dds.domain=" + std::to_string(domain) +
+                                                                " --summary " + (dir / "sim.json").string() + " " + args),
+                                   dir / "sim.txt", kRoot);
+}
+
+std::unique_ptr<Process> start_ctrl(const std::filesystem::path& dir, int domain, const std::string& args,
+                                    const std::string& name = "ctrl") {
+  return std::make_unique<Process>(
+      host_cmd("dist_controller.xml", "--set dds.domain=" + std::to_string(domain) + " --summary " +
+                                          (dir / (name + ".json")).string() + " " + args),
+      dir / (name + ".txt"), kRoot);
+}
+
+}  // namespace
+
+TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
+  // The 4 cm obstacle scenario with the paper's controller, in one process and split over two.
+  const std::string scene = "--set sim.scene=configs/scenes/step_obstacle.xml";
+  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_inproc", scene, true);
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  Pair p{temp_dir("dds_bitexact")};
+  p.sim = start_sim(p.dir, 41, scene + " --log " + (p.dir / "log").string());
+  p.ctrl = start_ctrl(p.dir, 41, "");
+  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
+  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  const std::string a = read_file(in.log / "sim.state.csv"), b = read_file(p.dir / "log" / "sim.state.csv");
+  ASSERT_GT(a.size(), 1000000u);
+  EXPECT_TRUE(a == b) << "the distributed trajectory differs from the in-process one";
+  const std::string s = p.sim_summary();
+  EXPECT_THAT(s, HasSubstr("\"success\": true"));
+  EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"plan done\""));
+  // The controller's keys arrive in the simulator's summary, as in-process.
+  for (const char* key : {"\"steps_completed\": 6", "\"impedance_contacts_detected\"", "\"qp\"",
+                          "\"controller_control_tick_us\""})
+    EXPECT_THAT(s, HasSubstr(key));
+  EXPECT_EQ(summary_number(s, "ticks"), summary_number(in.summary, "ticks"));
+  EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"side\": \"controller\""));
+}
+
+TEST(Distributed, UdpLoopbackWithoutSharedMemory) {
+  // What two machines would use (README "Across machines"): UDPv4 only.
+  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_udp_inproc",
+                          "--set planner.steps=2", true);
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  Pair p{temp_dir("dds_udp")};
+  p.sim = start_sim(p.dir, 42, "--set dds.transport=udp --log " + (p.dir / "log").string());
+  p.ctrl = start_ctrl(p.dir, 42, "--set dds.transport=udp --set planner.steps=2");
+  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
+  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"transport\": \"udp\""));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
+}
+
+TEST(Distributed, EitherProcessMayStartFirst) {
+  for (bool controller_first : {true, false}) {
+    Pair p{temp_dir(controller_first ? "dds_ctrl_first" : "dds_sim_first")};
+    const int domain = controller_first ? 43 : 44;
+    if (controller_first) p.ctrl = start_ctrl(p.dir, domain, "--set planner.steps=1");
+    else p.sim = start_sim(p.dir, domain, "");
+    std::this_thread::sleep_for(700ms);
+    if (controller_first) p.sim = start_sim(p.dir, domain, "");
+    else p.ctrl = start_ctrl(p.dir, domain, "--set planner.steps=1");
+    ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
+    ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+    EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true")) << controller_first;
+  }
+}
+
+TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
+  Pair p{temp_dir("dds_kill_ctrl")};
+  p.sim = start_sim(p.dir, 45, "");
+  p.ctrl = start_ctrl(p.dir, 45, "--realtime");
+  std::this_thread::sleep_for(1500ms);  // 1.5 s of walking at real time: in the first steps
+  ASSERT_TRUE(p.ctrl->running()) << p.ctrl_log();
+  p.ctrl->kill(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] controller lost at t="));
+  EXPECT_THAT(p.sim_log(), HasSubstr("within 50 ms; safe mode (joint PD hold"));
+  const std::string s = p.sim_summary();
+  EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"controller lost\""));
+  EXPECT_THAT(s, HasSubstr("\"peer_losses\": 1"));
+  EXPECT_THAT(s, HasSubstr("\"safe_mode_ticks\": 1"));
+  const double lost_at = summary_number(s, "first_loss_s");
+  EXPECT_GT(lost_at, 1.0);
+  EXPECT_LT(lost_at, 2.5);
+  // Noticed within the timeout; the rest is process exit and the summary.
+  EXPECT_LT(took, 1.0);
+}
+
+TEST(DistributedFaults, RestartedControllerRejoinsAndTheRunGoesOn) {
+  Pair p{temp_dir("dds_rejoin")};
+  p.sim = start_sim(p.dir, 46, "--set dds.on_loss=hold");
+  p.ctrl = start_ctrl(p.dir, 46, "--realtime");
+  // Killed in the initial double support (1 s), the PD hold keeps the robot standing.
+  std::this_thread::sleep_for(500ms);
+  p.ctrl->kill(SIGKILL);
+  EXPECT_EQ(p.ctrl->wait(5s), -SIGKILL);
+  std::this_thread::sleep_for(500ms);
+  auto second = start_ctrl(p.dir, 46, "", "ctrl2");
+  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
+  ASSERT_EQ(second->wait(10s), 0) << read_file(p.dir / "ctrl2.txt");
+  EXPECT_THAT(p.sim_log(), HasSubstr("waiting for a controller"));
+  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] controller re-joined at t="));
+  const std::string s = p.sim_summary();
+  EXPECT_THAT(s, HasSubstr("\"rejoins\": 1"));
+  EXPECT_THAT(s, HasSubstr("\"peer_losses\": 1"));
+  EXPECT_GT(summary_number(s, "safe_mode_ticks"), 100);  // about 0.5 s of real time at 1 kHz
+  // The second controller walked its whole plan from where the robot stood.
+  EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_THAT(s, HasSubstr("\"success\": true"));
+}
+
+TEST(DistributedFaults, SimulatorKilledControllerStopsCommanding) {
+  Pair p{temp_dir("dds_kill_sim")};
+  p.sim = start_sim(p.dir, 47, "");
+  p.ctrl = start_ctrl(p.dir, 47, "--realtime");
+  std::this_thread::sleep_for(1000ms);
+  p.sim->kill(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  EXPECT_EQ(p.ctrl->wait(10s), 1) << p.ctrl_log();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_LT(took, 1.0);
+  EXPECT_THAT(p.ctrl_log(), HasSubstr("simulator lost: no state after step"));
+  EXPECT_THAT(p.ctrl_log(), HasSubstr("commands stopped"));
+  EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"simulator_lost\": true"));
+}
+
+// A controller written against the raw link (the real Fast DDS, in this test process) that sends
+// a wrong-size, a NaN, a stale and a future command before each good one: the simulator applies
+// only the good ones (the applied torques it logs) and counts the rest.
+TEST(DistributedFaults, MalformedCommandsAreRejectedAndCounted) {
+  Pair p{temp_dir("dds_bad_commands")};
+  p.sim = start_sim(p.dir, 48, "--set dds.history=16 --duration 0.2 --log " + (p.dir / "log").string());
+  DdsSettings s;
+  s.domain = 48;
+  s.history = 16;
+  DdsLink link(s, Side::Controller);
+  msg::RobotState st;
+  msg::SimControl end;
+  int answered = 0;
+  auto good = [](int j) { return 0.5 + 0.25 * j; };
+  for (;;) {
+    if (link.take(end, 0ns)) break;
+    if (!link.take(st, 20ms)) continue;
+    const int nj = static_cast<int>(st.q().size());
+    msg::JointCommand c;
+    c.step(st.step());
+    c.tau(std::vector<double>(nj - 1, 1.0));
+    link.write(c);
+    c.tau(std::vector<double>(nj, 1.0));
+    c.tau()[2] = std::nan("");
+    link.write(c);
+    c.tau(std::vector<double>(nj, 1e6));
+    c.step(st.step() + 1);
+    link.write(c);
+    if (st.step() > 0) {
+      c.step(st.step() - 1);
+      link.write(c);
+    }
+    for (int j = 0; j < nj; ++j) c.tau()[j] = good(j);
+    c.step(st.step());
+    link.write(c);
+    ++answered;
+  }
+  msg::ControllerStatus bye;
+  bye.summary_keys().push_back("fake_controller");
+  bye.summary_values().push_back("true");
+  link.write(bye);
+  link.flush(1s);
+  ASSERT_EQ(p.sim->wait(30s), 0) << p.sim_log();
+  EXPECT_EQ(answered, 200);  // --duration 0.2: ticks 0..199
+  const std::string sum = p.sim_summary();
+  EXPECT_THAT(sum, HasSubstr("\"commands_rejected\": {\"wrong_joint_count\": 200, \"not_finite\": 200, "
+                             "\"stale\": 199, \"future\": 200}"));
+  EXPECT_THAT(sum, HasSubstr("\"fake_controller\": true"));
+  // Every applied torque (ticks 1..199) is the good command's, clamped to the limits.
+  std::ifstream log(p.dir / "log" / "sim.state.csv");
+  std::string header, line;
+  std::getline(log, header);
+  int tau0 = 0;
+  for (size_t pos = 0, col = 0; pos != std::string::npos; pos = header.find(',', pos + 1), ++col)
+    if (header.compare(pos == 0 ? 0 : pos + 1, 5, "tau0,") == 0) tau0 = static_cast<int>(col);
+  ASSERT_GT(tau0, 0);
+  int rows = 0;
+  while (std::getline(log, line)) {
+    std::vector<double> v;
+    for (size_t a = 0; a < line.size();) {
+      size_t b = line.find(',', a);
+      v.push_back(std::strtod(line.c_str() + a, nullptr));
+      a = b == std::string::npos ? line.size() : b + 1;
+    }
+    if (rows++ == 0) continue;  // tick 0: nothing applied yet
+    for (int j = 0; j < 4; ++j) ASSERT_EQ(v[tau0 + j], good(j)) << "row " << rows;
+  }
+  EXPECT_EQ(rows, 200);
+}
+
+// A simulator written against the raw link that sends, before each good state, one of the wrong
+// size, one with NaN and a stale one: the real controller configures on the first state, answers
+// every good state once, with its step, and counts the rest.
+TEST(DistributedFaults, MalformedStatesAreRejectedAndCounted) {
+  Pair p{temp_dir("dds_bad_states")};
+  p.ctrl = start_ctrl(p.dir, 49, "--set dds.history=16");
+  DdsSettings s;
+  s.domain = 49;
+  s.history = 16;
+  DdsLink link(s, Side::Simulator);
+  const RobotDescription robot = load_robot_description(kRoot + "/configs/robots/humanoid28.xml");
+  RobotState rs;
+  rs.nj = static_cast<int>(robot.joints.size());
+  for (int i = 0; i < 3; ++i) rs.base_pos[i] = robot.q_stand[i];
+  for (int i = 0; i < 4; ++i) rs.base_quat[i] = robot.q_stand[3 + i];
+  for (int j = 0; j < rs.nj; ++j) rs.q[j] = robot.q_stand[robot.joints[j].qadr];
+  msg::RobotState m;
+  msg::JointCommand c;
+  const int steps = 50;
+  for (int k = 0; k <= steps; ++k) {
+    rs.step = k;
+    rs.time = k * 0.001;
+    if (k > 0) {
+      to_message(rs, m);
+      m.q().pop_back();
+      link.write(m);
+      to_message(rs, m);
+      m.qd()[3] = std::nan("");
+      link.write(m);
+      to_message(rs, m);
+      m.step(k - 1);
+      link.write(m);
+    }
+    to_message(rs, m);
+    link.write(m);
+    if (k == 0) continue;  // the controller answers state k at its tick k + 1
+    ASSERT_TRUE(link.take(c, 30s)) << "no answer to state " << k - 1 << "\n" << p.ctrl_log();
+    EXPECT_EQ(c.step(), static_cast<unsigned long long>(k - 1));
+    ASSERT_EQ(static_cast<int>(c.tau().size()), rs.nj);
+    for (double t : c.tau()) ASSERT_TRUE(std::isfinite(t));
+  }
+  // The answer to the last state: the controller has taken everything sent before it.
+  ASSERT_TRUE(link.take(c, 30s)) << p.ctrl_log();
+  EXPECT_EQ(c.step(), static_cast<unsigned long long>(steps));
+  msg::SimControl end;
+  end.command(msg::SIM_END);
+  link.write(end);
+  link.flush(1s);
+  ASSERT_EQ(p.ctrl->wait(30s), 0) << p.ctrl_log();
+  const std::string sum = p.ctrl_summary();
+  EXPECT_THAT(sum, HasSubstr("\"stop_reason\": \"simulator ended\""));
+  EXPECT_THAT(sum, HasSubstr("\"states_rejected\": {\"wrong_joint_count\": 50, \"not_finite\": 50, \"stale\": 50}"));
+}
