@@ -17,3 +17,8 @@ add_executable(bench_walk walk_bench.cpp)
 target_link_libraries(bench_walk PRIVATE wbc_host_core benchmark::benchmark)
 target_compile_definitions(bench_walk PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WBC_BENCH_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+
+add_executable(bench_dds dds_bench.cpp)
+target_link_libraries(bench_dds PRIVATE wbc_dds benchmark::benchmark)
+target_compile_definitions(bench_dds PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WBC_BENCH_HOST="$<TARGET_FILE:wbc_host>")

@@ -36,7 +36,6 @@ struct Endpoint {
   fdds::Topic* topic = nullptr;
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reader = nullptr;
-
   bool take(void* sample, std::chrono::nanoseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     fdds::SampleInfo info;

@@ -166,8 +166,22 @@ struct Pair {
   std::string ctrl_log() const { return read_file(dir / "ctrl.txt"); }
 };
 
-std::string host_cmd(const std::string& graph, const std::string& args) {
-  return kHost + " configs/graphs/" + graph + " --quiet " + args;
+// --quiet unless the args ask for --progress (the host's progress lines tell a test where the run is).
+std::string host_cmd(const std::string& graph, std::string args) {
+  const auto at = args.find("--progress");
+  if (at != std::string::npos) args.erase(at, 10);
+  else args += " --quiet";
+  return kHost + " configs/graphs/" + graph + " " + args;
+}
+
+// Waits until the file holds `text`; false after `timeout`.
+bool wait_for_text(const std::filesystem::path& file, const std::string& text, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (read_file(file).find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+  return true;
 }
 
 std::unique_ptr<Process> start_sim(const std::filesystem::path& dir, int domain, const std::string& args) {
@@ -243,9 +257,9 @@ TEST(Distributed, EitherProcessMayStartFirst) {
 TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   Pair p{temp_dir("dds_kill_ctrl")};
   p.sim = start_sim(p.dir, 45, "");
-  p.ctrl = start_ctrl(p.dir, 45, "--realtime");
-  std::this_thread::sleep_for(1500ms);  // 1.5 s of walking at real time: in the first steps
-  ASSERT_TRUE(p.ctrl->running()) << p.ctrl_log();
+  p.ctrl = start_ctrl(p.dir, 45, "--realtime --progress");
+  // The host's first progress line comes 2 s after start: at real time, mid-walk (first steps).
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
   p.ctrl->kill(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
   ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
@@ -257,8 +271,8 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   EXPECT_THAT(s, HasSubstr("\"peer_losses\": 1"));
   EXPECT_THAT(s, HasSubstr("\"safe_mode_ticks\": 1"));
   const double lost_at = summary_number(s, "first_loss_s");
-  EXPECT_GT(lost_at, 1.0);
-  EXPECT_LT(lost_at, 2.5);
+  EXPECT_GT(lost_at, 2.0);
+  EXPECT_LT(lost_at, 3.0);
   // Noticed within the timeout; the rest is process exit and the summary.
   EXPECT_LT(took, 1.0);
 }
@@ -266,9 +280,9 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
 TEST(DistributedFaults, RestartedControllerRejoinsAndTheRunGoesOn) {
   Pair p{temp_dir("dds_rejoin")};
   p.sim = start_sim(p.dir, 46, "--set dds.on_loss=hold");
-  p.ctrl = start_ctrl(p.dir, 46, "--realtime");
-  // Killed in the initial double support (1 s), the PD hold keeps the robot standing.
-  std::this_thread::sleep_for(500ms);
+  p.ctrl = start_ctrl(p.dir, 46, "--realtime --progress --set planner.initial_double_support=5");
+  // Killed in its initial double support (5 s), the PD hold keeps the robot standing.
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
   p.ctrl->kill(SIGKILL);
   EXPECT_EQ(p.ctrl->wait(5s), -SIGKILL);
   std::this_thread::sleep_for(500ms);
@@ -289,8 +303,8 @@ TEST(DistributedFaults, RestartedControllerRejoinsAndTheRunGoesOn) {
 TEST(DistributedFaults, SimulatorKilledControllerStopsCommanding) {
   Pair p{temp_dir("dds_kill_sim")};
   p.sim = start_sim(p.dir, 47, "");
-  p.ctrl = start_ctrl(p.dir, 47, "--realtime");
-  std::this_thread::sleep_for(1000ms);
+  p.ctrl = start_ctrl(p.dir, 47, "--realtime --progress");
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
   p.sim->kill(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
   EXPECT_EQ(p.ctrl->wait(10s), 1) << p.ctrl_log();
