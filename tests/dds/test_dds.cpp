@@ -239,6 +239,41 @@ TEST(Distributed, UdpLoopbackWithoutSharedMemory) {
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
 }
 
+// Two "machines": the simulator and the controller in two network namespaces joined by a veth
+// pair, UDP only (README "Across machines"). Needs root and iproute2; skipped otherwise.
+TEST(Distributed, TwoNetworkNamespacesOverVeth) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root for ip netns";
+  const std::string id = std::to_string(::getpid() % 100000);
+  const std::string a = "wbc_a" + id, b = "wbc_b" + id, va = "wbcva" + id, vb = "wbcvb" + id;
+  const std::string setup = "ip netns add " + a + " && ip netns add " + b + " && ip link add " + va +
+                            " type veth peer name " + vb + " && ip link set " + va + " netns " + a +
+                            " && ip link set " + vb + " netns " + b + " && ip -n " + a + " addr add 10.77.0.1/24 dev " +
+                            va + " && ip -n " + b + " addr add 10.77.0.2/24 dev " + vb + " && ip -n " + a +
+                            " link set " + va + " up && ip -n " + b + " link set " + vb + " up && ip -n " + a +
+                            " link set lo up && ip -n " + b + " link set lo up";
+  struct Cleanup {
+    std::string a, b;
+    ~Cleanup() { std::system(("ip netns del " + a + " 2>/dev/null; ip netns del " + b + " 2>/dev/null").c_str()); }
+  } cleanup{a, b};
+  RunResult r = run_command(setup);
+  if (r.exit_code != 0) GTEST_SKIP() << "ip netns / veth not available here: " << r.err;
+  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_netns_inproc",
+                          "--set planner.steps=2", true);
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  Pair p{temp_dir("dds_netns")};
+  const std::string udp = " --set dds.domain=50 --set dds.transport=udp";
+  p.sim = std::make_unique<Process>("ip netns exec " + a + " " +
+                                        host_cmd("dist_sim.xml", udp + " --summary " + (p.dir / "sim.json").string() +
+                                                                     " --log " + (p.dir / "log").string()),
+                                    p.dir / "sim.txt", kRoot);
+  p.ctrl = std::make_unique<Process>("ip netns exec " + b + " " + host_cmd("dist_controller.xml", udp + " --set planner.steps=2"),
+                                     p.dir / "ctrl.txt", kRoot);
+  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
+  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
+  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
+}
+
 TEST(Distributed, EitherProcessMayStartFirst) {
   for (bool controller_first : {true, false}) {
     Pair p{temp_dir(controller_first ? "dds_ctrl_first" : "dds_sim_first")};
