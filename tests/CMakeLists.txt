@@ -72,7 +72,7 @@ target_link_libraries(model_tests PRIVATE wbc_model mujoco::mujoco GTest::gtest 
 target_compile_definitions(model_tests PRIVATE WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(sim_tests sim/test_mujoco_sim.cpp)
+add_executable(sim_tests sim/test_mujoco_sim.cpp sim/test_crossval.cpp)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_tests PRIVATE wbc_host_core wbc_model wbc_scene GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
@@ -80,7 +80,7 @@ target_compile_definitions(sim_tests PRIVATE
   WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
   WBC_TEST_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
-add_dependencies(sim_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_joint_pd)
+add_dependencies(sim_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet wbc_plugin_joint_pd)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(qp_tests qp/test_goldfarb_idnani.cpp)

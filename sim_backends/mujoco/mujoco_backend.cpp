@@ -100,6 +100,10 @@ void MujocoBackend::load(const RobotDescription& robot, const Scene& scene, cons
   }
   is_world_geom_.assign(m_->ngeom, 0);
   for (int g = 0; g < m_->ngeom; ++g) is_world_geom_[g] = m_->geom_bodyid[g] == 0;
+  // MuJoCo takes the larger friction of the two geoms in contact; with the robot's geoms at
+  // sim.friction too, every contact has exactly sim.friction (also below the robot file's 1).
+  for (int g = 0; g < m_->ngeom; ++g)
+    if (!is_world_geom_[g]) m_->geom_friction[3 * g] = s.friction;
 }
 
 void MujocoBackend::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
