@@ -30,6 +30,7 @@ btQuaternion bt(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w(
 Eigen::Quaterniond eig(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
 constexpr int kRobotGroup = 2, kWorldGroup = 1;
+constexpr double kContactTimeConstant = 0.005;  // s, as the robot file's solref
 
 }  // namespace
 
@@ -77,14 +78,13 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   com_.assign(nb, Eigen::Vector3d::Zero());
   body_names_.resize(nb);
   std::vector<Eigen::Vector3d> diag(nb, Eigen::Vector3d::Zero());
-  // Armature as inertia about the axis (see the header), then the principal axes.
+  // Principal axes of each body's inertia (armature is not link inertia: see implicit_step()).
   std::vector<Eigen::Matrix3d> inertia(nb, Eigen::Matrix3d::Zero());
   for (int b = 1; b < nb; ++b) {
     inertia[b] = r.bodies[b].inertia;
     body_names_[b] = r.bodies[b].name;
     com_[b] = r.bodies[b].com;
   }
-  for (const JointDesc& j : r.joints) inertia[j.body] += j.armature * j.axis * j.axis.transpose();
   for (int b = 1; b < nb; ++b) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia[b]);
     Eigen::Matrix3d R = es.eigenvectors();
@@ -147,6 +147,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   joint_link_.resize(nj_);
   qpos0_.resize(nj_);
   damping_.resize(nj_);
+  armature_.resize(nj_);
   qadr_.resize(nj_);
   vadr_.resize(nj_);
   for (int j = 0; j < nj_; ++j) {
@@ -154,6 +155,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     joint_link_[j] = link_of_body_[jd.body];
     qpos0_[j] = jd.qpos0;
     damping_[j] = jd.damping;
+    armature_[j] = jd.armature;
     qadr_[j] = jd.qadr;
     vadr_[j] = jd.vadr;
     if (jd.lower < jd.upper) {
@@ -191,6 +193,10 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     col->setCollisionShape(compound.get());
     col->setFriction(1.0);  // Bullet multiplies the two frictions: the world's is sim.friction
     col->setRestitution(0);
+    // Compliant contact like the robot file's solref (5 ms, critically damped): the stiffness and
+    // damping of a spring that gives a tenth of the robot's mass that time constant.
+    const double m = 0.125 * r.total_mass, tc = kContactTimeConstant;
+    col->setContactStiffnessAndDamping(m / (tc * tc), 2 * m / tc);
     world.addCollisionObject(col.get(), kRobotGroup, kWorldGroup);
     if (link_of_body_[b] < 0) mb_->setBaseCollider(col.get());
     else mb_->getLink(link_of_body_[b]).m_collider = col.get();
@@ -265,26 +271,30 @@ void BulletBackend::step(const double* tau, const Eigen::Vector3d& base_force) {
   mb_->addBaseForce(bt(base_force));
   w_->world.stepSimulation(dt_, 0, dt_);
   time_ += dt_;
-  implicit_damping();
+  implicit_step();
   update_feet();
 }
 
-// MuJoCo's Euler step integrates joint damping implicitly: q̈ = (M + h D)⁻¹ M q̈_explicit, with
-// q̈_explicit the acceleration of the step just taken (smooth and constraint forces, −D q̇
-// explicit). The same correction here, with M⁻¹ of the step's configuration from Bullet's
-// articulated-body factorisation; velocities and positions are then re-integrated.
-void BulletBackend::implicit_damping() {
+// MuJoCo's mass matrix has the joints' armature on its diagonal, M + A, and its Euler step
+// integrates joint damping implicitly: q̈ = (M + A + h D)⁻¹ f, f the smooth and constraint forces
+// with −D q̇ explicit. Bullet has neither: it stepped with M alone, q̈_b = M⁻¹ f. So
+// q̈ = (I + M⁻¹ (A + h D))⁻¹ q̈_b, with M⁻¹ of the step's configuration from Bullet's
+// articulated-body factorisation (one column per joint); velocities and positions are then
+// re-integrated. Bullet's contact impulses were computed for M: under contact the corrected step
+// leaves a small constraint drift that the next step's contact solve removes.
+void BulletBackend::implicit_step() {
   const int n = 6 + mb_->getNumDofs();
   Eigen::Map<const Eigen::VectorXd> vel(mb_->getVelocityVector(), n);
   acc_ = (vel - v0_) / dt_;
   A_.setIdentity();
   for (int j = 0; j < nj_; ++j) {
-    if (damping_[j] <= 0) continue;
+    const double extra = armature_[j] + dt_ * damping_[j];
+    if (extra <= 0) continue;
     const int dof = 6 + mb_->getLink(joint_link_[j]).m_dofOffset;
     unit_.setZero();
     unit_[dof] = 1.0;
     mb_->calcAccelerationDeltasMultiDof(unit_.data(), minv_col_.data(), w_->scratch_r, w_->scratch_v);
-    A_.col(dof) += dt_ * damping_[j] * minv_col_;
+    A_.col(dof) += extra * minv_col_;
   }
   lu_.compute(A_);
   dv_ = v0_ + dt_ * lu_.solve(acc_) - vel;  // new velocity minus Bullet's

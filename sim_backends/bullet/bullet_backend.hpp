@@ -40,7 +40,7 @@ class BulletBackend : public SimBackend {
  private:
   struct World;  // Bullet's objects, owned here
   void update_feet();
-  void implicit_damping();
+  void implicit_step();
 
   std::unique_ptr<World> w_;
   btMultiBody* mb_ = nullptr;
@@ -52,8 +52,8 @@ class BulletBackend : public SimBackend {
   std::vector<Eigen::Vector3d> com_;
   std::vector<std::string> body_names_;
   std::vector<int> joint_link_;              // description joint -> link
-  std::vector<double> qpos0_, damping_;
-  // Implicit damping workspace (sized once): velocities before the step, accelerations, M⁻¹ columns.
+  std::vector<double> qpos0_, damping_, armature_;
+  // implicit_step() workspace (sized once): velocities before the step, accelerations, M⁻¹ columns.
   Eigen::VectorXd v0_, acc_, dv_, unit_, minv_col_;
   Eigen::MatrixXd A_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

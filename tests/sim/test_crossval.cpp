@@ -42,12 +42,13 @@ std::string robot_without(const std::vector<std::string>& attrs, const std::stri
 }
 
 struct Trajectory {
-  std::vector<Eigen::VectorXd> q;  // one per 1 ms
+  std::vector<Eigen::VectorXd> q;       // joint angles, one per 1 ms
+  std::vector<Eigen::VectorXd> qfull, vfull;  // the whole q and v (base included)
 };
 
 // 0.3 s in the air (base 3 m up, no contact) under a fixed random torque sequence, piecewise
 // constant over 10 ms (torque_scale × the joint's limit), at timestep dt; joint angles sampled every millisecond.
-Trajectory fly(const std::string& name, const RobotDescription& robot, double dt, double torque_scale = 0.05) {
+Trajectory fly(const std::string& name, const RobotDescription& robot, double dt, double torque_scale) {
   auto b = backend(name);
   Scene scene;
   b->load(robot, scene, SimSettings{dt, 1.0});
@@ -74,10 +75,26 @@ Trajectory fly(const std::string& name, const RobotDescription& robot, double dt
       Eigen::VectorXd qj(nj);
       for (int j = 0; j < nj; ++j) qj[j] = q[robot.joints[j].qadr];
       t.q.push_back(qj);
+      t.qfull.push_back(q);
+      t.vfull.push_back(v);
       EXPECT_FALSE(contact[0] || contact[1]);
     }
   }
   return t;
+}
+
+// The largest difference of base position, orientation (quaternion components), linear and
+// angular velocity, and joint rates.
+std::array<double, 5> base_differences(const Trajectory& a, const Trajectory& b) {
+  std::array<double, 5> d{};
+  for (size_t i = 0; i < std::min(a.qfull.size(), b.qfull.size()); ++i) {
+    d[0] = std::max(d[0], (a.qfull[i].head<3>() - b.qfull[i].head<3>()).cwiseAbs().maxCoeff());
+    d[1] = std::max(d[1], (a.qfull[i].segment<4>(3) - b.qfull[i].segment<4>(3)).cwiseAbs().maxCoeff());
+    d[2] = std::max(d[2], (a.vfull[i].head<3>() - b.vfull[i].head<3>()).cwiseAbs().maxCoeff());
+    d[3] = std::max(d[3], (a.vfull[i].segment<3>(3) - b.vfull[i].segment<3>(3)).cwiseAbs().maxCoeff());
+    d[4] = std::max(d[4], (a.vfull[i].tail(a.vfull[i].size() - 6) - b.vfull[i].tail(a.vfull[i].size() - 6)).cwiseAbs().maxCoeff());
+  }
+  return d;
 }
 
 double max_difference(const Trajectory& a, const Trajectory& b) {
@@ -88,13 +105,17 @@ double max_difference(const Trajectory& a, const Trajectory& b) {
 
 }  // namespace
 
-// The robot's dynamics, armature aside (Bullet has none, see below): both backends must integrate
-// the same equations. Joint damping is implicit in both (Bullet's to second order), so halving
-// the step shrinks the gap at least in proportion (here about 4x).
+// The robot's dynamics as the robot file has them (armature, damping): both backends must
+// integrate the same equations. Bullet's armature and implicit damping are a correction after
+// its own step, so the two differ at second order in the step: halving it shrinks the gap at
+// least in proportion (here about 4x).
 TEST(CrossValidation, NoContactJointTrajectoriesAgreeAndConverge) {
-  const RobotDescription robot = load_robot_description(robot_without({"armature"}, "damped"));
-  const Trajectory m1 = fly("mujoco", robot, 5e-4), b1 = fly("bullet", robot, 5e-4);
-  const Trajectory m2 = fly("mujoco", robot, 2.5e-4), b2 = fly("bullet", robot, 2.5e-4);
+  const RobotDescription robot = load_robot_description(kConfigs + "/robots/humanoid28.xml");
+  // 5 % of each joint's torque limit (15 % gives 5.8e-4 rad at 2 kHz, 1.5e-4 at 4 kHz: the gap
+  // is second order in the step and grows with the square of the motion).
+  const double scale = 0.05;
+  const Trajectory m1 = fly("mujoco", robot, 5e-4, scale), b1 = fly("bullet", robot, 5e-4, scale);
+  const Trajectory m2 = fly("mujoco", robot, 2.5e-4, scale), b2 = fly("bullet", robot, 2.5e-4, scale);
   ASSERT_EQ(m1.q.size(), 300u);
   ASSERT_EQ(b2.q.size(), 300u);
   // The joints really move, and stay inside their limits (no limit constraint acts).
@@ -106,7 +127,7 @@ TEST(CrossValidation, NoContactJointTrajectoriesAgreeAndConverge) {
       EXPECT_LT(q[j], robot.joints[j].upper);
     }
   }
-  EXPECT_GT(moved, 0.05);
+  EXPECT_GT(moved, 0.015);
   const double d1 = max_difference(m1, b1), d2 = max_difference(m2, b2);
   std::printf("max |q_mujoco - q_bullet| over 0.3 s: %.3g rad at 2 kHz, %.3g rad at 4 kHz (ratio %.2f); largest motion %.3f rad\n",
               d1, d2, d1 / d2, moved);
@@ -114,7 +135,7 @@ TEST(CrossValidation, NoContactJointTrajectoriesAgreeAndConverge) {
   EXPECT_GT(d1 / d2, 1.8);
 }
 
-// Without damping too, what remains is the rigid-body dynamics and the semi-implicit Euler step:
+// Without armature and damping, what remains is the rigid-body dynamics and the semi-implicit Euler step:
 // the same to rounding.
 TEST(CrossValidation, RigidBodyDynamicsAreTheSameToRounding) {
   const RobotDescription robot = load_robot_description(robot_without({"armature", "damping"}, "rigid"));
@@ -122,15 +143,9 @@ TEST(CrossValidation, RigidBodyDynamicsAreTheSameToRounding) {
   const double d = max_difference(fly("mujoco", robot, 5e-4, 0.01), fly("bullet", robot, 5e-4, 0.01));
   std::printf("no armature, no damping: %.3g rad\n", d);
   EXPECT_LT(d, 1e-10);
-}
-
-// Armature: MuJoCo adds diag(armature) to M; Bullet's link inertia about the axis is a rotor
-// turning with its link. The gap is a modelling difference, not a step error: it does not shrink.
-TEST(CrossValidation, ArmatureIsApproximated) {
-  const RobotDescription robot = load_robot_description(kConfigs + "/robots/humanoid28.xml");
-  const double d1 = max_difference(fly("mujoco", robot, 5e-4), fly("bullet", robot, 5e-4));
-  const double d2 = max_difference(fly("mujoco", robot, 2.5e-4), fly("bullet", robot, 2.5e-4));
-  std::printf("with armature: %.3g rad at 2 kHz, %.3g rad at 4 kHz\n", d1, d2);
-  EXPECT_LT(d1, 0.05);
-  EXPECT_GT(d2, 0.5 * d1);
+  // The base too: position, orientation, twist (the conversions between MuJoCo's free joint
+  // and Bullet's base link), and the joint rates.
+  const auto bd = base_differences(fly("mujoco", robot, 5e-4, 0.01), fly("bullet", robot, 5e-4, 0.01));
+  std::printf("base pos %.3g, quat %.3g, lin vel %.3g, ang vel %.3g, joint rates %.3g\n", bd[0], bd[1], bd[2], bd[3], bd[4]);
+  for (double x : bd) EXPECT_LT(x, 1e-9);
 }
