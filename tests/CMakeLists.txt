@@ -126,3 +126,13 @@ target_compile_definitions(dds_tests PRIVATE
 add_dependencies(dds_tests wbc_host wbc_plugin_dds_bridge wbc_plugin_simulator wbc_simbackend_mujoco
   wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
 gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop;dds")
+
+add_executable(bullet_tests wbc/test_bullet.cpp)
+target_include_directories(bullet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bullet_tests PRIVATE wbc_host_core wbc_model GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(bullet_tests PRIVATE
+  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
+add_dependencies(bullet_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
+  wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
+gtest_discover_tests(bullet_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop;bullet")
