@@ -13,7 +13,7 @@ weight).
     /usr/bin/python3 tools/sweep.py ... --set tasks.swing_kp=100 --set tasks.swing_kd=20
 
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
-(walk_impedance.xml). Backends: mujoco (bullet once it exists).
+(walk_impedance.xml). Backends: mujoco, bullet (--backends mujoco,bullet).
 """
 import argparse
 import csv
