@@ -1,3 +1,7 @@
 add_executable(wbc_host wbc_host/main.cpp wbc_host/host_options.cpp)
 target_link_libraries(wbc_host PRIVATE wbc_host_core)
 install(TARGETS wbc_host RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(wbc_simctl wbc_simctl/main.cpp)
+target_link_libraries(wbc_simctl PRIVATE wbc_dds)
+install(TARGETS wbc_simctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -122,8 +122,9 @@ target_include_directories(dds_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dds_tests PRIVATE wbc_host_core wbc_dds wbc_model GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(dds_tests PRIVATE
   WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
-add_dependencies(dds_tests wbc_host wbc_plugin_dds_bridge wbc_plugin_simulator wbc_simbackend_mujoco
+  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
+  WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>")
+add_dependencies(dds_tests wbc_host wbc_simctl wbc_plugin_dds_bridge wbc_plugin_simulator wbc_simbackend_mujoco
   wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
 gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop;dds")
 

@@ -22,9 +22,18 @@ void DdsControllerLink::declare(Interface& io) {
 }
 
 DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
-  const auto deadline = steady_clock::now() + timeout;
+  auto deadline = steady_clock::now() + timeout;
   for (;;) {
-    if (link_->take(control_msg_, nanoseconds(0)) && control_msg_.command() == msg::SIM_END) return Got::Ended;
+    if (link_->take(control_msg_, nanoseconds(0))) {
+      if (control_msg_.command() == msg::SIM_END) return Got::Ended;
+      // A paused simulator sends nothing: no timeout until it resumes.
+      if (control_msg_.command() == msg::SIM_PAUSE) paused_ = true;
+      if (control_msg_.command() == msg::SIM_RESUME) {
+        paused_ = false;
+        deadline = steady_clock::now() + timeout;
+      }
+    }
+    if (paused_) deadline = steady_clock::now() + timeout;
     const auto left = deadline - steady_clock::now();
     if (left <= nanoseconds(0)) return Got::Nothing;
     // Wake on a state at once; look at the control topic at least every millisecond.

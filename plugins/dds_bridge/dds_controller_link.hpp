@@ -7,7 +7,7 @@
 // counted. No state within dds.timeout_ms: the simulator is lost, commanding stops and the run
 // fails with that message. The simulator's end-of-run message ends this run too ("simulator
 // ended"). When this process ends its run first, its last command is marked final, and its summary
-// goes to the simulator process.
+// goes to the simulator process. While a tool has the simulator paused, there is no timeout.
 
 #include <chrono>
 #include <memory>
@@ -48,7 +48,7 @@ class DdsControllerLink : public Component {
   RobotState incoming_;
   std::uint64_t last_step_ = 0;
   std::chrono::steady_clock::time_point received_at_{};
-  bool sim_ended_ = false, sim_lost_ = false;
+  bool sim_ended_ = false, sim_lost_ = false, paused_ = false;
   int nj_ = -1;  // joints of the first state; -1 before it
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, skipped_ = 0;
 };

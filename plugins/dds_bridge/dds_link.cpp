@@ -71,7 +71,7 @@ struct DdsLink::Impl {
 DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>()) {
   if (std::string err = s.check(); !err.empty()) throw std::runtime_error(err);
   fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
-  pq.name(side == Side::Simulator ? "wbc_simulator" : "wbc_controller");
+  pq.name(side == Side::Simulator ? "wbc_simulator" : side == Side::Controller ? "wbc_controller" : "wbc_tool");
   pq.transport().use_builtin_transports = false;
   if (s.transport == Transport::SharedMemory)
     pq.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
@@ -94,21 +94,28 @@ DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>
   wq.history().depth = rq.history().depth = s.history;
   // A late joiner (either process may start first, a controller may re-join) gets the last sample.
   wq.durability().kind = rq.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  // No data-sharing delivery (Fast DDS turns it on by itself for bounded types on one host): its
+  // shared segments' mutexes stay locked when a peer dies holding them, and the survivor then
+  // blocks in write() for seconds or aborts at exit (boost interprocess_exception) — both seen
+  // with SIGKILLed peers, over UDP too.
+  wq.data_sharing().off();
+  rq.data_sharing().off();
 
-  auto make = [&](Endpoint& e, fdds::TopicDataType* type, const char* name, bool we_write) {
+  auto make = [&](Endpoint& e, fdds::TopicDataType* type, const char* name, bool we_write, bool we_read) {
     fdds::TypeSupport ts(type);
     ts.register_type(m.participant);
     e.topic = m.participant->create_topic(s.prefix + "/" + name, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     if (!e.topic) throw std::runtime_error(std::string("Fast DDS cannot create topic ") + name);
-    if (we_write) e.writer = m.publisher->create_datawriter(e.topic, wq);
-    else e.reader = m.subscriber->create_datareader(e.topic, rq);
-    if (!e.writer && !e.reader) throw std::runtime_error(std::string("Fast DDS cannot create an endpoint on ") + name);
+    if (we_write && !(e.writer = m.publisher->create_datawriter(e.topic, wq)))
+      throw std::runtime_error(std::string("Fast DDS cannot create a writer on ") + name);
+    if (we_read && !(e.reader = m.subscriber->create_datareader(e.topic, rq)))
+      throw std::runtime_error(std::string("Fast DDS cannot create a reader on ") + name);
   };
-  const bool sim = side == Side::Simulator;
-  make(m.state, new msg::RobotStatePubSubType(), "robot_state", sim);
-  make(m.command, new msg::JointCommandPubSubType(), "joint_command", !sim);
-  make(m.status, new msg::ControllerStatusPubSubType(), "controller_status", !sim);
-  make(m.control, new msg::SimControlPubSubType(), "sim_control", sim);
+  const bool sim = side == Side::Simulator, ctrl = side == Side::Controller;
+  make(m.state, new msg::RobotStatePubSubType(), "robot_state", sim, ctrl);
+  make(m.command, new msg::JointCommandPubSubType(), "joint_command", ctrl, sim);
+  make(m.status, new msg::ControllerStatusPubSubType(), "controller_status", ctrl, sim);
+  make(m.control, new msg::SimControlPubSubType(), "sim_control", !ctrl, !(side == Side::Tool));
 }
 
 DdsLink::~DdsLink() = default;
@@ -124,7 +131,7 @@ bool DdsLink::take(msg::ControllerStatus& x, std::chrono::nanoseconds t) { retur
 bool DdsLink::take(msg::SimControl& x, std::chrono::nanoseconds t) { return impl_->control.reader && impl_->control.take(&x, t); }
 
 int DdsLink::matched_peers() const {
-  for (const Endpoint* e : {&impl_->state, &impl_->command}) {
+  for (const Endpoint* e : {&impl_->state, &impl_->command, &impl_->control}) {
     if (!e->writer) continue;
     fdds::PublicationMatchedStatus st;
     e->writer->get_publication_matched_status(st);

@@ -15,7 +15,8 @@
 
 namespace wbc::dds {
 
-enum class Side { Simulator, Controller };
+// Tool: a process that only commands the simulator (pause, resume) on the control topic.
+enum class Side { Simulator, Controller, Tool };
 
 class DdsLink {
  public:
@@ -25,7 +26,9 @@ class DdsLink {
   DdsLink(const DdsLink&) = delete;
   DdsLink& operator=(const DdsLink&) = delete;
 
-  // Simulator side writes state and control, reads command and status; the controller the reverse.
+  // The simulator writes state and control and reads command, status and control (a tool's
+  // pause / resume); the controller writes command and status and reads state and control; a
+  // tool writes control only.
   bool write(msg::RobotState& m);
   bool write(msg::JointCommand& m);
   bool write(msg::ControllerStatus& m);
@@ -37,7 +40,7 @@ class DdsLink {
   bool take(msg::ControllerStatus& m, std::chrono::nanoseconds timeout);
   bool take(msg::SimControl& m, std::chrono::nanoseconds timeout);
 
-  // Readers on the other side currently matched with this side's writers.
+  // Readers currently matched with this side's main writer (state, command; a tool's control).
   int matched_peers() const;
   // Waits until every sample written so far is acknowledged (reliable) or `timeout` passes.
   void flush(std::chrono::nanoseconds timeout);

@@ -62,8 +62,32 @@ void DdsSimLink::safe_command() {
   ++safe_ticks_;
 }
 
+// A tool's SimControl: pause holds this process (no physics, no timeouts) until resume.
+void DdsSimLink::poll_control(double time) {
+  while (link_->take(control_msg_, std::chrono::nanoseconds(0))) {
+    switch (control_msg_.command()) {
+      case msg::SIM_PAUSE:
+        ++pauses_;
+        std::fprintf(stderr, "[dds] paused at t=%.3f s\n", time);
+        for (;;) {
+          if (!link_->take(control_msg_, milliseconds(100))) continue;
+          if (control_msg_.command() == msg::SIM_RESUME) break;
+        }
+        std::fprintf(stderr, "[dds] resumed at t=%.3f s\n", time);
+        break;
+      case msg::SIM_RESET:
+        ++unsupported_;
+        std::fprintf(stderr, "[dds] SimControl reset is not supported; ignored\n");
+        break;
+      default:  // our own SIM_END, or a resume without a pause
+        break;
+    }
+  }
+}
+
 void DdsSimLink::update(const Tick& tick) {
   const RobotState& s = *state_;
+  poll_control(s.time);
   if (peer_ == Peer::Waiting) {
     // Write the first state once a controller's reader has matched, so that it cannot miss it.
     const auto until = steady_clock::now() + params_.wait();
@@ -146,7 +170,8 @@ void DdsSimLink::summarize(Summary& s) const {
                         n(wrong_size_) + ", \"not_finite\": " + n(not_finite_) + ", \"stale\": " + n(stale_) +
                         ", \"future\": " + n(future_) + "}, \"peer_losses\": " + n(losses_) +
                         ", \"first_loss_s\": " + (first_loss_s_ < 0 ? "null" : Summary::number(first_loss_s_)) +
-                        ", \"rejoins\": " + n(rejoins_) + ", \"safe_mode_ticks\": " + n(safe_ticks_) + "}");
+                        ", \"rejoins\": " + n(rejoins_) + ", \"safe_mode_ticks\": " + n(safe_ticks_) +
+                        ", \"pauses\": " + n(pauses_) + ", \"unsupported_controls\": " + n(unsupported_) + "}");
   // The controller's keys, as an in-process run would have them. The host's own keys stay this
   // process's; the controller's control timing is the one that means control time.
   static const std::set<std::string> host_keys = {"graph", "sim_time_s", "wall_time_s", "realtime_factor",

@@ -6,6 +6,7 @@
 // the safe mode, a PD hold of the posture at the loss (dds.safe_kp, dds.safe_kd), and either the run
 // ends (dds.on_loss=end) or it goes on at real time until a controller answers again (hold).
 // A command marked final ends the run; the controller's summary keys join this process's summary.
+// A tool's SIM_PAUSE (apps/wbc_simctl) holds the run until SIM_RESUME; SIM_RESET is refused.
 
 #include <array>
 #include <memory>
@@ -31,6 +32,7 @@ class DdsSimLink : public Component {
  private:
   enum class Peer { Waiting, Joined, Lost, Ended };
   bool receive(std::uint64_t step, int nj, std::chrono::nanoseconds timeout);
+  void poll_control(double time);
   void safe_command();
 
   Input<RobotState> state_;
@@ -42,11 +44,12 @@ class DdsSimLink : public Component {
   std::unique_ptr<DdsLink> link_;
   msg::RobotState state_msg_;
   msg::JointCommand command_msg_;
+  msg::SimControl control_msg_;
   JointCommand received_;
   Peer peer_ = Peer::Waiting;
   std::array<double, kMaxJoints> q_hold_{};
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, future_ = 0, losses_ = 0, rejoins_ = 0,
-            safe_ticks_ = 0;
+            safe_ticks_ = 0, pauses_ = 0, unsupported_ = 0;
   double first_loss_s_ = -1;
   std::vector<std::pair<std::string, std::string>> controller_summary_;
 };

@@ -289,6 +289,37 @@ TEST(Distributed, EitherProcessMayStartFirst) {
   }
 }
 
+// wbc_simctl pauses and resumes a distributed run: nothing times out, and since a pause only
+// holds time, the trajectory is still bit-identical to in-process.
+TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
+  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_pause_inproc",
+                          "--set planner.steps=2", true);
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  Pair p{temp_dir("dds_pause")};
+  p.sim = start_sim(p.dir, 39, "--log " + (p.dir / "log").string());
+  p.ctrl = start_ctrl(p.dir, 39, "--realtime --progress --set planner.steps=2");
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  const std::string simctl = WBC_TEST_SIMCTL;
+  RunResult r = run_command(simctl + " pause --domain 39");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::this_thread::sleep_for(500ms);  // ten times the controller's timeout
+  r = run_command(simctl + " resume --domain 39");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
+  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] paused at t="));
+  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] resumed at t="));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"pauses\": 1"));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
+  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
+  // Bad usage is a one-line error, exit 2; nobody listening is exit 1.
+  r = run_command(simctl + " stop");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown command 'stop'"));
+  r = run_command(simctl + " pause --domain 500");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   Pair p{temp_dir("dds_kill_ctrl")};
   p.sim = start_sim(p.dir, 45, "");
@@ -297,9 +328,9 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
   p.ctrl->kill(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
-  ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
+  ASSERT_TRUE(wait_for_text(p.dir / "sim.txt", "[dds] controller lost at t=", 10s)) << p.sim_log();
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
-  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] controller lost at t="));
+  ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
   EXPECT_THAT(p.sim_log(), HasSubstr("within 50 ms; safe mode (joint PD hold"));
   const std::string s = p.sim_summary();
   EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"controller lost\""));
@@ -308,8 +339,9 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   const double lost_at = summary_number(s, "first_loss_s");
   EXPECT_GT(lost_at, 2.0);
   EXPECT_LT(lost_at, 3.0);
-  // Noticed within the timeout; the rest is process exit and the summary.
-  EXPECT_LT(took, 1.0);
+  // Noticed within the timeout (50 ms) and the test's 10 ms polling, with room for a loaded machine.
+  std::printf("the simulator said so %.3f s after the controller was killed\n", took);
+  EXPECT_LT(took, 0.5);
 }
 
 TEST(DistributedFaults, RestartedControllerRejoinsAndTheRunGoesOn) {
@@ -342,9 +374,11 @@ TEST(DistributedFaults, SimulatorKilledControllerStopsCommanding) {
   ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
   p.sim->kill(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
-  EXPECT_EQ(p.ctrl->wait(10s), 1) << p.ctrl_log();
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "simulator lost: no state after step", 10s)) << p.ctrl_log();
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
-  EXPECT_LT(took, 1.0);
+  std::printf("the controller said so %.3f s after the simulator was killed\n", took);
+  EXPECT_LT(took, 0.5);
+  EXPECT_EQ(p.ctrl->wait(10s), 1) << p.ctrl_log();
   EXPECT_THAT(p.ctrl_log(), HasSubstr("simulator lost: no state after step"));
   EXPECT_THAT(p.ctrl_log(), HasSubstr("commands stopped"));
   EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"simulator_lost\": true"));
