@@ -5,7 +5,6 @@
 
 #include "message_convert.hpp"
 #include "wbc/error.hpp"
-#include "wbc/parameter.hpp"
 
 namespace wbc::dds {
 
@@ -51,12 +50,7 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
 }
 
 void DdsControllerLink::configure() {
-  const DdsSettings s = params_.settings();
-  try {
-    link_ = std::make_unique<DdsLink>(s, Side::Controller);
-  } catch (const std::exception& e) {
-    throw ParamError("domain", e.what());
-  }
+  link_ = params_.open(Side::Controller);
   // The first state: every controller component configures and starts on it.
   switch (receive(params_.wait())) {
     case Got::State: break;

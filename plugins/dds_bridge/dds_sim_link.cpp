@@ -1,13 +1,11 @@
 #include "dds_sim_link.hpp"
 
 #include <cstdio>
-#include <thread>
 #include <set>
-#include <stdexcept>
+#include <thread>
 
 #include "message_convert.hpp"
 #include "wbc/error.hpp"
-#include "wbc/parameter.hpp"
 
 namespace wbc::dds {
 
@@ -26,12 +24,7 @@ void DdsSimLink::declare(Interface& io) {
 }
 
 void DdsSimLink::configure() {
-  const DdsSettings s = params_.settings();
-  try {
-    link_ = std::make_unique<DdsLink>(s, Side::Simulator);
-  } catch (const std::exception& e) {
-    throw ParamError("domain", e.what());
-  }
+  link_ = params_.open(Side::Simulator);
   command_->nj = state_->nj;
 }
 

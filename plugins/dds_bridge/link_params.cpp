@@ -29,4 +29,13 @@ DdsSettings LinkParams::settings() const {
   return s;
 }
 
+std::unique_ptr<DdsLink> LinkParams::open(Side side) const {
+  const DdsSettings s = settings();
+  try {
+    return std::make_unique<DdsLink>(s, side);
+  } catch (const std::exception& e) {
+    throw ParamError("domain", e.what());
+  }
+}
+
 }  // namespace wbc::dds

@@ -3,8 +3,10 @@
 // dds.timeout_ms), turned into DdsSettings once in configure.
 
 #include <chrono>
+#include <memory>
 #include <string>
 
+#include "dds_link.hpp"
 #include "dds_settings.hpp"
 #include "wbc/interface.hpp"
 
@@ -20,6 +22,8 @@ struct LinkParams {
   void declare(Interface& io);
   // Throws ParamError naming the parameter.
   DdsSettings settings() const;
+  // This side's link on these settings; a Fast DDS failure becomes a ParamError on dds.domain.
+  std::unique_ptr<DdsLink> open(Side side) const;
   std::chrono::nanoseconds timeout() const { return std::chrono::nanoseconds(static_cast<long long>(timeout_ms * 1e6)); }
   std::chrono::nanoseconds wait() const { return std::chrono::nanoseconds(static_cast<long long>(wait_s * 1e9)); }
 };

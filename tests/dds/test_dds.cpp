@@ -174,6 +174,9 @@ std::string host_cmd(const std::string& graph, std::string args) {
   return kHost + " configs/graphs/" + graph + " " + args;
 }
 
+// Kills `victim` and returns the seconds until `survivor_log` says `text` (NAN if never in 10 s).
+double notice_after_kill(Process& victim, const std::filesystem::path& survivor_log, const std::string& text);
+
 // Waits until the file holds `text`; false after `timeout`.
 bool wait_for_text(const std::filesystem::path& file, const std::string& text, std::chrono::seconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
@@ -196,6 +199,13 @@ std::unique_ptr<Process> start_ctrl(const std::filesystem::path& dir, int domain
       host_cmd("dist_controller.xml", "--set dds.domain=" + std::to_string(domain) + " --summary " +
                                           (dir / (name + ".json")).string() + " " + args),
       dir / (name + ".txt"), kRoot);
+}
+
+double notice_after_kill(Process& victim, const std::filesystem::path& survivor_log, const std::string& text) {
+  victim.kill(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  if (!wait_for_text(survivor_log, text, 10s)) return NAN;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
 }
 
 }  // namespace
@@ -326,10 +336,8 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   p.ctrl = start_ctrl(p.dir, 45, "--realtime --progress");
   // The host's first progress line comes 2 s after start: at real time, mid-walk (first steps).
   ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
-  p.ctrl->kill(SIGKILL);
-  const auto killed = std::chrono::steady_clock::now();
-  ASSERT_TRUE(wait_for_text(p.dir / "sim.txt", "[dds] controller lost at t=", 10s)) << p.sim_log();
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  const double took = notice_after_kill(*p.ctrl, p.dir / "sim.txt", "[dds] controller lost at t=");
+  ASSERT_FALSE(std::isnan(took)) << p.sim_log();
   ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
   EXPECT_THAT(p.sim_log(), HasSubstr("within 50 ms; safe mode (joint PD hold"));
   const std::string s = p.sim_summary();
@@ -372,10 +380,8 @@ TEST(DistributedFaults, SimulatorKilledControllerStopsCommanding) {
   p.sim = start_sim(p.dir, 47, "");
   p.ctrl = start_ctrl(p.dir, 47, "--realtime --progress");
   ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
-  p.sim->kill(SIGKILL);
-  const auto killed = std::chrono::steady_clock::now();
-  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "simulator lost: no state after step", 10s)) << p.ctrl_log();
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  const double took = notice_after_kill(*p.sim, p.dir / "ctrl.txt", "simulator lost: no state after step");
+  ASSERT_FALSE(std::isnan(took)) << p.ctrl_log();
   std::printf("the controller said so %.3f s after the simulator was killed\n", took);
   EXPECT_LT(took, 0.5);
   EXPECT_EQ(p.ctrl->wait(10s), 1) << p.ctrl_log();
