@@ -1,5 +1,5 @@
 // wbc_simctl: pauses or resumes a distributed run (dist_sim.xml + dist_controller.xml) over DDS.
-//   wbc_simctl pause|resume [--domain N] [--transport shm|udp] [--peers N]
+//   wbc_simctl pause|resume [--domain N] [--transport udp|shm] [--peers N]   (default udp)
 // Waits until `peers` readers (default 2: simulator and controller) have matched, sends the
 // SimControl, waits for its acknowledgement and exits 0; exit 2 on bad usage, 1 on no peers.
 #include <chrono>
@@ -13,7 +13,7 @@
 namespace {
 
 int usage(const char* why) {
-  std::fprintf(stderr, "wbc_simctl: %s\nusage: wbc_simctl pause|resume [--domain N] [--transport shm|udp] [--peers N]\n", why);
+  std::fprintf(stderr, "wbc_simctl: %s\nusage: wbc_simctl pause|resume [--domain N] [--transport udp|shm] [--peers N]\n", why);
   return 2;
 }
 

@@ -83,8 +83,10 @@ void DdsControllerLink::update(const Tick& tick) {
     status_msg_.qp_status(qp_.connected() ? static_cast<int>(qp_->status) : -1);
     status_msg_.tick_us(duration<double, std::micro>(steady_clock::now() - received_at_).count());
     link_->write(status_msg_);
-    switch (receive(params_.timeout())) {
+    // Until the first exchange has gone round, the peer may still be matching: the join wait.
+    switch (receive(joined_ ? params_.timeout() : params_.wait())) {
       case Got::State:
+        joined_ = true;
         last_step_ = incoming_.step;
         *state_ = incoming_;
         return;

@@ -48,7 +48,7 @@ class DdsControllerLink : public Component {
   RobotState incoming_;
   std::uint64_t last_step_ = 0;
   std::chrono::steady_clock::time_point received_at_{};
-  bool sim_ended_ = false, sim_lost_ = false, paused_ = false;
+  bool sim_ended_ = false, sim_lost_ = false, paused_ = false, joined_ = false;
   int nj_ = -1;  // joints of the first state; -1 before it
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, skipped_ = 0;
 };

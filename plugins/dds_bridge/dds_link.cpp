@@ -99,6 +99,8 @@ DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>
   // blocks in write() for seconds or aborts at exit (boost interprocess_exception) — both seen
   // with SIGKILLed peers, over UDP too.
   wq.data_sharing().off();
+  // A sample lost before its reader matched is repaired at the next heartbeat: 3 s by default.
+  wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   rq.data_sharing().off();
 
   auto make = [&](Endpoint& e, fdds::TopicDataType* type, const char* name, bool we_write, bool we_read) {

@@ -9,7 +9,7 @@ enum class Transport { SharedMemory, Udp };
 
 struct DdsSettings {
   int domain = 0;                        // DDS domain id; the two processes of a pair share it
-  Transport transport = Transport::SharedMemory;
+  Transport transport = Transport::Udp;
   bool reliable = true;                  // RELIABLE (default) or BEST_EFFORT
   int history = 1;                       // KEEP_LAST depth of every writer and reader
   std::string prefix = "wbc";            // topics are PREFIX/robot_state, PREFIX/joint_command, ...

@@ -6,8 +6,9 @@ namespace wbc::dds {
 
 void LinkParams::declare(Interface& io) {
   io.param("domain", domain, 0).range(0, 232).doc("DDS domain id; both processes of a pair use the same");
-  io.param("transport", transport, "shm").choices({"shm", "udp"})
-      .doc("shm: shared memory (same machine); udp: UDPv4 (across machines, or loopback)");
+  io.param("transport", transport, "udp").choices({"shm", "udp"})
+      .doc("udp: UDPv4 (across machines, or loopback; survives killed peers); shm: shared memory (same "
+           "machine, ~15 % faster, but a killed peer can stall the survivor in Fast DDS for seconds)");
   io.param("reliability", reliability, "reliable").choices({"reliable", "best_effort"})
       .doc("QoS reliability of every topic; lockstep needs reliable to survive a lost sample");
   io.param("history", history, 1).range(1, 1000).doc("QoS KEEP_LAST depth of every writer and reader");

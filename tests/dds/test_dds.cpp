@@ -216,8 +216,8 @@ TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
   GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_inproc", scene, true);
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_bitexact")};
-  p.sim = start_sim(p.dir, 41, scene + " --log " + (p.dir / "log").string());
-  p.ctrl = start_ctrl(p.dir, 41, "");
+  p.sim = start_sim(p.dir, 41, scene + " --set dds.transport=shm --log " + (p.dir / "log").string());
+  p.ctrl = start_ctrl(p.dir, 41, "--set dds.transport=shm");
   ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
   ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
   const std::string a = read_file(in.log / "sim.state.csv"), b = read_file(p.dir / "log" / "sim.state.csv");
@@ -235,17 +235,18 @@ TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
 }
 
 TEST(Distributed, UdpLoopbackWithoutSharedMemory) {
-  // What two machines would use (README "Across machines"): UDPv4 only.
+  // The default transport, what two machines use (README "Across machines"): UDPv4 only.
   GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_udp_inproc",
                           "--set planner.steps=2", true);
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_udp")};
-  p.sim = start_sim(p.dir, 42, "--set dds.transport=udp --log " + (p.dir / "log").string());
-  p.ctrl = start_ctrl(p.dir, 42, "--set dds.transport=udp --set planner.steps=2");
+  p.sim = start_sim(p.dir, 42, "--log " + (p.dir / "log").string());
+  p.ctrl = start_ctrl(p.dir, 42, "--set planner.steps=2");
   ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
   ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
   EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"transport\": \"udp\""));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
 }
 
