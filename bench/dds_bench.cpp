@@ -75,6 +75,9 @@ struct Bare {
     wq.history().kind = rq.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     wq.history().depth = rq.history().depth = 1;
     wq.durability().kind = rq.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    wq.data_sharing().off();
+    rq.data_sharing().off();
+    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
     w = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT)->create_datawriter(writes_state ? ts : tc, wq);
     r = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(writes_state ? tc : ts, rq);
   }
