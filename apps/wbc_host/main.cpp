@@ -204,7 +204,8 @@ int run(const HostOptions& o) {
         if (const std::string* done = s.raw("steps_completed"))
           s.set("success", *fell == "false" && *planned == *done);
     add_timing(s, "tick_us", exec.tick_timing());
-    add_timing(s, "control_tick_us", exec.control_timing());
+    // A component may report the control tick measured elsewhere (the DDS link: the controller's).
+    if (!s.has("control_tick_us")) add_timing(s, "control_tick_us", exec.control_timing());
     std::string per = "{";
     for (size_t i = 0; i < graph.instances.size(); ++i) {
       const auto& h = exec.timing(i);

@@ -166,12 +166,14 @@ void DdsSimLink::summarize(Summary& s) const {
                         ", \"rejoins\": " + n(rejoins_) + ", \"safe_mode_ticks\": " + n(safe_ticks_) +
                         ", \"pauses\": " + n(pauses_) + ", \"unsupported_controls\": " + n(unsupported_) + "}");
   // The controller's keys, as an in-process run would have them. The host's own keys stay this
-  // process's; the controller's control timing is the one that means control time.
+  // process's, but control_tick_us is the controller's (this process has no control tick).
   static const std::set<std::string> host_keys = {"graph", "sim_time_s", "wall_time_s", "realtime_factor",
                                                   "ticks", "rate_hz", "stop_reason", "error", "startup_ms",
                                                   "success", "tick_us", "control_tick_us", "component_update_us"};
   for (const auto& [key, value] : controller_summary_) {
-    if (key == "control_tick_us" || key == "component_update_us" || key == "graph" || key == "error")
+    if (key == "control_tick_us")
+      s.set_json(key, value);  // the controller's tick, measured in its process (CONTRACTS)
+    else if (key == "component_update_us" || key == "graph" || key == "error")
       s.set_json("controller_" + key, value);
     else if (key == "stop_reason" && peer_ == Peer::Ended)
       s.set_json("stop_reason", value);  // why the controller ended the run ("plan done")

@@ -228,8 +228,13 @@ TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
   EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"plan done\""));
   // The controller's keys arrive in the simulator's summary, as in-process.
   for (const char* key : {"\"steps_completed\": 6", "\"impedance_contacts_detected\"", "\"qp\"",
-                          "\"controller_control_tick_us\""})
+                          "\"controller_component_update_us\""})
     EXPECT_THAT(s, HasSubstr(key));
+  // control_tick_us is the controller's tick (measured in its process), not this process's zero.
+  const auto at = s.find("\"control_tick_us\": {\"median\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::strtod(s.c_str() + at + 30, nullptr), 5.0);
+  EXPECT_EQ(s.find("\"control_tick_us\""), s.rfind("\"control_tick_us\""));
   EXPECT_EQ(summary_number(s, "ticks"), summary_number(in.summary, "ticks"));
   EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"side\": \"controller\""));
 }
