@@ -23,6 +23,8 @@ wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_fil
   impedance_compensator/impedance_compensator.cpp impedance_compensator/plugin.cpp LIBRARIES wbc_model)
 target_include_directories(wbc_plugin_impedance_compensator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/impedance_compensator)
 
+wbc_add_plugin(touchdown_guard SOURCES touchdown_guard/touchdown_guard.cpp touchdown_guard/plugin.cpp)
+
 # Fast DDS: the link library (settings, participant and topics, converters) and its plugin.
 add_library(wbc_dds SHARED dds_bridge/dds_settings.cpp dds_bridge/dds_link.cpp dds_bridge/message_convert.cpp)
 target_include_directories(wbc_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds_bridge)
@@ -33,5 +35,5 @@ wbc_add_plugin(dds_bridge SOURCES dds_bridge/link_params.cpp dds_bridge/dds_sim_
 
 install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint_pd
   wbc_plugin_qp_solver wbc_plugin_task_set wbc_plugin_lipm_planner
-  wbc_plugin_impedance_compensator wbc_plugin_dds_bridge
+  wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard wbc_plugin_dds_bridge
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -106,7 +106,7 @@ target_compile_definitions(walk_tests PRIVATE
   WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
 add_dependencies(walk_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set
-  wbc_plugin_qp_solver wbc_plugin_lipm_planner)
+  wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard)
 gtest_discover_tests(walk_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
 
 add_executable(impedance_tests wbc/test_impedance.cpp ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)

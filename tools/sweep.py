@@ -13,7 +13,8 @@ weight).
     /usr/bin/python3 tools/sweep.py ... --set tasks.swing_kp=100 --set tasks.swing_kd=20
 
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
-(walk_impedance.xml). Backends: mujoco, bullet (--backends mujoco,bullet).
+(walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + late-contact guard). Backends:
+mujoco, bullet (--backends mujoco,bullet).
 """
 import argparse
 import csv
@@ -27,7 +28,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-GRAPHS = {"qp_only": "configs/graphs/walk_qp_only.xml", "impedance": "configs/graphs/walk_impedance.xml"}
+GRAPHS = {"qp_only": "configs/graphs/walk_qp_only.xml", "impedance": "configs/graphs/walk_impedance.xml",
+          "touchdown": "configs/graphs/walk_touchdown.xml"}
 
 
 def floats(text):

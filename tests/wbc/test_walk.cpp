@@ -206,6 +206,27 @@ TEST(Obstacle, QpOnlyFourCentimetresWithTheStifferDoubleSupport) {
   }
 }
 
+TEST(Obstacle, TouchdownGuardOvercomesAStepDownThePaperControllerFallsOn) {
+  // 1.5 cm lower than planned: walk_impedance falls (README "Step-down"); with the touchdown
+  // guard the foot keeps descending until it touches.
+  const std::string pit = "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=-0.015";
+  Walk imp = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "td_imp", pit, false);
+  Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "td_guard", pit, false);
+  ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
+  EXPECT_THAT(imp.summary, HasSubstr("\"success\": false"));
+  EXPECT_THAT(td.summary, HasSubstr("\"success\": true"));
+  EXPECT_GE(summary_number(td.summary, "touchdown_extensions"), 1);
+  EXPECT_GT(summary_number(td.summary, "touchdown_longest_extension_m"), 0.015);
+}
+
+TEST(Obstacle, TouchdownGuardKeepsThePapersExperiment) {
+  // The guard changes nothing where the foot lands on time or early: the 5 cm box still works.
+  Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "td_box",
+                      "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0.05", false);
+  ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
+  EXPECT_THAT(td.summary, HasSubstr("\"success\": true"));
+}
+
 TEST(Obstacle, StepDownOneCentimetre) {
   // configs/scenes/step_down.xml: the right foot's first landing is 1 cm lower than planned.
   // Both controllers recover (deeper pits: README "Step-down").
