@@ -67,7 +67,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   btMultiBodyDynamicsWorld& world = w_->world;
   world.setGravity(bt(r.gravity));
   btContactSolverInfo& info = world.getSolverInfo();
-  info.m_numIterations = 100;
+  info.m_numIterations = 50;
   info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
   const int nb = static_cast<int>(r.bodies.size());
