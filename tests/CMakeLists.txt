@@ -109,12 +109,13 @@ add_dependencies(walk_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco 
   wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard)
 gtest_discover_tests(walk_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
 
-add_executable(impedance_tests wbc/test_impedance.cpp ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
+add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_touchdown_guard.cpp
+  ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
 target_include_directories(impedance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator)
 target_link_libraries(impedance_tests PRIVATE wbc_host_core Eigen3::Eigen GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-add_dependencies(impedance_tests wbc_plugin_impedance_compensator)
+add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard)
 gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(dds_tests dds/test_dds.cpp)
