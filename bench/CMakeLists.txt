@@ -24,7 +24,7 @@ target_compile_definitions(bench_dds PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURC
   WBC_BENCH_HOST="$<TARGET_FILE:wbc_host>")
 
 add_executable(bench_sim sim_bench.cpp)
-target_link_libraries(bench_sim PRIVATE wbc_model wbc_scene benchmark::benchmark ${CMAKE_DL_LIBS})
+target_link_libraries(bench_sim PRIVATE wbc_model wbc_scene benchmark::benchmark)
 target_compile_definitions(bench_sim PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WBC_BENCH_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 add_dependencies(bench_sim wbc_simbackend_mujoco wbc_simbackend_bullet)

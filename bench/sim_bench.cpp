@@ -2,10 +2,8 @@
 // against Bullet, the backends loaded as the Simulator loads them. Run e.g.
 //   build/bin/bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
-#include <dlfcn.h>
 
 #include <memory>
-#include <stdexcept>
 
 #include "wbc/model/robot_description.hpp"
 #include "wbc/sim/scene.hpp"
@@ -15,17 +13,9 @@ using namespace wbc;
 
 namespace {
 
-std::unique_ptr<SimBackend> backend(const std::string& name) {
-  const std::string lib = std::string(WBC_BENCH_PLUGIN_DIR) + "/wbc_simbackend_" + name + ".so";
-  void* h = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
-  if (!h) throw std::runtime_error(dlerror());
-  auto create = reinterpret_cast<SimBackend* (*)()>(dlsym(h, "wbc_sim_backend_create"));
-  return std::unique_ptr<SimBackend>(create());
-}
-
 void standing_step(benchmark::State& st, const char* name) {
   const RobotDescription robot = load_robot_description(std::string(WBC_BENCH_SOURCE_DIR) + "/configs/robots/humanoid28.xml");
-  auto b = backend(name);
+  auto b = open_sim_backend(WBC_BENCH_PLUGIN_DIR, name);
   b->load(robot, Scene{}, SimSettings{0.0005, 1.0});
   Eigen::VectorXd q = robot.q_stand, v = Eigen::VectorXd::Zero(robot.nv);
   b->set_state(q, v);

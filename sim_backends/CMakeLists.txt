@@ -1,8 +1,9 @@
 # Simulator backends: scene/ (the shared scene description), simulator/ (the Simulator component,
 # backend-independent), and one folder per backend, each built as wbc_simbackend_<name>.so next
 # to the plugins, loaded by the Simulator component when a graph asks for it.
-add_library(wbc_scene SHARED scene/scene.cpp)
-target_link_libraries(wbc_scene PUBLIC wbc_framework Eigen3::Eigen PRIVATE tinyxml2::tinyxml2)
+# wbc_scene: what every user of a backend shares: the scene description and opening a backend.
+add_library(wbc_scene SHARED scene/scene.cpp scene/open_sim_backend.cpp)
+target_link_libraries(wbc_scene PUBLIC wbc_framework Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
 install(TARGETS wbc_scene LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 wbc_add_plugin(simulator SOURCES simulator/simulator.cpp simulator/plugin.cpp

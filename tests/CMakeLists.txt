@@ -88,26 +88,31 @@ target_link_libraries(qp_tests PRIVATE wbc_qp GTest::gtest GTest::gtest_main)
 target_include_directories(qp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(wbc_tests wbc/test_stand.cpp)
-target_include_directories(wbc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wbc_tests PRIVATE wbc_host_core wbc_qp GTest::gtest GTest::gmock GTest::gtest_main)
-target_compile_definitions(wbc_tests PRIVATE
-  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
-  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
-add_dependencies(wbc_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set wbc_plugin_qp_solver
-  wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
-gtest_discover_tests(wbc_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
+# Everything wbc_host may load at run time; the tests that start the host depend on all of it.
+add_custom_target(wbc_runtime)
+add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
+  wbc_plugin_joint_pd wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner
+  wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard wbc_plugin_dds_bridge)
 
-add_executable(walk_tests wbc/test_walk.cpp)
-target_include_directories(walk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(walk_tests PRIVATE wbc_host_core wbc_lipm GTest::gtest GTest::gmock GTest::gtest_main)
-target_compile_definitions(walk_tests PRIVATE
-  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
-add_dependencies(walk_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_plugin_task_set
-  wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard)
-gtest_discover_tests(walk_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop")
+# A GoogleTest executable that runs the real host and plugins from the source tree. LABEL is one
+# word (a list does not survive gtest_discover_tests' PROPERTIES); ctest -L takes a regular
+# expression, so closed_loop_dds is selected by both -L closed_loop and -L dds.
+function(wbc_host_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE wbc_host_core ${T_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+    WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
+    WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>")
+  add_dependencies(${name} wbc_runtime)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL})
+endfunction()
+
+wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed_loop)
+wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm LABEL closed_loop)
 
 add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_touchdown_guard.cpp
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
@@ -118,23 +123,5 @@ target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_
 add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard)
 gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(dds_tests dds/test_dds.cpp)
-target_include_directories(dds_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dds_tests PRIVATE wbc_host_core wbc_dds wbc_model GTest::gtest GTest::gmock GTest::gtest_main)
-target_compile_definitions(dds_tests PRIVATE
-  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
-  WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>")
-add_dependencies(dds_tests wbc_host wbc_simctl wbc_plugin_dds_bridge wbc_plugin_simulator wbc_simbackend_mujoco
-  wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
-gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop;dds")
-
-add_executable(bullet_tests wbc/test_bullet.cpp)
-target_include_directories(bullet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bullet_tests PRIVATE wbc_host_core wbc_model GTest::gtest GTest::gmock GTest::gtest_main)
-target_compile_definitions(bullet_tests PRIVATE
-  WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
-add_dependencies(bullet_tests wbc_host wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
-  wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner wbc_plugin_impedance_compensator)
-gtest_discover_tests(bullet_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "closed_loop;bullet")
+wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds)
+wbc_host_test(bullet_tests SOURCES wbc/test_bullet.cpp LIBRARIES wbc_model LABEL closed_loop_bullet)

@@ -22,9 +22,9 @@ void TaskSet::declare(Interface& io) {
   io.param("edges", edges_, 4).range(3, 16).doc("pyramid edges m per contact point (eq. 8)");
   io.param("w_com", w_com_, 10.0).min(0).doc("weight of the linear momentum rate task (W1)");
   io.param("w_angmom", w_angmom_, 2.0).min(0)
-      .doc("weight of the angular momentum rate task (W1) in single support; it holds the CoP to the plan");
-  io.param("w_angmom_double", w_angmom_double_, 2.0).min(0)
-      .doc("weight of the angular momentum rate task in double support");
+      .doc("weight of the angular momentum rate task (W1); it holds the CoP to the plan");
+  io.param("w_angmom_double", w_angmom_double_, -1.0).min(-1)
+      .doc("its weight in double support only; -1 (default): w_angmom");
   io.param("w_pelvis", w_pelvis_, 10.0).min(0).doc("weight of the pelvis (body) orientation task");
   io.param("w_torso", w_torso_, 2.0).min(0).doc("weight of the torso (trunk) orientation task");
   io.param("w_swing", w_swing_, 100.0).min(0).doc("weight of the swing-foot task");
@@ -173,7 +173,9 @@ void TaskSet::update(const Tick& tick) {
   bvec_.head<3>() = mass * (cd_acc + com_kd_ * (cd_dot - c_dot) + com_kp_ * (cd - c)) - d.Agdot_v.head<3>();
   bvec_.tail<3>() = -angmom_kd_ * k_ang - angmom_ki_ * angmom_integral_ - d.Agdot_v.tail<3>();
   add_task(d.Ag.topRows<3>(), bvec_.head<3>(), w_com_);
-  add_task(d.Ag.bottomRows<3>(), bvec_.tail<3>(), supported[0] && supported[1] ? w_angmom_double_ : w_angmom_);
+  const bool double_support = supported[0] && supported[1];
+  add_task(d.Ag.bottomRows<3>(), bvec_.tail<3>(),
+           double_support && w_angmom_double_ >= 0 ? w_angmom_double_ : w_angmom_);
 
   // Pelvis and torso orientation: upright with the initial heading.
   for (int which = 0; which < 2; ++which) {

@@ -43,7 +43,7 @@ class TaskSet : public Component {
   std::string robot_file_;
   double mu_ = 0.7;
   int edges_ = 4;
-  double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = 2, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 100,
+  double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = -1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 100,
          w_posture_ = 0.05, w_acc_ = 1e-4, w_force_ = 1e-5;
   double com_kp_ = 100, com_kd_ = 20, angmom_kd_ = 5, angmom_ki_ = 0;
   double pelvis_kp_ = 200, pelvis_kd_ = 30, torso_kp_ = 200, torso_kd_ = 30;

@@ -73,7 +73,6 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   const int nb = static_cast<int>(r.bodies.size());
   if (nb < 2 || r.bodies[1].joint != JointKind::Free || r.bodies[1].parent != 0)
     throw ConfigError("robot '" + r.file + "': Bullet needs body 1 to be the free-floating base");
-  link_of_body_.assign(nb, -2);
   principal_.assign(nb, Eigen::Matrix3d::Identity());
   com_.assign(nb, Eigen::Vector3d::Zero());
   body_names_.resize(nb);
@@ -95,9 +94,6 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
       if (r.bodies[b].parent < 1) throw ConfigError("robot '" + r.file + "': body '" + r.bodies[b].name + "' is not under the base");
       if (r.bodies[b].joint == JointKind::Free)
         throw ConfigError("robot '" + r.file + "': Bullet backend supports one free joint (the base)");
-      link_of_body_[b] = b - 2;
-    } else {
-      link_of_body_[b] = -1;
     }
     if (r.bodies[b].mass <= 0) throw ConfigError("robot '" + r.file + "': body '" + r.bodies[b].name + "' has no mass");
   }
@@ -111,7 +107,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     // The link frame of b in the link frame of its parent at the reference configuration.
     const Eigen::Matrix3d Q = principal_[p].transpose() * Qb * principal_[b];
     const btQuaternion parent_to_this = bt(Eigen::Quaterniond(Q.transpose()));
-    const int link = b - 2, parent_link = link_of_body_[p];
+    const int link = link_of(b), parent_link = link_of(p);
     if (bd.joint == JointKind::Hinge) {
       const JointDesc& j = r.joints[bd.joint_index];
       const Eigen::Vector3d pivot_parent = principal_[p].transpose() * (bd.pos + Qb * j.anchor - com_[p]);
@@ -129,6 +125,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   const int ndof = 6 + mb_->getNumDofs();
   v0_.setZero(ndof);
   acc_.setZero(ndof);
+  acc_imp_.setZero(ndof);
   dv_.setZero(ndof);
   unit_.setZero(ndof);
   minv_col_.setZero(ndof);
@@ -152,7 +149,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   vadr_.resize(nj_);
   for (int j = 0; j < nj_; ++j) {
     const JointDesc& jd = r.joints[j];
-    joint_link_[j] = link_of_body_[jd.body];
+    joint_link_[j] = link_of(jd.body);
     qpos0_[j] = jd.qpos0;
     damping_[j] = jd.damping;
     armature_[j] = jd.armature;
@@ -189,7 +186,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
       w_->shapes.push_back(std::move(shape));
     }
     if (!compound) continue;
-    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_, link_of_body_[b]);
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_, link_of(b));
     col->setCollisionShape(compound.get());
     col->setFriction(1.0);  // Bullet multiplies the two frictions: the world's is sim.friction
     col->setRestitution(0);
@@ -198,8 +195,8 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     const double m = 0.125 * r.total_mass, tc = kContactTimeConstant;
     col->setContactStiffnessAndDamping(m / (tc * tc), 2 * m / tc);
     world.addCollisionObject(col.get(), kRobotGroup, kWorldGroup);
-    if (link_of_body_[b] < 0) mb_->setBaseCollider(col.get());
-    else mb_->getLink(link_of_body_[b]).m_collider = col.get();
+    if (link_of(b) < 0) mb_->setBaseCollider(col.get());
+    else mb_->getLink(link_of(b)).m_collider = col.get();
     w_->shapes.push_back(std::move(compound));
     w_->colliders.push_back(std::move(col));
   }
@@ -212,14 +209,12 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     o->setFriction(s.friction);
     o->setRestitution(0);
     world.addCollisionObject(o.get(), kWorldGroup, kRobotGroup);
-    world_objects_.push_back(o.get());
     w_->shapes.push_back(std::move(shape));
     w_->statics.push_back(std::move(o));
-    return world_objects_.back();
   };
   btTransform ground_t;
   ground_t.setIdentity();
-  ground_ = add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), scene.ground_z), ground_t);
+  add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), scene.ground_z), ground_t);
   for (const SceneBox& box : scene.boxes) {
     const BoxSolid solid = box_solid(box, scene.ground_z);
     auto shape = std::make_unique<btBoxShape>(bt(solid.half_size));
@@ -231,7 +226,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     const FootDesc& f = r.feet[k];
     Foot& foot = feet_[k];
     foot.body = f.body;
-    foot.link = link_of_body_[f.body];
+    foot.link = link_of(f.body);
     foot.mass = r.bodies[f.body].mass;
     const SiteDesc& site = r.sites[f.ft_site];
     if (site.body != f.body) throw ConfigError("robot '" + r.file + "': F/T site '" + site.name + "' must be on the foot body");
@@ -297,7 +292,8 @@ void BulletBackend::implicit_step() {
     A_.col(dof) += extra * minv_col_;
   }
   lu_.compute(A_);
-  dv_ = v0_ + dt_ * lu_.solve(acc_) - vel;  // new velocity minus Bullet's
+  acc_imp_ = lu_.solve(acc_);  // into the sized member: no temporary
+  dv_ = v0_ + dt_ * acc_imp_ - vel;  // new velocity minus Bullet's
   // Velocities, and positions by h·Δv (Bullet already moved them by h·v).
   mb_->setBaseOmega(mb_->getBaseOmega() + btVector3(dv_[0], dv_[1], dv_[2]));
   mb_->setBaseVel(mb_->getBaseVel() + btVector3(dv_[3], dv_[4], dv_[5]));
@@ -402,8 +398,7 @@ const char* BulletBackend::body_in_contact() const {
       if (!col || col->m_link == feet_[0].link || col->m_link == feet_[1].link) continue;
       for (int i = 0; i < man->getNumContacts(); ++i) {
         if (man->getContactPoint(i).getDistance() > 0) continue;
-        for (size_t b = 1; b < link_of_body_.size(); ++b)
-          if (link_of_body_[b] == col->m_link) return body_names_[b].c_str();
+        return body_names_[body_of(col->m_link)].c_str();
       }
     }
   }

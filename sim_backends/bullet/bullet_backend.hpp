@@ -46,15 +46,17 @@ class BulletBackend : public SimBackend {
   btMultiBody* mb_ = nullptr;
   double dt_ = 0.0005, time_ = 0;
   int nj_ = 0;
-  // Per description body (index b >= 1): its link (-1 the base), principal frame, CoM.
-  std::vector<int> link_of_body_;
+  // Description body b >= 1 is link b - 2 (the base, body 1, is link -1).
+  static int link_of(int body) { return body - 2; }
+  static int body_of(int link) { return link + 2; }
+  // Per description body: principal frame, CoM, name.
   std::vector<Eigen::Matrix3d> principal_;   // body frame -> link frame rotation columns
   std::vector<Eigen::Vector3d> com_;
   std::vector<std::string> body_names_;
   std::vector<int> joint_link_;              // description joint -> link
   std::vector<double> qpos0_, damping_, armature_;
   // implicit_step() workspace (sized once): velocities before the step, accelerations, M⁻¹ columns.
-  Eigen::VectorXd v0_, acc_, dv_, unit_, minv_col_;
+  Eigen::VectorXd v0_, acc_, acc_imp_, dv_, unit_, minv_col_;
   Eigen::MatrixXd A_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   std::vector<int> qadr_, vadr_;
@@ -70,8 +72,6 @@ class BulletBackend : public SimBackend {
     bool contact = false;
   };
   std::array<Foot, 2> feet_;
-  const btCollisionObject* ground_ = nullptr;
-  std::vector<const btCollisionObject*> world_objects_;
 };
 
 }  // namespace wbc

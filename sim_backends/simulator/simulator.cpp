@@ -24,9 +24,7 @@ std::string plugin_dir() {
 
 }  // namespace
 
-Simulator::~Simulator() {
-  if (backend_ && destroy_backend_) destroy_backend_(backend_);
-}
+Simulator::~Simulator() = default;
 
 void Simulator::declare(Interface& io) {
   io.doc("Physics simulation of the robot in a scene (MuJoCo or Bullet backend)");
@@ -76,17 +74,11 @@ void Simulator::configure() {
   nj_ = static_cast<int>(robot_.joints.size());
   if (nj_ > kMaxJoints) throw ParamError("robot", "more than " + std::to_string(kMaxJoints) + " joints");
 
-  // The backend library sits next to this plugin.
-  std::string lib = plugin_dir() + "/wbc_simbackend_" + backend_name_ + ".so";
-  void* h = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
-  if (!h) throw ParamError("backend", "backend '" + backend_name_ + "' is not available: " + dlerror());
-  auto abi = reinterpret_cast<const char* (*)()>(dlsym(h, "wbc_sim_backend_abi"));
-  auto create = reinterpret_cast<SimBackend* (*)()>(dlsym(h, "wbc_sim_backend_create"));
-  const std::string expected = backend_name_ + " " WBC_STR(WBC_ABI_VERSION_NUMBER) " " WBC_COMPILER_ID;
-  if (!abi || !create || expected != abi())
-    throw ParamError("backend", lib + " is not a compatible backend (expected '" + expected + "')");
-  backend_ = create();
-  destroy_backend_ = [](SimBackend* b) { delete b; };
+  try {
+    backend_ = open_sim_backend(plugin_dir(), backend_name_);  // backends sit next to this plugin
+  } catch (const std::runtime_error& e) {
+    throw ParamError("backend", e.what());
+  }
   backend_->load(robot_, scene_, SimSettings{timestep_, friction_});
 
   q_ = robot_.q_stand;

@@ -41,8 +41,7 @@ class Simulator : public Component {
   // set up in configure
   RobotDescription robot_;
   Scene scene_;
-  SimBackend* backend_ = nullptr;
-  void (*destroy_backend_)(SimBackend*) = nullptr;
+  std::unique_ptr<SimBackend> backend_;
   int substeps_ = 1, nj_ = 0;
   Eigen::VectorXd q_, v_, tau_limit_;
   std::array<double, kMaxJoints> tau_{};

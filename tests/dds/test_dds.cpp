@@ -164,7 +164,21 @@ struct Pair {
   std::string ctrl_summary() const { return read_file(dir / "ctrl.json"); }
   std::string sim_log() const { return read_file(dir / "sim.txt"); }
   std::string ctrl_log() const { return read_file(dir / "ctrl.txt"); }
+  // The simulator's logged trajectory (when started with --log DIR/log).
+  std::string trajectory() const { return read_file(dir / "log" / "sim.state.csv"); }
+  // Both processes ran to their end and exited 0.
+  ::testing::AssertionResult ended_cleanly() {
+    if (int c = sim->wait(120s); c != 0) return ::testing::AssertionFailure() << "simulator exit " << c << "\n" << sim_log();
+    if (int c = ctrl->wait(10s); c != 0) return ::testing::AssertionFailure() << "controller exit " << c << "\n" << ctrl_log();
+    return ::testing::AssertionSuccess();
+  }
 };
+
+// The in-process reference run of walk_impedance.xml, logged.
+GraphRun in_process(const std::string& name, const std::string& args) {
+  return run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", name, args, true);
+}
+std::string trajectory(const GraphRun& in) { return read_file(in.log / "sim.state.csv"); }
 
 // --quiet unless the args ask for --progress (the host's progress lines tell a test where the run is).
 std::string host_cmd(const std::string& graph, std::string args) {
@@ -213,14 +227,13 @@ double notice_after_kill(Process& victim, const std::filesystem::path& survivor_
 TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
   // The 4 cm obstacle scenario with the paper's controller, in one process and split over two.
   const std::string scene = "--set sim.scene=configs/scenes/step_obstacle.xml";
-  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_inproc", scene, true);
+  GraphRun in = in_process("dds_inproc", scene);
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_bitexact")};
   p.sim = start_sim(p.dir, 41, scene + " --set dds.transport=shm --log " + (p.dir / "log").string());
   p.ctrl = start_ctrl(p.dir, 41, "--set dds.transport=shm");
-  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
-  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
-  const std::string a = read_file(in.log / "sim.state.csv"), b = read_file(p.dir / "log" / "sim.state.csv");
+  ASSERT_TRUE(p.ended_cleanly());
+  const std::string a = trajectory(in), b = p.trajectory();
   ASSERT_GT(a.size(), 1000000u);
   EXPECT_TRUE(a == b) << "the distributed trajectory differs from the in-process one";
   const std::string s = p.sim_summary();
@@ -241,15 +254,13 @@ TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
 
 TEST(Distributed, UdpLoopbackWithoutSharedMemory) {
   // The default transport, what two machines use (README "Across machines"): UDPv4 only.
-  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_udp_inproc",
-                          "--set planner.steps=2", true);
+  GraphRun in = in_process("dds_udp_inproc", "--set planner.steps=2");
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_udp")};
   p.sim = start_sim(p.dir, 42, "--log " + (p.dir / "log").string());
   p.ctrl = start_ctrl(p.dir, 42, "--set planner.steps=2");
-  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
-  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
-  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
+  ASSERT_TRUE(p.ended_cleanly());
+  EXPECT_TRUE(trajectory(in) == p.trajectory());
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"transport\": \"udp\""));
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
@@ -273,8 +284,7 @@ TEST(Distributed, TwoNetworkNamespacesOverVeth) {
   } cleanup{a, b};
   RunResult r = run_command(setup);
   if (r.exit_code != 0) GTEST_SKIP() << "ip netns / veth not available here: " << r.err;
-  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_netns_inproc",
-                          "--set planner.steps=2", true);
+  GraphRun in = in_process("dds_netns_inproc", "--set planner.steps=2");
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_netns")};
   const std::string udp = " --set dds.domain=50 --set dds.transport=udp";
@@ -284,10 +294,9 @@ TEST(Distributed, TwoNetworkNamespacesOverVeth) {
                                     p.dir / "sim.txt", kRoot);
   p.ctrl = std::make_unique<Process>("ip netns exec " + b + " " + host_cmd("dist_controller.xml", udp + " --set planner.steps=2"),
                                      p.dir / "ctrl.txt", kRoot);
-  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
-  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  ASSERT_TRUE(p.ended_cleanly());
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
-  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
+  EXPECT_TRUE(trajectory(in) == p.trajectory());
 }
 
 TEST(Distributed, EitherProcessMayStartFirst) {
@@ -299,8 +308,7 @@ TEST(Distributed, EitherProcessMayStartFirst) {
     std::this_thread::sleep_for(700ms);
     if (controller_first) p.sim = start_sim(p.dir, domain, "");
     else p.ctrl = start_ctrl(p.dir, domain, "--set planner.steps=1");
-    ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
-    ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+    ASSERT_TRUE(p.ended_cleanly());
     EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true")) << controller_first;
   }
 }
@@ -308,8 +316,7 @@ TEST(Distributed, EitherProcessMayStartFirst) {
 // wbc_simctl pauses and resumes a distributed run: nothing times out, and since a pause only
 // holds time, the trajectory is still bit-identical to in-process.
 TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
-  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "dds_pause_inproc",
-                          "--set planner.steps=2", true);
+  GraphRun in = in_process("dds_pause_inproc", "--set planner.steps=2");
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_pause")};
   p.sim = start_sim(p.dir, 39, "--log " + (p.dir / "log").string());
@@ -321,13 +328,12 @@ TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
   std::this_thread::sleep_for(500ms);  // ten times the controller's timeout
   r = run_command(simctl + " resume --domain 39");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_EQ(p.sim->wait(120s), 0) << p.sim_log();
-  ASSERT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  ASSERT_TRUE(p.ended_cleanly());
   EXPECT_THAT(p.sim_log(), HasSubstr("[dds] paused at t="));
   EXPECT_THAT(p.sim_log(), HasSubstr("[dds] resumed at t="));
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"pauses\": 1"));
   EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
-  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(p.dir / "log" / "sim.state.csv"));
+  EXPECT_TRUE(trajectory(in) == p.trajectory());
   // Bad usage is a one-line error, exit 2; nobody listening is exit 1.
   r = run_command(simctl + " stop");
   EXPECT_EQ(r.exit_code, 2);

@@ -1,12 +1,12 @@
 // MuJoCo against Bullet on the same robot description: the backends loaded as the Simulator
 // loads them (their .so files), driven directly through the SimBackend interface.
-#include <dlfcn.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <random>
 
+#include "support/counting_new.hpp"
 #include "support/test_util.hpp"
 #include "wbc/model/robot_description.hpp"
 #include "wbc/sim/scene.hpp"
@@ -20,12 +20,7 @@ namespace {
 const std::string kPlugins = WBC_TEST_PLUGIN_DIR;
 const std::string kConfigs = WBC_TEST_CONFIG_DIR;
 
-std::unique_ptr<SimBackend> backend(const std::string& name) {
-  void* h = dlopen((kPlugins + "/wbc_simbackend_" + name + ".so").c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
-  if (!h) throw std::runtime_error(dlerror());
-  auto create = reinterpret_cast<SimBackend* (*)()>(dlsym(h, "wbc_sim_backend_create"));
-  return std::unique_ptr<SimBackend>(create());
-}
+std::unique_ptr<SimBackend> backend(const std::string& name) { return open_sim_backend(kPlugins, name); }
 
 // The robot file with the given joint attributes ("armature", "damping") set to 0.
 std::string robot_without(const std::vector<std::string>& attrs, const std::string& name) {
@@ -148,4 +143,35 @@ TEST(CrossValidation, RigidBodyDynamicsAreTheSameToRounding) {
   const auto bd = base_differences(fly("mujoco", robot, 5e-4, 0.01), fly("bullet", robot, 5e-4, 0.01));
   std::printf("base pos %.3g, quat %.3g, lin vel %.3g, ang vel %.3g, joint rates %.3g\n", bd[0], bd[1], bd[2], bd[3], bd[4]);
   for (double x : bd) EXPECT_LT(x, 1e-9);
+}
+
+// The physics step is inside the 1 kHz loop: neither backend may allocate, standing on PD with
+// contacts (Bullet's armature / damping correction included).
+TEST(CrossValidation, BackendStepsDoNotAllocate) {
+  const RobotDescription robot = load_robot_description(kConfigs + "/robots/humanoid28.xml");
+  for (const char* name : {"mujoco", "bullet"}) {
+    auto b = backend(name);
+    b->load(robot, Scene{}, SimSettings{5e-4, 1.0});
+    Eigen::VectorXd q = robot.q_stand, v = Eigen::VectorXd::Zero(robot.nv);
+    b->set_state(q, v);
+    std::vector<double> tau(robot.joints.size());
+    std::array<Wrench, 2> ft;
+    std::array<bool, 2> contact;
+    auto step = [&] {
+      b->read(q, v, ft, contact);
+      for (size_t j = 0; j < tau.size(); ++j) {
+        const JointDesc& jd = robot.joints[j];
+        tau[j] = 800 * (robot.q_stand[jd.qadr] - q[jd.qadr]) - 20 * v[jd.vadr];
+      }
+      b->step(tau.data(), Eigen::Vector3d::Zero());
+      b->body_in_contact();
+    };
+    for (int k = 0; k < 200; ++k) step();  // settle, let every pool reach its size
+    g_allocs = 0;
+    g_count_allocs = true;
+    for (int k = 0; k < 1000; ++k) step();
+    g_count_allocs = false;
+    EXPECT_TRUE(contact[0] && contact[1]) << name;
+    EXPECT_EQ(g_allocs.load(), 0) << name << ": allocations in 1000 standing steps";
+  }
 }

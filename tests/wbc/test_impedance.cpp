@@ -5,6 +5,7 @@
 
 #include "impedance_filter.hpp"
 #include "wbc/types/references.hpp"
+#include "support/component_harness.hpp"
 #include "support/test_util.hpp"
 
 using namespace wbc;
@@ -36,23 +37,14 @@ TEST(ImpedanceFilter, StepResponseMatchesTheClosedForm) {
   EXPECT_THROW(f.configure(0, B, K, dt), std::invalid_argument);
 }
 
-struct Compensator {
-  TypeRegistry reg;
-  std::unique_ptr<PluginLoader> loader;
-  ComponentPtr c{nullptr, nullptr};
-  Interface io;
+struct Compensator : ComponentHarness {
   RobotState state;
   Support support;
   SwingFootReference plan;
-  Compensator() {
-    loader = std::make_unique<PluginLoader>(reg);
-    loader->load_dir(WBC_TEST_PLUGIN_DIR, true);
-    c = reg.create(*reg.find("ImpedanceCompensator"));
-    c->declare(io);
+  Compensator() : ComponentHarness("ImpedanceCompensator", WBC_TEST_PLUGIN_DIR) {
     wire("state", &state);
     wire("support", &support);
     wire("plan", &plan);
-    set_component_period(*c, 1e-3);
     state.nj = 22;
     support.valid = true;
     support.in_support = {true, false};  // right foot swinging
@@ -60,24 +52,9 @@ struct Compensator {
     plan.pos = {0.7, -0.09, 0.02};
     plan.vel = {0.5, 0, -0.1};
     plan.acc = {0, 0, 1};
-    c->configure();
+    component->configure();
   }
-  void wire(const char* port, const void* value) {
-    const PortSpec* p = io.find_port(port);
-    *p->input_slot = value;
-    *p->input_connected = true;
-  }
-  const SwingFootReference& out() {
-    return *static_cast<const SwingFootReference*>(io.find_port("swing_ref")->output_value);
-  }
-  void tick(int k) {
-    const char* reason = nullptr;
-    Tick t(&reason);
-    t.index = k;
-    t.time = k * 1e-3;
-    t.dt = 1e-3;
-    c->update(t);
-  }
+  const SwingFootReference& out() const { return output<SwingFootReference>("swing_ref"); }
 };
 
 bool same(const SwingFootReference& a, const SwingFootReference& b) {

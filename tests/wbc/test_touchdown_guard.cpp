@@ -5,35 +5,25 @@
 
 #include <cmath>
 
-#include "loader/plugin_loader.hpp"
-#include "wbc/component.hpp"
+#include "support/component_harness.hpp"
 #include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
 
 using namespace wbc;
+using namespace wbc::test;
 
 namespace {
 
-struct Guard {
-  TypeRegistry reg;
-  std::unique_ptr<PluginLoader> loader;
-  ComponentPtr c{nullptr, nullptr};
-  Interface io;
+struct Guard : ComponentHarness {
   RobotState state;
   Support support;
   SwingFootReference swing;
-  int k = 0;
-  Guard() {
-    loader = std::make_unique<PluginLoader>(reg);
-    loader->load_dir(WBC_TEST_PLUGIN_DIR, true);
-    c = reg.create(*reg.find("TouchdownGuard"));
-    c->declare(io);
+  Guard() : ComponentHarness("TouchdownGuard", WBC_TEST_PLUGIN_DIR) {
     wire("state", &state);
     wire("support_in", &support);
     wire("swing_in", &swing);
-    set_component_period(*c, 1e-3);
-    c->configure();
-    c->start();
+    component->configure();
+    component->start();
     support.valid = true;
     // Right foot swinging towards z = 0.
     support.in_support = {true, false};
@@ -44,24 +34,8 @@ struct Guard {
     swing.vel = {0.1, 0, -0.1};
     tick();
   }
-  void wire(const char* port, const void* value) {
-    const PortSpec* p = io.find_port(port);
-    *p->input_slot = value;
-    *p->input_connected = true;
-  }
-  const Support& out_support() { return *static_cast<const Support*>(io.find_port("support")->output_value); }
-  const SwingFootReference& out_swing() {
-    return *static_cast<const SwingFootReference*>(io.find_port("swing_ref")->output_value);
-  }
-  void tick() {
-    const char* reason = nullptr;
-    Tick t(&reason);
-    t.index = k;
-    t.time = k * 1e-3;
-    t.dt = 1e-3;
-    c->update(t);
-    ++k;
-  }
+  const Support& out_support() const { return output<Support>("support"); }
+  const SwingFootReference& out_swing() const { return output<SwingFootReference>("swing_ref"); }
   // The plan puts the right foot down: double support, no swing foot.
   void touchdown() {
     support.in_support = {true, true};

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 
 #include "wbc/abi.hpp"
@@ -36,6 +37,11 @@ class SimBackend {
   // The name of a robot body other than a foot that touches the ground or an obstacle, or null.
   virtual const char* body_in_contact() const = 0;
 };
+
+// Opens dir/wbc_simbackend_<name>.so and creates its backend, checking the ABI line of
+// WBC_SIM_BACKEND. Throws std::runtime_error saying what is missing or incompatible.
+// (Implemented in wbc_scene: the Simulator component, the tests and the benchmarks share it.)
+std::unique_ptr<SimBackend> open_sim_backend(const std::string& dir, const std::string& name);
 
 }  // namespace wbc
 

@@ -1,0 +1,56 @@
+#pragma once
+// One plugin component driven by hand in a test: created from the real plugins, its inputs wired
+// to values the test owns, its outputs read back, ticked at its period. No graph, no executor.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "loader/plugin_loader.hpp"
+#include "wbc/component.hpp"
+
+namespace wbc::test {
+
+class ComponentHarness {
+ public:
+  ComponentHarness(const char* type, const std::string& plugin_dir, double period = 1e-3) : period_(period) {
+    loader_ = std::make_unique<PluginLoader>(reg_);
+    loader_->load_dir(plugin_dir, true);
+    component = reg_.create(*reg_.find(type));
+    component->declare(io);
+    set_component_period(*component, period);
+  }
+  // Points input `port` at `value` (which must outlive the harness).
+  void wire(const char* port, const void* value) {
+    const PortSpec* p = io.find_port(port);
+    *p->input_slot = value;
+    *p->input_connected = true;
+  }
+  template <class T>
+  const T& output(const char* port) const {
+    return *static_cast<const T*>(io.find_port(port)->output_value);
+  }
+  // Tick `index` (time index × period); tick() continues from the last index.
+  void tick(std::uint64_t index) {
+    const char* reason = nullptr;
+    Tick t(&reason);
+    t.index = index;
+    t.time = static_cast<double>(index) * period_;
+    t.dt = period_;
+    component->update(t);
+    next_ = index + 1;
+  }
+  void tick() { tick(next_); }
+
+ private:
+  TypeRegistry reg_;
+  std::unique_ptr<PluginLoader> loader_;
+  double period_;
+  std::uint64_t next_ = 0;
+
+ public:
+  ComponentPtr component{nullptr, nullptr};
+  Interface io;
+};
+
+}  // namespace wbc::test
