@@ -10,8 +10,8 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     : graph_(graph), options_(options), rate_hz_(graph.rate_hz) {
   entries_.reserve(graph.instances.size());
   for (auto& inst : graph.instances) {
-    entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, inst->io.is_plant(),
-                        Tick(&stop_reason_), TimingHistogram{}});
+    entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, inst->io.is_plant(), false,
+                        Tick(&stop_reason_, this, entries_.size()), TimingHistogram{}});
     entries_.back().tick.dt = inst->divider / rate_hz_;
   }
 }
@@ -40,6 +40,7 @@ bool Executor::step() {
       e.countdown = e.divider;
       e.tick.index = tick_;
       e.tick.time = time;
+      e.prepared = false;
       current = &e;
       if (options_.profile) {
         const auto a = Clock::now();
@@ -71,6 +72,20 @@ bool Executor::step() {
   if (options_.interrupt && options_.interrupt->load(std::memory_order_relaxed) && !stop_reason_)
     stop_reason_ = "interrupted";
   return stop_reason_ == nullptr;
+}
+
+void Executor::prepare_before(std::size_t slot) {
+  for (std::size_t i = 0; i < slot && i < entries_.size(); ++i) {
+    Entry& e = entries_[i];
+    if (e.prepared) continue;
+    e.prepared = true;
+    try {
+      e.component->prepare_next_update();
+    } catch (const std::exception& ex) {
+      throw RunError("component '" + e.instance->name + "' (" + e.instance->type->name +
+                     ") failed in prepare_next_update: " + ex.what());
+    }
+  }
 }
 
 void Executor::run(std::uint64_t max_ticks) {

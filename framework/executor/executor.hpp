@@ -22,7 +22,7 @@ struct ExecutorOptions {
   const std::atomic<bool>* interrupt = nullptr;  // set from a signal handler to stop cleanly
 };
 
-class Executor {
+class Executor : public TickHost {
  public:
   Executor(Graph& graph, ExecutorOptions options);
   // Calls start() in execution order. Throws RunError naming the instance.
@@ -46,6 +46,7 @@ class Executor {
   const TimingHistogram& timing(size_t instance) const { return entries_[instance].hist; }
   // For a progress thread: ticks completed so far.
   std::uint64_t progress() const { return progress_.load(std::memory_order_relaxed); }
+  void prepare_before(std::size_t slot) override;
 
  private:
   struct Entry {
@@ -54,6 +55,7 @@ class Executor {
     int divider;
     int countdown;
     bool plant;
+    bool prepared;  // prepare_next_update() ran since the last update
     Tick tick;
     TimingHistogram hist;
   };

@@ -111,12 +111,26 @@ void MujocoBackend::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v
   mju_copy(d_->qpos, q.data(), m_->nq);
   mju_copy(d_->qvel, v.data(), m_->nv);
   mj_forward(m_, d_);
+  prepared_ = false;
+}
+
+// mj_step1 + mj_step2 is mj_step for the Euler integrator, split where the controls enter; the
+// step is always made of the two halves, prepared ahead or not, so both ways give the same bits.
+// (RK4 has no split: mj_step2 would integrate with Euler; such a model steps whole.)
+void MujocoBackend::prepare_step() {
+  if (prepared_ || m_->opt.integrator == mjINT_RK4) return;
+  mj_step1(m_, d_);
+  prepared_ = true;
 }
 
 void MujocoBackend::step(const double* tau, const Eigen::Vector3d& base_force) {
+  const bool split = m_->opt.integrator != mjINT_RK4;
+  if (split && !prepared_) mj_step1(m_, d_);
+  prepared_ = false;
   for (int j = 0; j < nj_; ++j) d_->ctrl[actuator_of_joint_[j]] = tau[j];
   mju_copy3(d_->xfrc_applied + 6 * base_body_, base_force.data());
-  mj_step(m_, d_);
+  if (split) mj_step2(m_, d_);
+  else mj_step(m_, d_);
 }
 
 void MujocoBackend::read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,

@@ -16,6 +16,7 @@ class MujocoBackend : public SimBackend {
   void load(const RobotDescription& robot, const Scene& scene, const SimSettings& s) override;
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override;
   void step(const double* tau, const Eigen::Vector3d& base_force) override;
+  void prepare_step() override;
   double time() const override { return d_->time; }
   void read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
             std::array<Wrench, 2>& ft, std::array<bool, 2>& foot_contact) const override;
@@ -28,6 +29,7 @@ class MujocoBackend : public SimBackend {
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   int nj_ = 0, base_body_ = 1;
+  bool prepared_ = false;  // mj_step1 of the next step done
   std::vector<int> actuator_of_joint_;  // description joint index -> actuator id
   std::array<int, 2> foot_body_{}, force_adr_{}, torque_adr_{};
   std::vector<char> is_world_geom_;     // ground and boxes

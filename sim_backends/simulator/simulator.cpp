@@ -150,6 +150,8 @@ void Simulator::update(const Tick& tick) {
   }
 }
 
+void Simulator::prepare_next_update() { backend_->prepare_step(); }
+
 void Simulator::summarize(Summary& s) const {
   s.set("backend", backend_name_);
   s.set("fell", fell_);

@@ -23,6 +23,8 @@ class Simulator : public Component {
   void declare(Interface& io) override;
   void configure() override;
   void update(const Tick& tick) override;
+  // The command-independent half of the next tick's first physics step (SimBackend::prepare_step).
+  void prepare_next_update() override;
   void summarize(Summary& s) const override;
 
  private:

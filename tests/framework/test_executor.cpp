@@ -82,6 +82,40 @@ TEST(Executor, DelayedEdgeReadsPreviousTick) {
   }
 }
 
+TEST(Executor, AboutToWaitPreparesTheComponentsBeforeOnceEach) {
+  // Order: early, waiter, late. The waiter calls about_to_wait twice per update: `early` (updated
+  // before it in this tick) is prepared once per tick, `late` (not yet updated) never.
+  Graph g = build_text(R"(<graph>
+  <component name="early" type="Preparer"/>
+  <component name="w" type="Waiter"><param name="calls" value="2"/></component>
+  <component name="late" type="Preparer"/>
+  <connect from="early.out" to="w.in"/>
+  <connect from="w.out" to="late.in"/>
+</graph>)");
+  ASSERT_EQ(g.instances[1]->name, "w");
+  Executor ex(g, {});
+  ex.start();
+  ex.run(5);
+  EXPECT_EQ(channel(g, "early", "out")[0], 5.0);  // updates
+  EXPECT_EQ(channel(g, "early", "out")[1], 5.0);  // prepares: one per update
+  EXPECT_EQ(channel(g, "early", "out")[2], 0.0);  // none before an update or twice after one
+  EXPECT_EQ(channel(g, "late", "out")[0], 5.0);
+  EXPECT_EQ(channel(g, "late", "out")[1], 0.0);
+}
+
+TEST(Executor, WithoutAWaitNothingIsPrepared) {
+  Graph g = build_text(R"(<graph>
+  <component name="early" type="Preparer"/>
+  <component name="w" type="Waiter"><param name="calls" value="0"/></component>
+  <connect from="early.out" to="w.in"/>
+</graph>)");
+  Executor ex(g, {});
+  ex.start();
+  ex.run(5);
+  EXPECT_EQ(channel(g, "early", "out")[0], 5.0);
+  EXPECT_EQ(channel(g, "early", "out")[1], 0.0);
+}
+
 TEST(Executor, StopRequestEndsRun) {
   Graph g = build_text(R"(<graph>
   <component name="c" type="Counter"/>

@@ -154,6 +154,32 @@ TEST(MujocoSim, Deterministic) {
   }
 }
 
+// A distributed simulator prepares the command-independent half of its next step while it waits
+// (Simulator::prepare_next_update, MuJoCo's mj_step1): the trajectory is the same, bit for bit.
+TEST(MujocoSim, PreparedStepsGiveTheSameTrajectory) {
+  std::vector<double> traces[2];
+  for (int run = 0; run < 2; ++run) {
+    SimRun r(kConfigs + "/graphs/pd_hold.xml", {"sim.scene=configs/scenes/step_obstacle.xml", "sim.push.force=0,60,0",
+                                                "sim.push.start=0.1", "sim.push.duration=0.1"});
+    Component& sim = *r.graph->find("sim")->component;
+    for (int k = 0; k < 400; ++k) {
+      r.exec->step();
+      if (run == 1 && k % 3 != 2) sim.prepare_next_update();  // not every tick: both ways mix
+      if (run == 1 && k % 7 == 0) sim.prepare_next_update();  // twice is once
+      const RobotState& s = r.state();
+      traces[run].insert(traces[run].end(), s.q.begin(), s.q.begin() + s.nj);
+      traces[run].insert(traces[run].end(), s.qd.begin(), s.qd.begin() + s.nj);
+      for (int f = 0; f < 2; ++f) {
+        traces[run].insert(traces[run].end(), s.foot_wrench[f].force.begin(), s.foot_wrench[f].force.end());
+        traces[run].push_back(s.foot_contact[f]);
+      }
+      traces[run].push_back(s.base_pos[1]);
+    }
+  }
+  ASSERT_EQ(traces[0].size(), traces[1].size());
+  EXPECT_TRUE(traces[0] == traces[1]) << "prepared steps changed the trajectory";
+}
+
 TEST(SceneFile, BoxGeometryAndOverrides) {
   Scene s = load_scene(kConfigs + "/scenes/step_obstacle.xml");
   ASSERT_EQ(s.boxes.size(), 1u);

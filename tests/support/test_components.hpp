@@ -172,6 +172,51 @@ class ConstantTorque : public Component {
   int joints_ = -1;
 };
 
+// out = [updates, prepare_next_update calls, prepares that came before any update or twice
+// after one update]: what the executor's prepare hook did to it.
+class Preparer : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.input("in", in_).optional();
+    io.output("out", out_);
+  }
+  void configure() override { out_->size = 3; }
+  void update(const Tick&) override {
+    out_->v[0] += 1;
+    prepared_ = false;
+  }
+  void prepare_next_update() override {
+    if (prepared_ || out_->v[0] == 0) out_->v[2] += 1;
+    prepared_ = true;
+    out_->v[1] += 1;
+  }
+
+ private:
+  Input<Signal> in_;
+  Output<Signal> out_;
+  bool prepared_ = false;
+};
+
+// Calls Tick::about_to_wait() `calls` times in each update, as a link waiting on I/O would.
+class Waiter : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.input("in", in_);
+    io.output("out", out_);
+    io.param("calls", calls_, 1).range(0, 10);
+  }
+  void configure() override { out_->size = 1; }
+  void update(const Tick& t) override {
+    for (int i = 0; i < calls_; ++i) t.about_to_wait();
+    out_->v[0] = in_->v[0];
+  }
+
+ private:
+  Input<Signal> in_;
+  Output<Signal> out_;
+  int calls_ = 1;
+};
+
 inline void register_test_types(TypeRegistry& r) {
   auto add = [&r](const char* name, Component* (*create)()) {
     r.add({name, "test component", create, [](Component* c) { delete c; }, "<test>", "test"});
@@ -182,6 +227,8 @@ inline void register_test_types(TypeRegistry& r) {
   add("AllParams", []() -> Component* { return new AllParams; });
   add("Thrower", []() -> Component* { return new Thrower; });
   add("ConstantTorque", []() -> Component* { return new ConstantTorque; });
+  add("Preparer", []() -> Component* { return new Preparer; });
+  add("Waiter", []() -> Component* { return new Waiter; });
 }
 
 }  // namespace wbc::test

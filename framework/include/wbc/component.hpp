@@ -3,12 +3,24 @@
 // configure -> start -> update per tick -> stop. Only update() runs in the real-time loop: it must
 // not allocate, block or do I/O. Exceptions from any callback are reported with the instance name.
 
+#include <cstddef>
 #include <cstdint>
 
 #include "wbc/interface.hpp"
 #include "wbc/summary.hpp"
 
 namespace wbc {
+
+// What a Tick can ask of the host that runs it, besides a stop (implemented by the executor).
+class TickHost {
+ public:
+  // Runs prepare_next_update() of the components before `slot` in execution order whose last
+  // update has not been prepared for yet.
+  virtual void prepare_before(std::size_t slot) = 0;
+
+ protected:
+  ~TickHost() = default;
+};
 
 // What update() is told about the current tick; made by the executor.
 class Tick {
@@ -23,10 +35,19 @@ class Tick {
     if (!*stop_reason_) *stop_reason_ = reason;
   }
 
-  explicit Tick(const char** stop_reason) : stop_reason_(stop_reason) {}
+  // A component about to block on I/O (a DDS link waiting for its peer) calls this first: the
+  // host runs, meanwhile, the prepare_next_update() of the components that updated before it.
+  void about_to_wait() const {
+    if (host_) host_->prepare_before(slot_);
+  }
+
+  explicit Tick(const char** stop_reason, TickHost* host = nullptr, std::size_t slot = 0)
+      : stop_reason_(stop_reason), host_(host), slot_(slot) {}
 
  private:
   const char** stop_reason_;
+  TickHost* host_;
+  std::size_t slot_;
 };
 
 class Component {
@@ -38,6 +59,11 @@ class Component {
   // Inputs are wired and readable; last chance to allocate.
   virtual void start() {}
   virtual void update(const Tick& tick) = 0;
+  // Optional: work of the next update() that no input can change (a simulator's half of its next
+  // physics step that does not depend on the command), done early when another component of the
+  // process is about to wait on I/O (Tick::about_to_wait), at most once between two updates.
+  // update() must give the same result whether it ran or not. Real-time rules as update().
+  virtual void prepare_next_update() {}
   virtual void stop() {}
   // Keys this component adds to the run summary.
   virtual void summarize(Summary&) const {}

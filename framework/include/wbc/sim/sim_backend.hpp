@@ -30,6 +30,11 @@ class SimBackend {
   virtual void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) = 0;
   // One physics step: joint torques (nj, within limits) and a force on the base CoM (world).
   virtual void step(const double* tau, const Eigen::Vector3d& base_force) = 0;
+  // Optional: the part of the next step() that its torques and force cannot change (MuJoCo's
+  // mj_step1: kinematics, collisions, inertia, passive forces), done ahead — while the process
+  // waits for those torques. step() then does only the rest; the result is the same bit for bit.
+  // read() and body_in_contact() describe the last step only until this is called.
+  virtual void prepare_step() {}
   virtual double time() const = 0;
   // The state after the last step; q and v must already have the right sizes (no allocation).
   virtual void read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
