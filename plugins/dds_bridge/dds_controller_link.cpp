@@ -31,6 +31,7 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
         paused_ = false;
         deadline = steady_clock::now() + timeout;
       }
+      link_->spinning(joined_ && !paused_);  // dds.wait=spin: only while the lockstep runs
     }
     if (paused_) deadline = steady_clock::now() + timeout;
     const auto left = deadline - steady_clock::now();
@@ -42,9 +43,22 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
       case SampleCheck::NotFinite: ++not_finite_; continue;
       case SampleCheck::Ok: break;
     }
-    if (nj_ >= 0 && incoming_.step <= last_step_) { ++stale_; continue; }
+    if (nj_ >= 0 && incoming_.step <= last_step_) {
+      if (incoming_.step == last_step_ && state_msg_ == accepted_msg_) {
+        // The simulator wrote this state again: our answer to it was lost (or is late).
+        ++repeated_;
+        if (commanded_) {
+          link_->write(command_msg_);
+          ++resent_;
+        }
+      } else {
+        ++stale_;
+      }
+      continue;
+    }
     if (nj_ >= 0 && incoming_.step > last_step_ + 1) skipped_ += static_cast<long long>(incoming_.step - last_step_ - 1);
     received_at_ = steady_clock::now();
+    accepted_msg_ = state_msg_;
     return Got::State;
   }
 }
@@ -78,6 +92,7 @@ void DdsControllerLink::update(const Tick& tick) {
     to_message(*command_, command_msg_);
     command_msg_.final_command(false);
     link_->write(command_msg_);
+    commanded_ = true;
     status_msg_.step(last_step_);
     status_msg_.phase(support_.connected() ? static_cast<int>(support_->phase) : -1);
     status_msg_.qp_status(qp_.connected() ? static_cast<int>(qp_->status) : -1);
@@ -86,6 +101,7 @@ void DdsControllerLink::update(const Tick& tick) {
     // Until the first exchange has gone round, the peer may still be matching: the join wait.
     switch (receive(joined_ ? params_.timeout() : params_.wait())) {
       case Got::State:
+        if (!joined_) link_->spinning(!paused_);
         joined_ = true;
         last_step_ = incoming_.step;
         *state_ = incoming_;
@@ -123,7 +139,8 @@ void DdsControllerLink::finish(const Summary& s) {
     st.summary_keys().push_back(key);
     st.summary_values().push_back(value);
   }
-  link_->write(st);
+  link_->spinning(false);
+  link_->write_summary(st);
   link_->flush(seconds(2));
 }
 
@@ -132,7 +149,8 @@ void DdsControllerLink::summarize(Summary& s) const {
   s.set_json("dds", "{\"side\": \"controller\", \"domain\": " + n(params_.domain) + ", \"transport\": " +
                         Summary::quote(params_.transport) + ", \"states_rejected\": {\"wrong_joint_count\": " +
                         n(wrong_size_) + ", \"not_finite\": " + n(not_finite_) + ", \"stale\": " + n(stale_) +
-                        "}, \"states_skipped\": " + n(skipped_) + ", \"simulator_lost\": " +
+                        "}, \"states_skipped\": " + n(skipped_) + ", \"states_repeated\": " + n(repeated_) +
+                        ", \"commands_resent\": " + n(resent_) + ", \"simulator_lost\": " +
                         (sim_lost_ ? "true" : "false") + "}");
 }
 

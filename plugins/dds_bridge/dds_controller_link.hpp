@@ -8,6 +8,8 @@
 // fails with that message. The simulator's end-of-run message ends this run too ("simulator
 // ended"). When this process ends its run first, its last command is marked final, and its summary
 // goes to the simulator process. While a tool has the simulator paused, there is no timeout.
+// A state that comes again, the same sample (the simulator re-sends it when its answer was lost),
+// is answered with the last command again.
 
 #include <chrono>
 #include <memory>
@@ -41,16 +43,16 @@ class DdsControllerLink : public Component {
   LinkParams params_;
 
   std::unique_ptr<DdsLink> link_;
-  msg::RobotState state_msg_;
+  msg::RobotState state_msg_, accepted_msg_;
   msg::JointCommand command_msg_;
   msg::ControllerStatus status_msg_;
   msg::SimControl control_msg_;
   RobotState incoming_;
   std::uint64_t last_step_ = 0;
   std::chrono::steady_clock::time_point received_at_{};
-  bool sim_ended_ = false, sim_lost_ = false, paused_ = false, joined_ = false;
+  bool sim_ended_ = false, sim_lost_ = false, paused_ = false, joined_ = false, commanded_ = false;
   int nj_ = -1;  // joints of the first state; -1 before it
-  long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, skipped_ = 0;
+  long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, skipped_ = 0, repeated_ = 0, resent_ = 0;
 };
 
 }  // namespace wbc::dds

@@ -3,15 +3,20 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <sched.h>
+
+#include <atomic>
 #include <stdexcept>
 
 #include "wbc/msg/ControllerStatusPubSubTypes.h"
@@ -31,18 +36,57 @@ eprosima::fastrtps::Duration_t duration(std::chrono::nanoseconds t) {
   return {static_cast<int32_t>(s.count()), static_cast<uint32_t>((t - s).count())};
 }
 
+// Counts arrivals, in Fast DDS's receive thread, for a spinning take to watch.
+struct Arrivals : fdds::DataReaderListener {
+  std::atomic<unsigned> count{0};
+  void on_data_available(fdds::DataReader*) override { count.fetch_add(1, std::memory_order_release); }
+};
+
+// Counts the readers a writer is matched with, kept by Fast DDS's discovery thread.
+struct Matches : fdds::DataWriterListener {
+  std::atomic<int> current{0};
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    current.store(s.current_count, std::memory_order_release);
+  }
+};
+
 // One topic: this side either writes it or reads it.
 struct Endpoint {
   fdds::Topic* topic = nullptr;
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reader = nullptr;
-  bool take(void* sample, std::chrono::nanoseconds timeout) {
+  Arrivals arrivals;
+  Matches matches;
+  // A best-effort writer writes only once matched: nobody would get the sample, and Fast DDS 2.9
+  // then never completes a match that was under way (seen 10 times in 10: the writer stayed
+  // unmatched for 25 s; waiting for the match first, it came within 55 ms every time).
+  bool best_effort = false;
+  bool write(void* sample) {
+    if (!writer) return false;
+    if (best_effort && matches.current.load(std::memory_order_acquire) == 0) {
+      // The listener may lag the status matched_peers() reads: ask the status before giving up.
+      fdds::PublicationMatchedStatus st;
+      writer->get_publication_matched_status(st);
+      if (st.current_count == 0) return false;
+    }
+    return writer->write(sample);
+  }
+  bool take(void* sample, std::chrono::nanoseconds timeout, bool spin) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     fdds::SampleInfo info;
     for (;;) {
+      const unsigned seen = arrivals.count.load(std::memory_order_acquire);
       // Samples without data (a writer that went away) are skipped.
       while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK)
         if (info.valid_data) return true;
+      if (spin) {
+        // Yielding lets Fast DDS's receive thread (and the peer) have this CPU when they need it.
+        while (arrivals.count.load(std::memory_order_acquire) == seen) {
+          if (std::chrono::steady_clock::now() >= deadline) return false;
+          sched_yield();
+        }
+        continue;
+      }
       const auto left = deadline - std::chrono::steady_clock::now();
       if (left.count() <= 0 || !reader->wait_for_unread_message(duration(left))) {
         while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK)
@@ -59,7 +103,8 @@ struct DdsLink::Impl {
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
-  Endpoint state, command, status, control;
+  Endpoint state, command, status, control, summary;
+  bool spin_mode = false, spinning = false;
 
   ~Impl() {
     if (!participant) return;
@@ -68,8 +113,40 @@ struct DdsLink::Impl {
   }
 };
 
+namespace {
+
+bool pin_this_thread(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return sched_setaffinity(0, sizeof set, &set) == 0;
+}
+
+// Fast DDS's threads inherit the affinity of the thread that creates the participant and its
+// entities: pin that one to io_cpu while they are made, then to cpu (or back as it was).
+class Affinity {
+ public:
+  Affinity(int cpu, int io_cpu) : cpu_(cpu) {
+    sched_getaffinity(0, sizeof before_, &before_);
+    const int io = io_cpu >= 0 ? io_cpu : cpu;
+    if (io >= 0 && !pin_this_thread(io)) throw std::runtime_error("cannot pin Fast DDS's threads to CPU " + std::to_string(io));
+  }
+  ~Affinity() {
+    if (cpu_ >= 0) pin_this_thread(cpu_);
+    else sched_setaffinity(0, sizeof before_, &before_);
+  }
+
+ private:
+  int cpu_;
+  cpu_set_t before_;
+};
+
+}  // namespace
+
 DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>()) {
   if (std::string err = s.check(); !err.empty()) throw std::runtime_error(err);
+  Affinity affinity(s.cpu, s.io_cpu);
+  impl_->spin_mode = s.wait == Wait::Spin;
   fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
   pq.name(side == Side::Simulator ? "wbc_simulator" : side == Side::Controller ? "wbc_controller" : "wbc_tool");
   pq.transport().use_builtin_transports = false;
@@ -88,8 +165,7 @@ DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>
 
   fdds::DataWriterQos wq = fdds::DATAWRITER_QOS_DEFAULT;
   fdds::DataReaderQos rq = fdds::DATAREADER_QOS_DEFAULT;
-  const auto rel = s.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  wq.reliability().kind = rq.reliability().kind = rel;
+  wq.reliability().kind = rq.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   wq.history().kind = rq.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   wq.history().depth = rq.history().depth = s.history;
   // A late joiner (either process may start first, a controller may re-join) gets the last sample.
@@ -103,34 +179,59 @@ DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>
   wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   rq.data_sharing().off();
 
-  auto make = [&](Endpoint& e, fdds::TopicDataType* type, const char* name, bool we_write, bool we_read) {
-    fdds::TypeSupport ts(type);
+  // The lockstep streams: the configured reliability (a reliable writer costs ~50 µs more per
+  // round trip here, and allocates inside Fast DDS on every sample).
+  fdds::DataWriterQos lwq = wq;
+  fdds::DataReaderQos lrq = rq;
+  if (!s.reliable) lwq.reliability().kind = lrq.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+
+  fdds::TypeSupport status_type(new msg::ControllerStatusPubSubType());
+  status_type.register_type(m.participant);
+  auto make = [&](Endpoint& e, fdds::TypeSupport ts, const char* name, bool we_write, bool we_read, bool lockstep) {
     ts.register_type(m.participant);
     e.topic = m.participant->create_topic(s.prefix + "/" + name, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     if (!e.topic) throw std::runtime_error(std::string("Fast DDS cannot create topic ") + name);
-    if (we_write && !(e.writer = m.publisher->create_datawriter(e.topic, wq)))
+    e.best_effort = lockstep && !s.reliable;
+    if (we_write && !(e.writer = m.publisher->create_datawriter(e.topic, lockstep ? lwq : wq, &e.matches)))
       throw std::runtime_error(std::string("Fast DDS cannot create a writer on ") + name);
-    if (we_read && !(e.reader = m.subscriber->create_datareader(e.topic, rq)))
+    if (we_read && !(e.reader = m.subscriber->create_datareader(e.topic, lockstep ? lrq : rq,
+                                                                m.spin_mode ? &e.arrivals : nullptr)))
       throw std::runtime_error(std::string("Fast DDS cannot create a reader on ") + name);
   };
   const bool sim = side == Side::Simulator, ctrl = side == Side::Controller;
-  make(m.state, new msg::RobotStatePubSubType(), "robot_state", sim, ctrl);
-  make(m.command, new msg::JointCommandPubSubType(), "joint_command", ctrl, sim);
-  make(m.status, new msg::ControllerStatusPubSubType(), "controller_status", ctrl, sim);
-  make(m.control, new msg::SimControlPubSubType(), "sim_control", !ctrl, !(side == Side::Tool));
+  make(m.state, fdds::TypeSupport(new msg::RobotStatePubSubType()), "robot_state", sim, ctrl, true);
+  make(m.command, fdds::TypeSupport(new msg::JointCommandPubSubType()), "joint_command", ctrl, sim, true);
+  make(m.status, status_type, "controller_status", ctrl, sim, true);
+  make(m.control, fdds::TypeSupport(new msg::SimControlPubSubType()), "sim_control", !ctrl, !(side == Side::Tool), false);
+  make(m.summary, status_type, "controller_summary", ctrl, sim, false);
 }
 
 DdsLink::~DdsLink() = default;
 
-bool DdsLink::write(msg::RobotState& x) { return impl_->state.writer && impl_->state.writer->write(&x); }
-bool DdsLink::write(msg::JointCommand& x) { return impl_->command.writer && impl_->command.writer->write(&x); }
-bool DdsLink::write(msg::ControllerStatus& x) { return impl_->status.writer && impl_->status.writer->write(&x); }
-bool DdsLink::write(msg::SimControl& x) { return impl_->control.writer && impl_->control.writer->write(&x); }
+bool DdsLink::write(msg::RobotState& x) { return impl_->state.write(&x); }
+bool DdsLink::write(msg::JointCommand& x) { return impl_->command.write(&x); }
+bool DdsLink::write(msg::ControllerStatus& x) { return impl_->status.write(&x); }
+bool DdsLink::write(msg::SimControl& x) { return impl_->control.write(&x); }
 
-bool DdsLink::take(msg::RobotState& x, std::chrono::nanoseconds t) { return impl_->state.reader && impl_->state.take(&x, t); }
-bool DdsLink::take(msg::JointCommand& x, std::chrono::nanoseconds t) { return impl_->command.reader && impl_->command.take(&x, t); }
-bool DdsLink::take(msg::ControllerStatus& x, std::chrono::nanoseconds t) { return impl_->status.reader && impl_->status.take(&x, t); }
-bool DdsLink::take(msg::SimControl& x, std::chrono::nanoseconds t) { return impl_->control.reader && impl_->control.take(&x, t); }
+bool DdsLink::write_summary(msg::ControllerStatus& x) { return impl_->summary.write(&x); }
+
+bool DdsLink::take(msg::RobotState& x, std::chrono::nanoseconds t) {
+  return impl_->state.reader && impl_->state.take(&x, t, impl_->spinning);
+}
+bool DdsLink::take(msg::JointCommand& x, std::chrono::nanoseconds t) {
+  return impl_->command.reader && impl_->command.take(&x, t, impl_->spinning);
+}
+bool DdsLink::take(msg::ControllerStatus& x, std::chrono::nanoseconds t) {
+  return impl_->status.reader && impl_->status.take(&x, t, false);
+}
+bool DdsLink::take(msg::SimControl& x, std::chrono::nanoseconds t) {
+  return impl_->control.reader && impl_->control.take(&x, t, false);
+}
+bool DdsLink::take_summary(msg::ControllerStatus& x, std::chrono::nanoseconds t) {
+  return impl_->summary.reader && impl_->summary.take(&x, t, false);
+}
+
+void DdsLink::spinning(bool on) { impl_->spinning = on && impl_->spin_mode; }
 
 int DdsLink::matched_peers() const {
   for (const Endpoint* e : {&impl_->state, &impl_->command, &impl_->control}) {
@@ -143,7 +244,7 @@ int DdsLink::matched_peers() const {
 }
 
 void DdsLink::flush(std::chrono::nanoseconds timeout) {
-  for (Endpoint* e : {&impl_->state, &impl_->command, &impl_->status, &impl_->control})
+  for (Endpoint* e : {&impl_->state, &impl_->command, &impl_->status, &impl_->control, &impl_->summary})
     if (e->writer) e->writer->wait_for_acknowledgments(duration(timeout));
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // One process's end of a simulator <-> controller link over Fast DDS: a participant on the
-// settings' domain and transport, and the four topics of idl/ (robot state, joint command,
-// controller status, simulator control), each side writing what it sends and reading the rest.
-// Readers keep the last `history` samples; waiting wakes on arrival (no polling).
+// settings' domain and transport, and the topics of idl/ (robot state, joint command, controller
+// status, simulator control, and the controller's run summary), each side writing what it sends
+// and reading the rest. Readers keep the last `history` samples. Waiting blocks until a sample
+// arrives, or, with Wait::Spin while spinning(true), polls for it yielding the CPU.
 
 #include <chrono>
 #include <memory>
@@ -28,17 +29,25 @@ class DdsLink {
 
   // The simulator writes state and control and reads command, status and control (a tool's
   // pause / resume); the controller writes command and status and reads state and control; a
-  // tool writes control only.
+  // tool writes control only. False when not written: a best-effort stream with no reader matched
+  // yet writes nothing.
   bool write(msg::RobotState& m);
   bool write(msg::JointCommand& m);
   bool write(msg::ControllerStatus& m);
   bool write(msg::SimControl& m);
+  // The controller's run summary (ControllerStatus with its summary keys), always reliable.
+  bool write_summary(msg::ControllerStatus& m);
 
   // Takes the next unread sample, waiting up to `timeout` for one. False on timeout.
   bool take(msg::RobotState& m, std::chrono::nanoseconds timeout);
   bool take(msg::JointCommand& m, std::chrono::nanoseconds timeout);
   bool take(msg::ControllerStatus& m, std::chrono::nanoseconds timeout);
   bool take(msg::SimControl& m, std::chrono::nanoseconds timeout);
+  bool take_summary(msg::ControllerStatus& m, std::chrono::nanoseconds timeout);
+
+  // With settings.wait == Spin, takes poll while on (the lockstep is running) and block while off
+  // (joining, paused, holding): a peer that is not there should not cost a busy CPU.
+  void spinning(bool on);
 
   // Readers currently matched with this side's main writer (state, command; a tool's control).
   int matched_peers() const;

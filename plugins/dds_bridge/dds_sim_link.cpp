@@ -20,30 +20,67 @@ void DdsSimLink::declare(Interface& io) {
       .doc("controller lost: end the run, or hold in safe mode at real time until a controller answers");
   io.param("safe_kp", safe_kp_, 800.0).unit("N m/rad").min(0).doc("safe mode: PD hold stiffness");
   io.param("safe_kd", safe_kd_, 20.0).unit("N m s/rad").min(0).doc("safe mode: PD hold damping");
+  io.param("resend_ms", resend_ms_, 5.0).unit("ms").min(0)
+      .doc("write the state again after this long without its answer (a lost sample); 0: never");
   io.plant();  // part of the simulator process: waiting for the controller is not control time
 }
 
 void DdsSimLink::configure() {
+  if (resend_ms_ > 0 && resend_ms_ >= params_.timeout_ms)
+    throw ParamError("resend_ms", "must be shorter than dds.timeout_ms (" + Summary::number(params_.timeout_ms) +
+                                      " ms), or 0 for never");
   link_ = params_.open(Side::Simulator);
   command_->nj = state_->nj;
+  accepted_msg_.tau().reserve(kMaxJoints);
 }
 
-// Takes commands until one answers `step` (true) or the time is up (false).
-bool DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds timeout) {
+void DdsSimLink::set_peer(Peer p) {
+  peer_ = p;
+  link_->spinning(p == Peer::Joined);  // dds.wait=spin: only while the lockstep runs
+}
+
+void DdsSimLink::take_controller_summary(const msg::ControllerStatus& st) {
+  if (!controller_summary_.empty() || st.summary_keys().size() != st.summary_values().size()) return;
+  for (size_t i = 0; i < st.summary_keys().size(); ++i)
+    controller_summary_.emplace_back(st.summary_keys()[i], st.summary_values()[i]);
+}
+
+// Takes commands until one answers `step` or the time is up; every dds.resend_ms without it the
+// state (still in state_msg_) goes out again.
+DdsSimLink::Answer DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds timeout) {
   const auto deadline = steady_clock::now() + timeout;
+  const auto resend = duration_cast<nanoseconds>(duration<double, std::milli>(resend_ms_));
+  auto next_resend = resend_ms_ > 0 ? steady_clock::now() + resend : deadline;
   for (;;) {
-    const auto left = deadline - steady_clock::now();
-    if (!link_->take(command_msg_, left > nanoseconds(0) ? duration_cast<nanoseconds>(left) : nanoseconds(0)))
-      return false;
+    const auto now = steady_clock::now();
+    if (now >= deadline) break;
+    if (now >= next_resend) {
+      link_->write(state_msg_);
+      ++resent_;
+      next_resend = now + resend;
+      // The controller may have ended with its final command lost: its summary says so.
+      if (link_->take_summary(summary_msg_, nanoseconds(0))) {
+        take_controller_summary(summary_msg_);
+        return Answer::ControllerEnded;
+      }
+    }
+    if (!link_->take(command_msg_, std::min(deadline, next_resend) - now)) continue;
     switch (from_message(command_msg_, nj, received_)) {
       case SampleCheck::WrongJointCount: ++wrong_size_; continue;
       case SampleCheck::NotFinite: ++not_finite_; continue;
       case SampleCheck::Ok: break;
     }
-    if (received_.step < step) { ++stale_; continue; }
+    if (received_.step < step) {
+      // The controller's answer to a state written twice comes twice: the same sample again.
+      if (command_msg_ == accepted_msg_) ++repeated_;
+      else ++stale_;
+      continue;
+    }
     if (received_.step > step) { ++future_; continue; }
-    return true;
+    accepted_msg_ = command_msg_;
+    return Answer::Command;
   }
+  return Answer::Nothing;
 }
 
 void DdsSimLink::safe_command() {
@@ -88,22 +125,30 @@ void DdsSimLink::update(const Tick& tick) {
   }
   to_message(s, state_msg_);
   link_->write(state_msg_);
+  tick.about_to_wait();  // the simulator prepares its next step while the controller computes
   switch (peer_) {
     case Peer::Waiting:
     case Peer::Joined: {
-      if (receive(s.step, s.nj, peer_ == Peer::Waiting ? params_.wait() : params_.timeout())) {
-        peer_ = Peer::Joined;
+      const Answer a = receive(s.step, s.nj, peer_ == Peer::Waiting ? params_.wait() : params_.timeout());
+      if (a == Answer::Command) {
+        set_peer(Peer::Joined);
         *command_ = received_;
         if (command_msg_.final_command()) {
-          peer_ = Peer::Ended;
+          set_peer(Peer::Ended);
           tick.request_stop("controller ended");
         }
+        return;
+      }
+      if (a == Answer::ControllerEnded) {
+        std::fprintf(stderr, "[dds] the controller ended (its summary came instead of its final command)\n");
+        set_peer(Peer::Ended);
+        tick.request_stop("controller ended");
         return;
       }
       if (peer_ == Peer::Waiting)
         throw RunError("no controller answered within dds.wait_s = " + Summary::number(params_.wait_s) +
                        " s (domain " + std::to_string(params_.domain) + ", transport " + params_.transport + ")");
-      peer_ = Peer::Lost;
+      set_peer(Peer::Lost);
       ++losses_;
       if (first_loss_s_ < 0) first_loss_s_ = s.time;
       q_hold_ = s.q;
@@ -118,8 +163,8 @@ void DdsSimLink::update(const Tick& tick) {
     }
     case Peer::Lost:
       // Real time while holding: wait one period for a controller that answers this state.
-      if (receive(s.step, s.nj, duration_cast<nanoseconds>(duration<double>(period())))) {
-        peer_ = Peer::Joined;
+      if (receive(s.step, s.nj, duration_cast<nanoseconds>(duration<double>(period()))) == Answer::Command) {
+        set_peer(Peer::Joined);
         ++rejoins_;
         std::fprintf(stderr, "[dds] controller re-joined at t=%.3f s (step %llu)\n", s.time,
                      static_cast<unsigned long long>(s.step));
@@ -143,16 +188,10 @@ void DdsSimLink::stop() {
     link_->write(end);
   }
   if (peer_ == Peer::Waiting || peer_ == Peer::Lost) return;
+  link_->spinning(false);
   // The controller answers the end (or its own final command) with its run summary.
-  msg::ControllerStatus st;
-  const auto deadline = steady_clock::now() + seconds(5);
-  while (steady_clock::now() < deadline) {
-    if (!link_->take(st, duration_cast<nanoseconds>(deadline - steady_clock::now()))) break;
-    if (st.summary_keys().empty() || st.summary_keys().size() != st.summary_values().size()) continue;
-    for (size_t i = 0; i < st.summary_keys().size(); ++i)
-      controller_summary_.emplace_back(st.summary_keys()[i], st.summary_values()[i]);
-    break;
-  }
+  if (controller_summary_.empty() && link_->take_summary(summary_msg_, seconds(5)))
+    take_controller_summary(summary_msg_);
   if (controller_summary_.empty()) std::fprintf(stderr, "[dds] the controller sent no summary within 5 s\n");
 }
 
@@ -161,7 +200,8 @@ void DdsSimLink::summarize(Summary& s) const {
   s.set_json("dds", "{\"side\": \"simulator\", \"domain\": " + n(params_.domain) + ", \"transport\": " +
                         Summary::quote(params_.transport) + ", \"commands_rejected\": {\"wrong_joint_count\": " +
                         n(wrong_size_) + ", \"not_finite\": " + n(not_finite_) + ", \"stale\": " + n(stale_) +
-                        ", \"future\": " + n(future_) + "}, \"peer_losses\": " + n(losses_) +
+                        ", \"future\": " + n(future_) + "}, \"states_resent\": " + n(resent_) +
+                        ", \"commands_repeated\": " + n(repeated_) + ", \"peer_losses\": " + n(losses_) +
                         ", \"first_loss_s\": " + (first_loss_s_ < 0 ? "null" : Summary::number(first_loss_s_)) +
                         ", \"rejoins\": " + n(rejoins_) + ", \"safe_mode_ticks\": " + n(safe_ticks_) +
                         ", \"pauses\": " + n(pauses_) + ", \"unsupported_controls\": " + n(unsupported_) + "}");

@@ -6,6 +6,9 @@
 // the safe mode, a PD hold of the posture at the loss (dds.safe_kp, dds.safe_kd), and either the run
 // ends (dds.on_loss=end) or it goes on at real time until a controller answers again (hold).
 // A command marked final ends the run; the controller's summary keys join this process's summary.
+// Lost samples (best-effort QoS): after dds.resend_ms without an answer the state is written
+// again, and the controller answers a repeated state with its command again; a repeated command
+// is counted and ignored. A controller summary arriving instead of a command also ends the run.
 // A tool's SIM_PAUSE (apps/wbc_simctl) holds the run until SIM_RESUME; SIM_RESET is refused.
 
 #include <array>
@@ -31,7 +34,10 @@ class DdsSimLink : public Component {
 
  private:
   enum class Peer { Waiting, Joined, Lost, Ended };
-  bool receive(std::uint64_t step, int nj, std::chrono::nanoseconds timeout);
+  enum class Answer { Command, ControllerEnded, Nothing };
+  Answer receive(std::uint64_t step, int nj, std::chrono::nanoseconds timeout);
+  void take_controller_summary(const msg::ControllerStatus& st);
+  void set_peer(Peer p);
   void poll_control(double time);
   void safe_command();
 
@@ -40,16 +46,18 @@ class DdsSimLink : public Component {
   LinkParams params_;
   std::string on_loss_ = "end";
   double safe_kp_ = 800, safe_kd_ = 20;
+  double resend_ms_ = 5;
 
   std::unique_ptr<DdsLink> link_;
   msg::RobotState state_msg_;
-  msg::JointCommand command_msg_;
+  msg::JointCommand command_msg_, accepted_msg_;
+  msg::ControllerStatus summary_msg_;
   msg::SimControl control_msg_;
   JointCommand received_;
   Peer peer_ = Peer::Waiting;
   std::array<double, kMaxJoints> q_hold_{};
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, future_ = 0, losses_ = 0, rejoins_ = 0,
-            safe_ticks_ = 0, pauses_ = 0, unsupported_ = 0;
+            safe_ticks_ = 0, pauses_ = 0, unsupported_ = 0, resent_ = 0, repeated_ = 0;
   double first_loss_s_ = -1;
   std::vector<std::pair<std::string, std::string>> controller_summary_;
 };

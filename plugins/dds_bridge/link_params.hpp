@@ -14,8 +14,9 @@ namespace wbc::dds {
 
 struct LinkParams {
   int domain = 0;
-  std::string transport = "udp", reliability = "reliable", prefix = "wbc";
+  std::string transport = "udp", reliability = "best_effort", prefix = "wbc", wait_mode = "block";
   int history = 1;
+  int cpu = -1, io_cpu = -1;
   double timeout_ms = 50;  // peer lost after this long without its answer (once joined)
   double wait_s = 30;      // how long to wait for the peer to first appear
 

@@ -3,8 +3,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sched.h>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "dds_link.hpp"
 #include "message_convert.hpp"
@@ -144,13 +153,21 @@ TEST(DdsSettings, ValidatedOnce) {
 }
 
 TEST(DdsSettings, BadParametersAreOneLineErrors) {
-  RunResult r = run_command("cd " + kRoot + " && " + kHost +
-                            " configs/graphs/dist_sim.xml --quiet --set dds.transport=tcp");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("dds.transport"));
-  r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/dist_controller.xml --quiet --set dds.domain=400");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("dds.domain"));
+  // graph, --set, what the error must say
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"dist_sim.xml", "dds.transport=tcp", "dds.transport"},
+      {"dist_controller.xml", "dds.domain=400", "dds.domain"},
+      {"dist_controller.xml", "dds.cpu=1000", "parameter 'dds.cpu': CPU 1000 is not one this process may run on ("},
+      {"dist_sim.xml", "dds.io_cpu=1000", "dds.io_cpu"},
+      {"dist_sim.xml", "dds.resend_ms=50", "parameter 'dds.resend_ms': must be shorter than dds.timeout_ms (50 ms)"},
+      {"dist_sim.xml", "dds.wait=poll", "dds.wait"},
+  };
+  for (const auto& [graph, set, says] : cases) {
+    RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/" + graph + " --quiet --set " + set);
+    EXPECT_EQ(r.exit_code, 2) << set;
+    EXPECT_THAT(r.err, HasSubstr(says)) << set;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 // ---------------------------------------------------------------- two real processes
@@ -213,6 +230,59 @@ std::unique_ptr<Process> start_ctrl(const std::filesystem::path& dir, int domain
       host_cmd("dist_controller.xml", "--set dds.domain=" + std::to_string(domain) + " --summary " +
                                           (dir / (name + ".json")).string() + " " + args),
       dir / (name + ".txt"), kRoot);
+}
+
+// As the real processes do before their first write: wait for the peer's reader to match (a
+// best-effort writer writes nothing before).
+bool wait_for_match(const DdsLink& link) {
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  while (link.matched_peers() < 1)
+    if (std::chrono::steady_clock::now() > until) return false;
+    else std::this_thread::sleep_for(1ms);
+  return true;
+}
+
+// A fake controller's end: its summary (one key, fake_controller) to the simulator.
+void say_goodbye(DdsLink& link) {
+  msg::ControllerStatus bye;
+  bye.summary_keys().push_back("fake_controller");
+  bye.summary_values().push_back("true");
+  link.write_summary(bye);
+  link.flush(1s);
+}
+
+// The robot standing as its description says: the state a fake simulator sends.
+RobotState standing_state() {
+  const RobotDescription robot = load_robot_description(kRoot + "/configs/robots/humanoid28.xml");
+  RobotState rs;
+  rs.nj = static_cast<int>(robot.joints.size());
+  for (int i = 0; i < 3; ++i) rs.base_pos[i] = robot.q_stand[i];
+  for (int i = 0; i < 4; ++i) rs.base_quat[i] = robot.q_stand[3 + i];
+  for (int j = 0; j < rs.nj; ++j) rs.q[j] = robot.q_stand[robot.joints[j].qadr];
+  return rs;
+}
+
+// The applied joint torques (columns tau0, tau1, ...) of each row of a logged sim.state.csv.
+std::vector<std::vector<double>> applied_torques(const std::filesystem::path& csv) {
+  std::istringstream log(read_file(csv));
+  std::string line;
+  std::getline(log, line);
+  std::vector<std::string> names;
+  for (size_t a = 0; a <= line.size();) {
+    const size_t b = std::min(line.find(',', a), line.size());
+    names.push_back(line.substr(a, b - a));
+    a = b + 1;
+  }
+  std::vector<std::vector<double>> rows;
+  while (std::getline(log, line)) {
+    rows.emplace_back();
+    size_t a = 0;
+    for (const std::string& name : names) {
+      if (name.rfind("tau", 0) == 0) rows.back().push_back(std::strtod(line.c_str() + a, nullptr));
+      a = std::min(line.find(',', a), line.size()) + 1;
+    }
+  }
+  return rows;
 }
 
 double notice_after_kill(Process& victim, const std::filesystem::path& survivor_log, const std::string& text) {
@@ -403,8 +473,8 @@ TEST(DistributedFaults, SimulatorKilledControllerStopsCommanding) {
 }
 
 // A controller written against the raw link (the real Fast DDS, in this test process) that sends
-// a wrong-size, a NaN, a stale and a future command before each good one: the simulator applies
-// only the good ones (the applied torques it logs) and counts the rest.
+// a wrong-size, a NaN, a future and a stale command before each good one (from the second state
+// on): the simulator applies only the good ones (the applied torques it logs) and counts the rest.
 TEST(DistributedFaults, MalformedCommandsAreRejectedAndCounted) {
   Pair p{temp_dir("dds_bad_commands")};
   p.sim = start_sim(p.dir, 48, "--set dds.history=16 --duration 0.2 --log " + (p.dir / "log").string());
@@ -415,61 +485,55 @@ TEST(DistributedFaults, MalformedCommandsAreRejectedAndCounted) {
   msg::RobotState st;
   msg::SimControl end;
   int answered = 0;
+  long long last = -1;
+  msg::JointCommand answer;
   auto good = [](int j) { return 0.5 + 0.25 * j; };
   for (;;) {
     if (link.take(end, 0ns)) break;
     if (!link.take(st, 20ms)) continue;
+    const long long k = static_cast<long long>(st.step());
+    // A state written again (the simulator re-sends after dds.resend_ms when no answer came):
+    // the good answer again, as the real controller does.
+    if (k == last) link.write(answer);
+    if (k <= last) continue;
+    if (last < 0) ASSERT_TRUE(wait_for_match(link));
+    last = k;
     const int nj = static_cast<int>(st.q().size());
     msg::JointCommand c;
-    c.step(st.step());
-    c.tau(std::vector<double>(nj - 1, 1.0));
-    link.write(c);
-    c.tau(std::vector<double>(nj, 1.0));
-    c.tau()[2] = std::nan("");
-    link.write(c);
-    c.tau(std::vector<double>(nj, 1e6));
-    c.step(st.step() + 1);
-    link.write(c);
-    if (st.step() > 0) {
+    // From the second state on (the first exchange has gone round: both sides have matched, no
+    // sample is lost), the four bad ones before the good one.
+    if (k > 0) {
+      c.step(st.step());
+      c.tau(std::vector<double>(nj - 1, 1.0));
+      link.write(c);
+      c.tau(std::vector<double>(nj, 1.0));
+      c.tau()[2] = std::nan("");
+      link.write(c);
+      c.tau(std::vector<double>(nj, 1e6));
+      c.step(st.step() + 1);
+      link.write(c);
       c.step(st.step() - 1);
       link.write(c);
     }
+    c.tau(std::vector<double>(nj, 0.0));
     for (int j = 0; j < nj; ++j) c.tau()[j] = good(j);
     c.step(st.step());
     link.write(c);
+    answer = c;
     ++answered;
   }
-  msg::ControllerStatus bye;
-  bye.summary_keys().push_back("fake_controller");
-  bye.summary_values().push_back("true");
-  link.write(bye);
-  link.flush(1s);
+  say_goodbye(link);
   ASSERT_EQ(p.sim->wait(30s), 0) << p.sim_log();
   EXPECT_EQ(answered, 200);  // --duration 0.2: ticks 0..199
   const std::string sum = p.sim_summary();
-  EXPECT_THAT(sum, HasSubstr("\"commands_rejected\": {\"wrong_joint_count\": 200, \"not_finite\": 200, "
-                             "\"stale\": 199, \"future\": 200}"));
+  EXPECT_THAT(sum, HasSubstr("\"commands_rejected\": {\"wrong_joint_count\": 199, \"not_finite\": 199, "
+                             "\"stale\": 199, \"future\": 199}"));
   EXPECT_THAT(sum, HasSubstr("\"fake_controller\": true"));
   // Every applied torque (ticks 1..199) is the good command's, clamped to the limits.
-  std::ifstream log(p.dir / "log" / "sim.state.csv");
-  std::string header, line;
-  std::getline(log, header);
-  int tau0 = 0;
-  for (size_t pos = 0, col = 0; pos != std::string::npos; pos = header.find(',', pos + 1), ++col)
-    if (header.compare(pos == 0 ? 0 : pos + 1, 5, "tau0,") == 0) tau0 = static_cast<int>(col);
-  ASSERT_GT(tau0, 0);
-  int rows = 0;
-  while (std::getline(log, line)) {
-    std::vector<double> v;
-    for (size_t a = 0; a < line.size();) {
-      size_t b = line.find(',', a);
-      v.push_back(std::strtod(line.c_str() + a, nullptr));
-      a = b == std::string::npos ? line.size() : b + 1;
-    }
-    if (rows++ == 0) continue;  // tick 0: nothing applied yet
-    for (int j = 0; j < 4; ++j) ASSERT_EQ(v[tau0 + j], good(j)) << "row " << rows;
-  }
-  EXPECT_EQ(rows, 200);
+  const auto rows = applied_torques(p.dir / "log" / "sim.state.csv");
+  ASSERT_EQ(rows.size(), 200u);
+  for (size_t r = 1; r < rows.size(); ++r)  // row 0, tick 0: nothing applied yet
+    for (int j = 0; j < 4; ++j) ASSERT_EQ(rows[r][j], good(j)) << "row " << r;
 }
 
 // A simulator written against the raw link that sends, before each good state, one of the wrong
@@ -482,15 +546,22 @@ TEST(DistributedFaults, MalformedStatesAreRejectedAndCounted) {
   s.domain = 49;
   s.history = 16;
   DdsLink link(s, Side::Simulator);
-  const RobotDescription robot = load_robot_description(kRoot + "/configs/robots/humanoid28.xml");
-  RobotState rs;
-  rs.nj = static_cast<int>(robot.joints.size());
-  for (int i = 0; i < 3; ++i) rs.base_pos[i] = robot.q_stand[i];
-  for (int i = 0; i < 4; ++i) rs.base_quat[i] = robot.q_stand[3 + i];
-  for (int j = 0; j < rs.nj; ++j) rs.q[j] = robot.q_stand[robot.joints[j].qadr];
+  RobotState rs = standing_state();
   msg::RobotState m;
   msg::JointCommand c;
   const int steps = 50;
+  // As the real simulator joins: the first state once the controller's reader matched, written
+  // again every 5 ms until it is answered (best-effort: the very first may reach a reader that
+  // has not matched us yet). The controller answers state k at its tick k + 1, so this waits for
+  // the answer to state 0 there; answers to the state written again are skipped.
+  auto answer_to = [&](int k) {
+    for (;;) {
+      if (!link.take(c, 30s)) return false;
+      if (c.step() >= static_cast<unsigned long long>(k)) return true;
+    }
+  };
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  ASSERT_TRUE(wait_for_match(link));
   for (int k = 0; k <= steps; ++k) {
     rs.step = k;
     rs.time = k * 0.001;
@@ -507,14 +578,23 @@ TEST(DistributedFaults, MalformedStatesAreRejectedAndCounted) {
     }
     to_message(rs, m);
     link.write(m);
-    if (k == 0) continue;  // the controller answers state k at its tick k + 1
-    ASSERT_TRUE(link.take(c, 30s)) << "no answer to state " << k - 1 << "\n" << p.ctrl_log();
+    if (k == 0) {
+      // The first state, until it has gone round (its answer comes at the controller's tick 1).
+      while (!link.take(c, 5ms)) {
+        ASSERT_LT(std::chrono::steady_clock::now(), until) << "no answer to state 0\n" << p.ctrl_log();
+        link.write(m);
+      }
+      ASSERT_EQ(c.step(), 0u);
+      continue;
+    }
+    if (k == 1) continue;  // state 1 is answered at tick 2, after the answer to 0 already came
+    ASSERT_TRUE(answer_to(k - 1)) << "no answer to state " << k - 1 << "\n" << p.ctrl_log();
     EXPECT_EQ(c.step(), static_cast<unsigned long long>(k - 1));
     ASSERT_EQ(static_cast<int>(c.tau().size()), rs.nj);
     for (double t : c.tau()) ASSERT_TRUE(std::isfinite(t));
   }
   // The answer to the last state: the controller has taken everything sent before it.
-  ASSERT_TRUE(link.take(c, 30s)) << p.ctrl_log();
+  ASSERT_TRUE(answer_to(steps)) << p.ctrl_log();
   EXPECT_EQ(c.step(), static_cast<unsigned long long>(steps));
   msg::SimControl end;
   end.command(msg::SIM_END);
@@ -524,4 +604,183 @@ TEST(DistributedFaults, MalformedStatesAreRejectedAndCounted) {
   const std::string sum = p.ctrl_summary();
   EXPECT_THAT(sum, HasSubstr("\"stop_reason\": \"simulator ended\""));
   EXPECT_THAT(sum, HasSubstr("\"states_rejected\": {\"wrong_joint_count\": 50, \"not_finite\": 50, \"stale\": 50}"));
+}
+
+// Best-effort samples can be lost. A controller (the raw link in this process) that ignores the
+// first copy of every tenth state: the simulator writes it again after dds.resend_ms, the run
+// goes on without a peer loss, and only good commands are applied.
+TEST(DistributedFaults, LostStatesAreWrittenAgain) {
+  Pair p{temp_dir("dds_lost_states")};
+  p.sim = start_sim(p.dir, 51, "--duration 0.2 --log " + (p.dir / "log").string());
+  DdsSettings s;
+  s.domain = 51;
+  DdsLink link(s, Side::Controller);
+  msg::RobotState st;
+  msg::SimControl end;
+  long long last = -1;
+  std::set<long long> ignored;
+  int seen_again = 0;
+  for (;;) {
+    if (link.take(end, 0ns)) break;
+    if (!link.take(st, 20ms)) continue;
+    const long long k = static_cast<long long>(st.step());
+    msg::JointCommand c;
+    c.step(st.step());
+    c.tau(std::vector<double>(st.q().size(), 2.0));
+    if (k == last) link.write(c);  // written again: our answer was lost (or late); again
+    if (k <= last) continue;
+    if (last < 0) ASSERT_TRUE(wait_for_match(link));
+    if (k % 10 == 5) {
+      if (ignored.insert(k).second) continue;  // the first copy: as if lost
+      ++seen_again;
+    }
+    last = k;
+    link.write(c);
+  }
+  say_goodbye(link);
+  ASSERT_EQ(p.sim->wait(30s), 0) << p.sim_log();
+  EXPECT_EQ(seen_again, 20);  // states 5, 15, ..., 195 of ticks 0..199
+  const std::string sum = p.sim_summary();
+  EXPECT_GE(summary_number(sum, "states_resent"), 20);
+  EXPECT_THAT(sum, HasSubstr("\"peer_losses\": 0"));
+  EXPECT_THAT(sum, HasSubstr("\"stop_reason\": null"));  // --duration reached
+  EXPECT_EQ(summary_number(sum, "ticks"), 200);
+  EXPECT_THAT(sum, HasSubstr("\"fake_controller\": true"));
+  // Every tick got its command: the applied torques of ticks 1..199 are all the good 2.0.
+  const auto rows = applied_torques(p.dir / "log" / "sim.state.csv");
+  ASSERT_EQ(rows.size(), 200u);
+  for (size_t r = 1; r < rows.size(); ++r)
+    for (double t : rows[r]) ASSERT_EQ(t, 2.0) << "row " << r;
+}
+
+// The other way: a simulator (the raw link) that writes some states twice, as the real one does
+// when a command is lost; the real controller answers each second copy with the same command again.
+TEST(DistributedFaults, LostCommandsAreAnsweredAgain) {
+  Pair p{temp_dir("dds_lost_commands")};
+  p.ctrl = start_ctrl(p.dir, 52, "");
+  DdsSettings s;
+  s.domain = 52;
+  DdsLink link(s, Side::Simulator);
+  RobotState rs = standing_state();
+  msg::RobotState m;
+  msg::JointCommand c, first;
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  ASSERT_TRUE(wait_for_match(link));
+  // Lockstep as the real simulator does it: state k out, wait for the command of step k (state 0
+  // written again every 5 ms until answered, as while joining).
+  auto answer = [&](unsigned long long k, bool resend) {
+    for (;;) {
+      if (!link.take(c, resend ? 5ms : 10s)) {
+        if (!resend || std::chrono::steady_clock::now() > until) return false;
+        link.write(m);
+        continue;
+      }
+      if (c.step() == k) return true;
+    }
+  };
+  int again = 0;
+  for (unsigned long long k = 0; k <= 60; ++k) {
+    rs.step = k;
+    rs.time = 0.001 * static_cast<double>(k);
+    to_message(rs, m);
+    link.write(m);
+    ASSERT_TRUE(answer(k, k == 0)) << "no command for step " << k << "\n" << p.ctrl_log();
+    if (k % 10 == 5) {
+      first = c;
+      link.write(m);  // the same state again: "your command was lost"
+      ASSERT_TRUE(answer(k, false)) << "no second command for step " << k << "\n" << p.ctrl_log();
+      EXPECT_TRUE(c == first) << "step " << k;
+      ++again;
+    }
+  }
+  msg::SimControl end;
+  end.command(msg::SIM_END);
+  link.write(end);
+  link.flush(1s);
+  ASSERT_EQ(p.ctrl->wait(30s), 0) << p.ctrl_log();
+  EXPECT_EQ(again, 6);
+  const std::string sum = p.ctrl_summary();
+  EXPECT_GE(summary_number(sum, "commands_resent"), 6);
+  EXPECT_GE(summary_number(sum, "states_repeated"), 6);
+  EXPECT_THAT(sum, HasSubstr("\"stale\": 0"));
+}
+
+// A controller whose final command is lost still ends the run: its summary (reliable) says it ended.
+TEST(DistributedFaults, ControllerSummaryWithoutFinalCommandEndsTheRun) {
+  Pair p{temp_dir("dds_summary_end")};
+  p.sim = start_sim(p.dir, 53, "");
+  DdsSettings s;
+  s.domain = 53;
+  DdsLink link(s, Side::Controller);
+  msg::RobotState st;
+  long long last = -1;
+  while (last < 100) {
+    ASSERT_TRUE(link.take(st, 10s)) << p.sim_log();
+    msg::JointCommand c;
+    c.step(st.step());
+    c.tau(std::vector<double>(st.q().size(), 0.0));
+    if (static_cast<long long>(st.step()) == last) link.write(c);  // written again: answer again
+    if (static_cast<long long>(st.step()) <= last) continue;
+    if (last < 0) ASSERT_TRUE(wait_for_match(link));
+    last = static_cast<long long>(st.step());
+    link.write(c);
+  }
+  msg::ControllerStatus bye;
+  bye.summary_keys() = {"stop_reason", "fake_controller"};
+  bye.summary_values() = {"\"plan done\"", "true"};
+  link.write_summary(bye);
+  link.flush(1s);
+  ASSERT_EQ(p.sim->wait(30s), 0) << p.sim_log();
+  EXPECT_THAT(p.sim_log(), HasSubstr("the controller ended (its summary came instead of its final command)"));
+  const std::string sum = p.sim_summary();
+  EXPECT_THAT(sum, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_THAT(sum, HasSubstr("\"peer_losses\": 0"));
+  EXPECT_THAT(sum, HasSubstr("\"fake_controller\": true"));
+  EXPECT_EQ(summary_number(sum, "ticks"), 102);  // ticks 0..101: the state of 101 went unanswered
+}
+
+namespace {
+
+// The CPUs each thread of process `pid` may run on ("0", "1", "0-1" ...), by thread id.
+std::map<int, std::string> thread_cpus(pid_t pid) {
+  std::map<int, std::string> out;
+  const std::filesystem::path tasks = "/proc/" + std::to_string(pid) + "/task";
+  std::error_code ec;
+  for (const auto& t : std::filesystem::directory_iterator(tasks, ec)) {
+    std::istringstream in(read_file(t.path() / "status"));
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("Cpus_allowed_list:", 0) == 0) out[std::stoi(t.path().filename())] = line.substr(line.find_first_not_of(" \t", 18));
+  }
+  return out;
+}
+
+}  // namespace
+
+// The fast lockstep of the README (dds.wait=spin, each process's tick thread on its own CPU and
+// its Fast DDS threads on the other's): the same trajectory as in-process, threads where asked.
+TEST(Distributed, SpinningAndPinnedSameTrajectory) {
+  cpu_set_t set;
+  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  if (!CPU_ISSET(0, &set) || !CPU_ISSET(1, &set)) GTEST_SKIP() << "needs CPUs 0 and 1";
+  GraphRun in = in_process("dds_spin_inproc", "--set planner.steps=1");
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  Pair p{temp_dir("dds_spin")};
+  const std::string fast = " --set dds.transport=shm --set dds.wait=spin";
+  p.sim = start_sim(p.dir, 54, fast + " --set dds.cpu=0 --set dds.io_cpu=1 --log " + (p.dir / "log").string());
+  p.ctrl = start_ctrl(p.dir, 54, fast + " --set dds.cpu=1 --set dds.io_cpu=0 --set planner.steps=1 --realtime --progress");
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  const auto sim_threads = thread_cpus(p.sim->pid()), ctrl_threads = thread_cpus(p.ctrl->pid());
+  ASSERT_TRUE(p.ended_cleanly());
+  EXPECT_TRUE(trajectory(in) == p.trajectory());
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
+  // The tick thread (the process's first) where dds.cpu says, Fast DDS's threads on dds.io_cpu.
+  for (const auto& [threads, pid, cpu, io] : {std::tuple{sim_threads, p.sim->pid(), "0", "1"},
+                                              std::tuple{ctrl_threads, p.ctrl->pid(), "1", "0"}}) {
+    ASSERT_TRUE(threads.count(pid)) << "process " << pid << " already gone";
+    EXPECT_EQ(threads.at(pid), cpu);
+    int on_io = 0;
+    for (const auto& [tid, cpus] : threads) on_io += cpus == io;
+    EXPECT_GE(on_io, 3) << "Fast DDS's receive and event threads";
+  }
 }

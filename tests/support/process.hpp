@@ -35,6 +35,7 @@ class Process {
   Process& operator=(const Process&) = delete;
 
   bool running() { return pid_ > 0 && !done_ && !poll(); }
+  pid_t pid() const { return pid_; }
   void kill(int sig) {
     if (pid_ > 0 && !done_) ::kill(pid_, sig);
   }
