@@ -3,7 +3,8 @@
 // QoS, transport by transport, in the same binary; the echo side is this binary again, started
 // as a child process (`--echo`; fork alone would copy Fast DDS's threads' state).
 // (2) The walk_impedance real-time factor in one wbc_host process against dist_sim.xml +
-// dist_controller.xml. Run e.g.
+// dist_controller.xml, run in pairs back to back, for the link's settings: default (best-effort,
+// blocking), reliable, and the fast recipe (spin, cross-pinned). Run e.g.
 //   build/bin/bench_dds --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <signal.h>
@@ -309,17 +310,21 @@ BENCHMARK(BM_RoundTripLinkUdpSpinPinned)->Iterations(5000)->Unit(benchmark::kMic
 
 // ---- whole runs: walk_impedance in one process and split over two
 
-double summary_rtf(const std::string& file) {
-  std::ifstream f(file);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string s = ss.str();
-  const auto p = s.find("\"realtime_factor\": ");
-  return p == std::string::npos ? 0 : std::strtod(s.c_str() + p + 19, nullptr);
+// A number of the summary (the first key of that name), 0 when absent.
+double summary_number(const std::string& json, const std::string& key) {
+  const auto p = json.find("\"" + key + "\": ");
+  return p == std::string::npos ? 0 : std::strtod(json.c_str() + p + key.size() + 4, nullptr);
 }
 
-// One walk; `sim_set` / `ctrl_set` empty: in one process, else split with these --set options.
-double walk_once(const std::string& sim_set, const std::string& ctrl_set, bool distributed) {
+// The real-time factor of one walk, and over its lockstep only: without the simulator's wait
+// for the controller to start and configure (dds.join_wait_s), which an in-process run does
+// before its clock starts. In one process both are the same.
+struct WalkRtf {
+  double rtf = 0, lockstep_rtf = 0;
+};
+
+// One walk; `distributed` false: in one process, else split with these --set options.
+WalkRtf walk_once(const std::string& sim_set, const std::string& ctrl_set, bool distributed) {
   const std::string root = WBC_BENCH_SOURCE_DIR, host = WBC_BENCH_HOST;
   const std::string out = "/tmp/wbc_bench_dds_" + std::to_string(getpid()) + ".json";
   std::string cmd;
@@ -331,24 +336,33 @@ double walk_once(const std::string& sim_set, const std::string& ctrl_set, bool d
           " configs/graphs/dist_sim.xml --quiet" + d + sim_set + " --summary " + out + "; wait)";
   }
   std::remove(out.c_str());
-  if (std::system(cmd.c_str()) != 0) return 0;
-  return summary_rtf(out);
+  if (std::system(cmd.c_str()) != 0) return {};
+  std::ifstream f(out);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string json = ss.str();
+  const double sim = summary_number(json, "sim_time_s"), wall = summary_number(json, "wall_time_s");
+  return {summary_number(json, "realtime_factor"), sim / (wall - summary_number(json, "join_wait_s"))};
 }
 
 // Each iteration: an in-process walk, then the distributed one; the counters are the medians of
-// both real-time factors and of their ratio (pairs run back to back share the machine's mood).
+// the real-time factors and of their ratios (pairs run back to back share the machine's mood).
 void walk(benchmark::State& bs, const std::string& sim_set, const std::string& ctrl_set) {
-  std::vector<double> in, dist, ratio;
+  std::vector<double> in, dist, lockstep, ratio, lockstep_ratio;
   for (auto _ : bs) {
-    const double a = walk_once("", "", false), b = walk_once(sim_set, ctrl_set, true);
-    if (a <= 0 || b <= 0) bs.SkipWithError("wbc_host failed");
-    in.push_back(a);
-    dist.push_back(b);
-    ratio.push_back(b / a);
+    const WalkRtf a = walk_once("", "", false), b = walk_once(sim_set, ctrl_set, true);
+    if (a.rtf <= 0 || b.rtf <= 0) bs.SkipWithError("wbc_host failed");
+    in.push_back(a.rtf);
+    dist.push_back(b.rtf);
+    lockstep.push_back(b.lockstep_rtf);
+    ratio.push_back(b.rtf / a.rtf);
+    lockstep_ratio.push_back(b.lockstep_rtf / a.rtf);
   }
   bs.counters["in_process_rtf"] = median(in);
   bs.counters["distributed_rtf"] = median(dist);
+  bs.counters["lockstep_rtf"] = median(lockstep);
   bs.counters["ratio"] = median(ratio);
+  bs.counters["lockstep_ratio"] = median(lockstep_ratio);
 }
 const std::string kFastSim = " --set dds.wait=spin --set dds.cpu=0 --set dds.io_cpu=1";
 const std::string kFastCtrl = " --set dds.wait=spin --set dds.cpu=1 --set dds.io_cpu=0";
@@ -361,11 +375,11 @@ void BM_WalkDistributedUdpSpinPinned(benchmark::State& s) { walk(s, kFastSim, kF
 void BM_WalkDistributedShmSpinPinned(benchmark::State& s) {
   walk(s, kFastSim + " --set dds.transport=shm", kFastCtrl + " --set dds.transport=shm");
 }
-BENCHMARK(BM_WalkDistributedUdp)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WalkDistributedShm)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WalkDistributedUdpReliable)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WalkDistributedUdpSpinPinned)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WalkDistributedShmSpinPinned)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WalkDistributedUdp)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WalkDistributedShm)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WalkDistributedUdpReliable)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WalkDistributedUdpSpinPinned)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WalkDistributedShmSpinPinned)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

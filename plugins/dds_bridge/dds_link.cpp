@@ -36,6 +36,14 @@ eprosima::fastrtps::Duration_t duration(std::chrono::nanoseconds t) {
   return {static_cast<int32_t>(s.count()), static_cast<uint32_t>((t - s).count())};
 }
 
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 // Counts arrivals, in Fast DDS's receive thread, for a spinning take to watch.
 struct Arrivals : fdds::DataReaderListener {
   std::atomic<unsigned> count{0};
@@ -80,10 +88,13 @@ struct Endpoint {
       while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK)
         if (info.valid_data) return true;
       if (spin) {
-        // Yielding lets Fast DDS's receive thread (and the peer) have this CPU when they need it.
-        while (arrivals.count.load(std::memory_order_acquire) == seen) {
+        // Busy-waits without system calls: a Fast DDS thread woken on this CPU preempts the
+        // spinner (the scheduler favours a thread that slept). A yield now and then lets other
+        // threads of the machine run should that not happen.
+        for (unsigned round = 1; arrivals.count.load(std::memory_order_acquire) == seen; ++round) {
           if (std::chrono::steady_clock::now() >= deadline) return false;
-          sched_yield();
+          for (int i = 0; i < 64; ++i) cpu_relax();
+          if (round % 32 == 0) sched_yield();
         }
         continue;
       }

@@ -116,6 +116,7 @@ void DdsSimLink::poll_control(double time) {
 }
 
 void DdsSimLink::update(const Tick& tick) {
+  const auto tick_start = steady_clock::now();
   const RobotState& s = *state_;
   poll_control(s.time);
   if (peer_ == Peer::Waiting) {
@@ -130,6 +131,7 @@ void DdsSimLink::update(const Tick& tick) {
     case Peer::Waiting:
     case Peer::Joined: {
       const Answer a = receive(s.step, s.nj, peer_ == Peer::Waiting ? params_.wait() : params_.timeout());
+      if (peer_ == Peer::Waiting) join_wait_s_ = duration<double>(steady_clock::now() - tick_start).count();
       if (a == Answer::Command) {
         set_peer(Peer::Joined);
         *command_ = received_;
@@ -203,7 +205,8 @@ void DdsSimLink::summarize(Summary& s) const {
                         ", \"future\": " + n(future_) + "}, \"states_resent\": " + n(resent_) +
                         ", \"commands_repeated\": " + n(repeated_) + ", \"peer_losses\": " + n(losses_) +
                         ", \"first_loss_s\": " + (first_loss_s_ < 0 ? "null" : Summary::number(first_loss_s_)) +
-                        ", \"rejoins\": " + n(rejoins_) + ", \"safe_mode_ticks\": " + n(safe_ticks_) +
+                        ", \"rejoins\": " + n(rejoins_) + ", \"join_wait_s\": " + Summary::number(join_wait_s_) +
+                        ", \"safe_mode_ticks\": " + n(safe_ticks_) +
                         ", \"pauses\": " + n(pauses_) + ", \"unsupported_controls\": " + n(unsupported_) + "}");
   // The controller's keys, as an in-process run would have them. The host's own keys stay this
   // process's, but control_tick_us is the controller's (this process has no control tick).

@@ -59,6 +59,7 @@ class DdsSimLink : public Component {
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, future_ = 0, losses_ = 0, rejoins_ = 0,
             safe_ticks_ = 0, pauses_ = 0, unsupported_ = 0, resent_ = 0, repeated_ = 0;
   double first_loss_s_ = -1;
+  double join_wait_s_ = 0;  // wall time from the first state written to the first command
   std::vector<std::pair<std::string, std::string>> controller_summary_;
 };
 
