@@ -320,6 +320,9 @@ TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
   EXPECT_EQ(s.find("\"control_tick_us\""), s.rfind("\"control_tick_us\""));
   EXPECT_EQ(summary_number(s, "ticks"), summary_number(in.summary, "ticks"));
   EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"side\": \"controller\""));
+  // The simulator waited for the controller to start and configure, less than its wall time.
+  EXPECT_GT(summary_number(s, "join_wait_s"), 0.0);
+  EXPECT_LT(summary_number(s, "join_wait_s"), summary_number(s, "wall_time_s"));
 }
 
 TEST(Distributed, UdpLoopbackWithoutSharedMemory) {
