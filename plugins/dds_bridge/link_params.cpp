@@ -8,7 +8,7 @@ void LinkParams::declare(Interface& io) {
   io.param("domain", domain, 0).range(0, 232).doc("DDS domain id; both processes of a pair use the same");
   io.param("transport", transport, "udp").choices({"shm", "udp"})
       .doc("udp: UDPv4 (across machines, or loopback; survives killed peers); shm: shared memory (same "
-           "machine, ~15 % faster, but a killed peer can stall the survivor in Fast DDS for seconds)");
+           "machine; no faster than udp here, and a killed peer can stall the survivor in Fast DDS for seconds)");
   io.param("reliability", reliability, "best_effort").choices({"reliable", "best_effort"})
       .doc("QoS reliability of the state, command and status topics (the lockstep re-sends a lost "
            "sample itself; reliable costs ~50 us more per round trip); control and summary are reliable");
