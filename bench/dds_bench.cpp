@@ -244,7 +244,7 @@ void round_trip(benchmark::State& bs, bool bare, const Variant& v) {
     std::this_thread::sleep_for(50ms);
   } else {
     wd::DdsLink link(v.settings(domain, false), wd::Side::Simulator);
-    while (link.matched_peers() < 1) std::this_thread::sleep_for(1ms);
+    if (!link.wait_for_peers(1, 10s)) bs.SkipWithError("no echo side");
     link.spinning(true);
     RobotState state = walking_state();
     JointCommand cmd;

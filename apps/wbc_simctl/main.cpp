@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <thread>
 
 #include "dds_link.hpp"
 
@@ -51,14 +50,10 @@ int main(int argc, char** argv) {
   if (std::string err = s.check(); !err.empty()) return usage(("--domain: " + err).c_str());
   try {
     dds::DdsLink link(s, dds::Side::Tool);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (link.matched_peers() < peers) {
-      if (std::chrono::steady_clock::now() > until) {
-        std::fprintf(stderr, "wbc_simctl: %d of %d peers on domain %d (%s) after 10 s\n", link.matched_peers(), peers,
-                     s.domain, dds::to_string(s.transport));
-        return 1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (!link.wait_for_peers(peers, std::chrono::seconds(10))) {
+      std::fprintf(stderr, "wbc_simctl: %d of %d peers on domain %d (%s) after 10 s\n", link.matched_peers(), peers,
+                   s.domain, dds::to_string(s.transport));
+      return 1;
     }
     msg::SimControl c;
     c.command(cmd == "pause" ? msg::SIM_PAUSE : msg::SIM_RESUME);

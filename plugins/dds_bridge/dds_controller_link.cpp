@@ -1,7 +1,6 @@
 #include "dds_controller_link.hpp"
 
 #include <cstdio>
-#include <thread>
 
 #include "message_convert.hpp"
 #include "wbc/error.hpp"
@@ -75,11 +74,8 @@ void DdsControllerLink::configure() {
   }
   // The simulator's command reader may match our writer after its state reached us; a command
   // written before that match could be missed by it, so wait for the match.
-  const auto until = steady_clock::now() + params_.wait();
-  while (link_->matched_peers() < 1) {
-    if (steady_clock::now() > until) throw RunError("the simulator's command reader did not match within dds.wait_s");
-    std::this_thread::sleep_for(microseconds(200));
-  }
+  if (!link_->wait_for_peers(1, params_.wait()))
+    throw RunError("the simulator's command reader did not match within dds.wait_s");
   nj_ = incoming_.nj;
   last_step_ = incoming_.step;
   *state_ = incoming_;

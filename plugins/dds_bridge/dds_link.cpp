@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 
 #include "wbc/msg/ControllerStatusPubSubTypes.h"
 #include "wbc/msg/JointCommandPubSubTypes.h"
@@ -252,6 +253,15 @@ int DdsLink::matched_peers() const {
     return st.current_count;
   }
   return 0;
+}
+
+bool DdsLink::wait_for_peers(int n, std::chrono::nanoseconds timeout) const {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (matched_peers() < n) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
 }
 
 void DdsLink::flush(std::chrono::nanoseconds timeout) {

@@ -51,6 +51,9 @@ class DdsLink {
 
   // Readers currently matched with this side's main writer (state, command; a tool's control).
   int matched_peers() const;
+  // Waits until at least `n` are matched (true) or `timeout` passes (false). Best-effort samples
+  // written before are lost to a reader that is not matched yet: the first write waits for it.
+  bool wait_for_peers(int n, std::chrono::nanoseconds timeout) const;
   // Waits until every sample written so far is acknowledged (reliable) or `timeout` passes.
   void flush(std::chrono::nanoseconds timeout);
 

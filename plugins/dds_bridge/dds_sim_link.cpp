@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <set>
-#include <thread>
 
 #include "message_convert.hpp"
 #include "wbc/error.hpp"
@@ -119,11 +118,9 @@ void DdsSimLink::update(const Tick& tick) {
   const auto tick_start = steady_clock::now();
   const RobotState& s = *state_;
   poll_control(s.time);
-  if (peer_ == Peer::Waiting) {
-    // Write the first state once a controller's reader has matched, so that it cannot miss it.
-    const auto until = steady_clock::now() + params_.wait();
-    while (link_->matched_peers() < 1 && steady_clock::now() < until) std::this_thread::sleep_for(microseconds(200));
-  }
+  // Write the first state once a controller's reader has matched, so that it cannot miss it
+  // (no reader within dds.wait_s: the wait for its answer below fails with the message).
+  if (peer_ == Peer::Waiting) link_->wait_for_peers(1, params_.wait());
   to_message(s, state_msg_);
   link_->write(state_msg_);
   tick.about_to_wait();  // the simulator prepares its next step while the controller computes

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "message_convert.hpp"
 #include "support/process.hpp"
 #include "support/test_util.hpp"
+#include "support/walk_log.hpp"
 #include "wbc/model/robot_description.hpp"
 
 using namespace wbc;
@@ -232,16 +232,6 @@ std::unique_ptr<Process> start_ctrl(const std::filesystem::path& dir, int domain
       dir / (name + ".txt"), kRoot);
 }
 
-// As the real processes do before their first write: wait for the peer's reader to match (a
-// best-effort writer writes nothing before).
-bool wait_for_match(const DdsLink& link) {
-  const auto until = std::chrono::steady_clock::now() + 30s;
-  while (link.matched_peers() < 1)
-    if (std::chrono::steady_clock::now() > until) return false;
-    else std::this_thread::sleep_for(1ms);
-  return true;
-}
-
 // A fake controller's end: its summary (one key, fake_controller) to the simulator.
 void say_goodbye(DdsLink& link) {
   msg::ControllerStatus bye;
@@ -262,27 +252,14 @@ RobotState standing_state() {
   return rs;
 }
 
-// The applied joint torques (columns tau0, tau1, ...) of each row of a logged sim.state.csv.
-std::vector<std::vector<double>> applied_torques(const std::filesystem::path& csv) {
-  std::istringstream log(read_file(csv));
-  std::string line;
-  std::getline(log, line);
-  std::vector<std::string> names;
-  for (size_t a = 0; a <= line.size();) {
-    const size_t b = std::min(line.find(',', a), line.size());
-    names.push_back(line.substr(a, b - a));
-    a = b + 1;
-  }
-  std::vector<std::vector<double>> rows;
-  while (std::getline(log, line)) {
-    rows.emplace_back();
-    size_t a = 0;
-    for (const std::string& name : names) {
-      if (name.rfind("tau", 0) == 0) rows.back().push_back(std::strtod(line.c_str() + a, nullptr));
-      a = std::min(line.find(',', a), line.size()) + 1;
-    }
-  }
-  return rows;
+// Starts the simulator and, at real time, the controller; returns once the controller's first
+// progress line (2 s after its start) says the walk is under way.
+::testing::AssertionResult start_walking_at_real_time(Pair& p, int domain, const std::string& sim_args,
+                                                      const std::string& ctrl_args) {
+  p.sim = start_sim(p.dir, domain, sim_args);
+  p.ctrl = start_ctrl(p.dir, domain, "--realtime --progress " + ctrl_args);
+  if (wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "no progress line from the controller\n" << p.ctrl_log();
 }
 
 double notice_after_kill(Process& victim, const std::filesystem::path& survivor_log, const std::string& text) {
@@ -392,9 +369,7 @@ TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
   GraphRun in = in_process("dds_pause_inproc", "--set planner.steps=2");
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_pause")};
-  p.sim = start_sim(p.dir, 39, "--log " + (p.dir / "log").string());
-  p.ctrl = start_ctrl(p.dir, 39, "--realtime --progress --set planner.steps=2");
-  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  ASSERT_TRUE(start_walking_at_real_time(p, 39, "--log " + (p.dir / "log").string(), "--set planner.steps=2"));
   const std::string simctl = WBC_TEST_SIMCTL;
   RunResult r = run_command(simctl + " pause --domain 39");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -417,10 +392,8 @@ TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
 
 TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   Pair p{temp_dir("dds_kill_ctrl")};
-  p.sim = start_sim(p.dir, 45, "");
-  p.ctrl = start_ctrl(p.dir, 45, "--realtime --progress");
   // The host's first progress line comes 2 s after start: at real time, mid-walk (first steps).
-  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  ASSERT_TRUE(start_walking_at_real_time(p, 45, "", ""));
   const double took = notice_after_kill(*p.ctrl, p.dir / "sim.txt", "[dds] controller lost at t=");
   ASSERT_FALSE(std::isnan(took)) << p.sim_log();
   ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
@@ -439,10 +412,8 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
 
 TEST(DistributedFaults, RestartedControllerRejoinsAndTheRunGoesOn) {
   Pair p{temp_dir("dds_rejoin")};
-  p.sim = start_sim(p.dir, 46, "--set dds.on_loss=hold");
-  p.ctrl = start_ctrl(p.dir, 46, "--realtime --progress --set planner.initial_double_support=5");
   // Killed in its initial double support (5 s), the PD hold keeps the robot standing.
-  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  ASSERT_TRUE(start_walking_at_real_time(p, 46, "--set dds.on_loss=hold", "--set planner.initial_double_support=5"));
   p.ctrl->kill(SIGKILL);
   EXPECT_EQ(p.ctrl->wait(5s), -SIGKILL);
   std::this_thread::sleep_for(500ms);
@@ -462,9 +433,7 @@ TEST(DistributedFaults, RestartedControllerRejoinsAndTheRunGoesOn) {
 
 TEST(DistributedFaults, SimulatorKilledControllerStopsCommanding) {
   Pair p{temp_dir("dds_kill_sim")};
-  p.sim = start_sim(p.dir, 47, "");
-  p.ctrl = start_ctrl(p.dir, 47, "--realtime --progress");
-  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  ASSERT_TRUE(start_walking_at_real_time(p, 47, "", ""));
   const double took = notice_after_kill(*p.sim, p.dir / "ctrl.txt", "simulator lost: no state after step");
   ASSERT_FALSE(std::isnan(took)) << p.ctrl_log();
   std::printf("the controller said so %.3f s after the simulator was killed\n", took);
@@ -499,7 +468,7 @@ TEST(DistributedFaults, MalformedCommandsAreRejectedAndCounted) {
     // the good answer again, as the real controller does.
     if (k == last) link.write(answer);
     if (k <= last) continue;
-    if (last < 0) ASSERT_TRUE(wait_for_match(link));
+    if (last < 0) ASSERT_TRUE(link.wait_for_peers(1, 30s));
     last = k;
     const int nj = static_cast<int>(st.q().size());
     msg::JointCommand c;
@@ -533,10 +502,10 @@ TEST(DistributedFaults, MalformedCommandsAreRejectedAndCounted) {
                              "\"stale\": 199, \"future\": 199}"));
   EXPECT_THAT(sum, HasSubstr("\"fake_controller\": true"));
   // Every applied torque (ticks 1..199) is the good command's, clamped to the limits.
-  const auto rows = applied_torques(p.dir / "log" / "sim.state.csv");
-  ASSERT_EQ(rows.size(), 200u);
-  for (size_t r = 1; r < rows.size(); ++r)  // row 0, tick 0: nothing applied yet
-    for (int j = 0; j < 4; ++j) ASSERT_EQ(rows[r][j], good(j)) << "row " << r;
+  const Columns log = read_csv((p.dir / "log" / "sim.state.csv").string());
+  ASSERT_EQ(log.at("tau0").size(), 200u);
+  for (size_t r = 1; r < 200; ++r)  // row 0, tick 0: nothing applied yet
+    for (int j = 0; j < 4; ++j) ASSERT_EQ(log.at("tau" + std::to_string(j))[r], good(j)) << "row " << r;
 }
 
 // A simulator written against the raw link that sends, before each good state, one of the wrong
@@ -564,7 +533,7 @@ TEST(DistributedFaults, MalformedStatesAreRejectedAndCounted) {
     }
   };
   const auto until = std::chrono::steady_clock::now() + 30s;
-  ASSERT_TRUE(wait_for_match(link));
+  ASSERT_TRUE(link.wait_for_peers(1, 30s));
   for (int k = 0; k <= steps; ++k) {
     rs.step = k;
     rs.time = k * 0.001;
@@ -632,7 +601,7 @@ TEST(DistributedFaults, LostStatesAreWrittenAgain) {
     c.tau(std::vector<double>(st.q().size(), 2.0));
     if (k == last) link.write(c);  // written again: our answer was lost (or late); again
     if (k <= last) continue;
-    if (last < 0) ASSERT_TRUE(wait_for_match(link));
+    if (last < 0) ASSERT_TRUE(link.wait_for_peers(1, 30s));
     if (k % 10 == 5) {
       if (ignored.insert(k).second) continue;  // the first copy: as if lost
       ++seen_again;
@@ -650,10 +619,11 @@ TEST(DistributedFaults, LostStatesAreWrittenAgain) {
   EXPECT_EQ(summary_number(sum, "ticks"), 200);
   EXPECT_THAT(sum, HasSubstr("\"fake_controller\": true"));
   // Every tick got its command: the applied torques of ticks 1..199 are all the good 2.0.
-  const auto rows = applied_torques(p.dir / "log" / "sim.state.csv");
-  ASSERT_EQ(rows.size(), 200u);
-  for (size_t r = 1; r < rows.size(); ++r)
-    for (double t : rows[r]) ASSERT_EQ(t, 2.0) << "row " << r;
+  const Columns log = read_csv((p.dir / "log" / "sim.state.csv").string());
+  ASSERT_EQ(log.at("tau0").size(), 200u);
+  for (const auto& [name, column] : log)
+    if (name.rfind("tau", 0) == 0)
+      for (size_t r = 1; r < column.size(); ++r) ASSERT_EQ(column[r], 2.0) << name << " row " << r;
 }
 
 // The other way: a simulator (the raw link) that writes some states twice, as the real one does
@@ -668,7 +638,7 @@ TEST(DistributedFaults, LostCommandsAreAnsweredAgain) {
   msg::RobotState m;
   msg::JointCommand c, first;
   const auto until = std::chrono::steady_clock::now() + 30s;
-  ASSERT_TRUE(wait_for_match(link));
+  ASSERT_TRUE(link.wait_for_peers(1, 30s));
   // Lockstep as the real simulator does it: state k out, wait for the command of step k (state 0
   // written again every 5 ms until answered, as while joining).
   auto answer = [&](unsigned long long k, bool resend) {
@@ -724,7 +694,7 @@ TEST(DistributedFaults, ControllerSummaryWithoutFinalCommandEndsTheRun) {
     c.tau(std::vector<double>(st.q().size(), 0.0));
     if (static_cast<long long>(st.step()) == last) link.write(c);  // written again: answer again
     if (static_cast<long long>(st.step()) <= last) continue;
-    if (last < 0) ASSERT_TRUE(wait_for_match(link));
+    if (last < 0) ASSERT_TRUE(link.wait_for_peers(1, 30s));
     last = static_cast<long long>(st.step());
     link.write(c);
   }
@@ -770,9 +740,8 @@ TEST(Distributed, SpinningAndPinnedSameTrajectory) {
   ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
   Pair p{temp_dir("dds_spin")};
   const std::string fast = " --set dds.transport=shm --set dds.wait=spin";
-  p.sim = start_sim(p.dir, 54, fast + " --set dds.cpu=0 --set dds.io_cpu=1 --log " + (p.dir / "log").string());
-  p.ctrl = start_ctrl(p.dir, 54, fast + " --set dds.cpu=1 --set dds.io_cpu=0 --set planner.steps=1 --realtime --progress");
-  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  ASSERT_TRUE(start_walking_at_real_time(p, 54, fast + " --set dds.cpu=0 --set dds.io_cpu=1 --log " + (p.dir / "log").string(),
+                                         fast + " --set dds.cpu=1 --set dds.io_cpu=0 --set planner.steps=1"));
   const auto sim_threads = thread_cpus(p.sim->pid()), ctrl_threads = thread_cpus(p.ctrl->pid());
   ASSERT_TRUE(p.ended_cleanly());
   EXPECT_TRUE(trajectory(in) == p.trajectory());
