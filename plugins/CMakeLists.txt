@@ -23,6 +23,12 @@ wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_fil
   impedance_compensator/impedance_compensator.cpp impedance_compensator/plugin.cpp LIBRARIES wbc_model)
 target_include_directories(wbc_plugin_impedance_compensator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/impedance_compensator)
 
+wbc_add_plugin(contact_estimator SOURCES contact_estimator/contact_estimator.cpp contact_estimator/plugin.cpp
+  LIBRARIES wbc_model)
+
+wbc_add_plugin(landing_metrics SOURCES landing_metrics/landing_monitor.cpp landing_metrics/plugin.cpp
+  LIBRARIES wbc_model)
+
 wbc_add_plugin(touchdown_guard SOURCES touchdown_guard/touchdown_guard.cpp touchdown_guard/plugin.cpp)
 
 # Fast DDS: the link library (settings, participant and topics, converters) and its plugin.
@@ -36,4 +42,4 @@ wbc_add_plugin(dds_bridge SOURCES dds_bridge/link_params.cpp dds_bridge/dds_sim_
 install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint_pd
   wbc_plugin_qp_solver wbc_plugin_task_set wbc_plugin_lipm_planner
   wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard wbc_plugin_dds_bridge
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  wbc_plugin_contact_estimator wbc_plugin_landing_metrics LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

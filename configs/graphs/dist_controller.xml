@@ -3,12 +3,18 @@
 <graph rate="1000">
   <component name="dds" type="DdsControllerLink"/>
   <component name="planner" type="LipmPlanner"/>
+  <component name="contact" type="ContactEstimator"/>
+  <component name="landings" type="LandingMonitor"/>
   <component name="impedance" type="ImpedanceCompensator"/>
   <component name="tasks" type="TaskSet"/>
   <component name="qp" type="QpSolver"/>
   <component name="torque" type="TaskTorque"/>
   <connect from="dds.state" to="planner.state"/>
-  <connect from="dds.state" to="impedance.state"/>
+  <connect from="dds.state" to="contact.state"/>
+  <connect from="dds.state" to="landings.state"/>
+  <connect from="planner.support" to="landings.support"/>
+  <connect from="contact.contact" to="impedance.contact"/>
+  <connect from="contact.contact" to="tasks.contact"/>
   <connect from="dds.state" to="tasks.state"/>
   <connect from="dds.state" to="torque.state"/>
   <connect from="planner.com_ref" to="tasks.com_ref"/>

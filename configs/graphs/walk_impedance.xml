@@ -4,7 +4,7 @@
   <include file="walk_qp_only.xml"/>
   <component name="impedance" type="ImpedanceCompensator"/>
   <disconnect to="tasks.swing_ref"/>
-  <connect from="sim.state" to="impedance.state"/>
+  <connect from="contact.contact" to="impedance.contact"/>
   <connect from="planner.support" to="impedance.support"/>
   <connect from="planner.swing_ref" to="impedance.plan"/>
   <connect from="impedance.swing_ref" to="tasks.swing_ref"/>

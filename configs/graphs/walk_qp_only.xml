@@ -3,11 +3,17 @@
 <graph rate="1000">
   <component name="sim" type="Simulator"/>
   <component name="planner" type="LipmPlanner"/>
+  <component name="contact" type="ContactEstimator"/>
+  <component name="landings" type="LandingMonitor"/>
   <component name="tasks" type="TaskSet"/>
   <component name="qp" type="QpSolver"/>
   <component name="torque" type="TaskTorque"/>
   <connect from="sim.state" to="planner.state"/>
+  <connect from="sim.state" to="contact.state"/>
+  <connect from="sim.state" to="landings.state"/>
+  <connect from="planner.support" to="landings.support"/>
   <connect from="sim.state" to="tasks.state"/>
+  <connect from="contact.contact" to="tasks.contact"/>
   <connect from="planner.com_ref" to="tasks.com_ref"/>
   <connect from="planner.support" to="tasks.support"/>
   <connect from="planner.swing_ref" to="tasks.swing_ref"/>

@@ -6,7 +6,7 @@
   <component name="touchdown" type="TouchdownGuard"/>
   <disconnect to="tasks.support"/>
   <disconnect to="tasks.swing_ref"/>
-  <connect from="sim.state" to="touchdown.state"/>
+  <connect from="contact.contact" to="touchdown.contact"/>
   <connect from="planner.support" to="touchdown.support_in"/>
   <connect from="impedance.swing_ref" to="touchdown.swing_in"/>
   <connect from="touchdown.support" to="tasks.support"/>

@@ -51,6 +51,8 @@ void to_message(const RobotState& s, msg::RobotState& m) {
     m.foot_wrench()[k].force().v(s.foot_wrench[k].force);
     m.foot_wrench()[k].torque().v(s.foot_wrench[k].torque);
     m.foot_contact()[k] = s.foot_contact[k];
+    m.ground_wrench()[k].force().v(s.ground_wrench[k].force);
+    m.ground_wrench()[k].torque().v(s.ground_wrench[k].torque);
   }
 }
 
@@ -66,6 +68,8 @@ SampleCheck from_message(const msg::RobotState& m, int expected_nj, RobotState& 
             finite(m.q().begin(), m.q().end()) && finite(m.qd().begin(), m.qd().end()) &&
             finite(m.tau().begin(), m.tau().end());
   for (const auto& w : m.foot_wrench())
+    ok = ok && finite(w.force().v().begin(), w.force().v().end()) && finite(w.torque().v().begin(), w.torque().v().end());
+  for (const auto& w : m.ground_wrench())
     ok = ok && finite(w.force().v().begin(), w.force().v().end()) && finite(w.torque().v().begin(), w.torque().v().end());
   if (!ok) return SampleCheck::NotFinite;
   out.step = m.step();
@@ -84,6 +88,8 @@ SampleCheck from_message(const msg::RobotState& m, int expected_nj, RobotState& 
     out.foot_wrench[k].force = m.foot_wrench()[k].force().v();
     out.foot_wrench[k].torque = m.foot_wrench()[k].torque().v();
     out.foot_contact[k] = m.foot_contact()[k];
+    out.ground_wrench[k].force = m.ground_wrench()[k].force().v();
+    out.ground_wrench[k].torque = m.ground_wrench()[k].torque().v();
   }
   return SampleCheck::Ok;
 }

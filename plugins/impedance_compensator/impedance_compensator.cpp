@@ -9,33 +9,20 @@ namespace wbc::plugins {
 
 void ImpedanceCompensator::declare(Interface& io) {
   io.doc("Soft landing: impedance-modified swing-foot reference (eq. 1-3) from the ankle F/T");
-  io.input("state", state_).doc("F/T wrenches of the feet");
+  io.input("contact", contact_).doc("the ground's wrench on each sole and the contact flags");
   io.input("support", support_).doc("which feet are in support (resets the modification)");
   io.input("plan", plan_).doc("the planned swing-foot reference");
   io.output("swing_ref", out_).doc("the modified reference x_m, ẋ_m, ẍ_m");
-  io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
   io.param("m_z", m_z_, 5.0).unit("kg").min(1e-6).doc("M_d on z");
   io.param("b_z", b_z_, 300.0).unit("N s/m").min(0).doc("B_d on z");
   io.param("k_z", k_z_, 2000.0).unit("N/m").min(0).doc("K_d on z");
   io.param("m_rot", m_rot_, 0.05).unit("kg m^2").min(1e-9).doc("M_d on roll and pitch");
   io.param("b_rot", b_rot_, 3.0).unit("N m s/rad").min(0).doc("B_d on roll and pitch");
   io.param("k_rot", k_rot_, 30.0).unit("N m/rad").min(0).doc("K_d on roll and pitch");
-  io.param("force_threshold", force_threshold_, 10.0).unit("N").min(0).doc("contact when |F_z| exceeds it");
-  io.param("torque_threshold", torque_threshold_, 3.0).unit("N m").min(0)
-      .doc("contact when |τ_x| or |τ_y| at the sole exceeds it");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
 }
 
 void ImpedanceCompensator::configure() {
-  robot_ = load_robot_parameter(robot_file_);
-  for (int k = 0; k < 2; ++k) {
-    const SiteDesc& ft = robot_.sites[robot_.feet[k].ft_site];
-    const SiteDesc& sole = robot_.sites[robot_.feet[k].sole_site];
-    // Both sites are on the foot body: the sensor frame in the sole (contact) frame.
-    const Eigen::Matrix3d Rsole = sole.quat.toRotationMatrix();
-    sensor_to_foot_[k] = Rsole.transpose() * ft.quat.toRotationMatrix();
-    sensor_in_sole_[k] = Rsole.transpose() * (ft.pos - sole.pos);
-  }
   filter_[0].configure(m_z_, b_z_, k_z_, period());
   filter_[1].configure(m_rot_, b_rot_, k_rot_, period());
   filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
@@ -56,14 +43,10 @@ void ImpedanceCompensator::update(const Tick& tick) {
   if (!swinging) return;
   (void)tick;
 
-  // λ: the wrench on the foot in its contact frame, torques about the sole centre.
-  const Wrench& w = state_->foot_wrench[k];
-  const Eigen::Vector3d F = sensor_to_foot_[k] * Eigen::Vector3d(w.force.data());
-  const Eigen::Vector3d T = sensor_to_foot_[k] * Eigen::Vector3d(w.torque.data()) + sensor_in_sole_[k].cross(F);
-  const double lambda[3] = {F.z(), T.x(), T.y()};
-  if (!engaged_ && plan.phase >= detect_after_ &&
-      (std::fabs(lambda[0]) > force_threshold_ || std::fabs(lambda[1]) > torque_threshold_ ||
-       std::fabs(lambda[2]) > torque_threshold_)) {
+  // λ: the ground's wrench on the foot in its contact frame, torques about the sole centre.
+  const FootContactEstimate& c = contact_->foot[k];
+  const double lambda[3] = {c.force[2], c.torque[0], c.torque[1]};
+  if (!engaged_ && plan.phase >= detect_after_ && contact_->valid && c.contact) {
     engaged_ = true;
     ++contacts_detected_;
   }

@@ -5,8 +5,9 @@
 //   ẍ_m = ẍ_d + M_d⁻¹(λ − B_d δ̇ − K_d δ),  δ = x_m − x_d  (eq. 2, admittance form),
 // and hands (x_m, ẋ_m, ẍ_m) to the task set, whose swing task applies eq. 3,
 // ẍ_r = ẍ_m + K_v (ẋ_m − ẋ) + K_p (x_m − x) (tasks.swing_kp / swing_kd).
-// Contact: |F_z| > 10 N or |τ_x|, |τ_y| > 3 N·m at the sole, checked from `detect_after` of the
-// swing on (early contact checks start after half the swing); once seen, the compensator stays
+// λ is the ground's wrench on the sole (plugins/contact_estimator: the ankle F/T without the foot's
+// own weight and inertia). Contact: the estimator's flag (F_z > 10 N or |τ_x|, |τ_y| > 3 N·m at
+// the sole, confirmed), checked from `detect_after` of the swing on (early contact checks start after half the swing); once seen, the compensator stays
 // engaged until the foot is in support, where the modification resets to the plan. Before that
 // the plan passes unchanged.
 //
@@ -19,9 +20,8 @@
 
 #include "impedance_filter.hpp"
 #include "wbc/component.hpp"
-#include "wbc/model/model.hpp"
+#include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
-#include "wbc/types/robot_state.hpp"
 
 namespace wbc::plugins {
 
@@ -33,18 +33,14 @@ class ImpedanceCompensator : public Component {
   void summarize(Summary& s) const override;
 
  private:
-  Input<RobotState> state_;
+  Input<ContactWrenches> contact_;
   Input<Support> support_;
   Input<SwingFootReference> plan_;
   Output<SwingFootReference> out_;
-  std::string robot_file_;
   double m_z_ = 5, b_z_ = 300, k_z_ = 2000;
   double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
-  double force_threshold_ = 10, torque_threshold_ = 3, detect_after_ = 0.5;
-  RobotDescription robot_;
+  double detect_after_ = 0.5;
   ImpedanceFilter filter_[3];  // z, roll, pitch
-  Eigen::Vector3d sensor_in_sole_[2];  // F/T origin relative to the sole centre, foot frame
-  Eigen::Matrix3d sensor_to_foot_[2];
   int swing_foot_ = -1;
   double swing_start_ = 0, swing_length_ = 0;
   bool engaged_ = false;

@@ -15,6 +15,8 @@ void TaskSet::declare(Interface& io) {
   io.input("com_ref", com_ref_).optional().doc("CoM reference; unconnected: hold the initial CoM");
   io.input("support", support_).optional().doc("feet in support; unconnected: both");
   io.input("swing_ref", swing_).optional().doc("swing-foot reference (sole frame)");
+  io.input("contact", contact_).optional()
+      .doc("ground wrenches of the feet (contact estimator), for the measured ZMP; unconnected: the raw F/T");
   io.output("problem", problem_).doc("the QP with the torque map of eq. 9");
   io.output("status", status_).doc("measured CoM, reference, ZMP, foot forces");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF");
@@ -218,21 +220,24 @@ void TaskSet::update(const Tick& tick) {
   p.H.diagonal().head(nv_).array() += w_acc_;
   p.H.diagonal().tail(nb_).array() += w_force_;
 
-  // Status for logs: measured CoM, reference, ZMP of the measured foot wrenches.
+  // Status for logs: measured CoM, reference, ZMP of the measured foot wrenches: the ground's
+  // wrenches at the soles of the feet in contact (contact estimator) or, unconnected, the raw F/T
+  // of the feet loaded over 10 N (an airborne foot's F/T reads its own weight and inertia).
   TaskSetStatus& st = *status_;
   Eigen::Vector3d F = Eigen::Vector3d::Zero(), M0 = Eigen::Vector3d::Zero();
   double z0 = 0;
   int nsup = 0;
+  const bool estimated = contact_.connected() && contact_->valid;
   for (int k = 0; k < 2; ++k) {
-    const FrameRef& ft = ft_[k];
-    const Eigen::Matrix3d Rs = frame_rotation(m, d, ft);
-    const Eigen::Vector3d ps = frame_position(m, d, ft);
-    const Eigen::Vector3d fk = Rs * Eigen::Vector3d(s.foot_wrench[k].force.data());
-    const Eigen::Vector3d tk = Rs * Eigen::Vector3d(s.foot_wrench[k].torque.data());
-    st.foot_fz[k] = s.foot_wrench[k].force[2];
-    // Only a loaded foot (F/T z above the paper's 10 N contact threshold) bears the ZMP; an
-    // airborne foot's F/T reads its own weight and inertia.
-    if (s.foot_wrench[k].force[2] > 10.0) {
+    const FrameRef& at = estimated ? sole_[k] : ft_[k];
+    const Eigen::Matrix3d Rs = frame_rotation(m, d, at);
+    const Eigen::Vector3d ps = frame_position(m, d, at);
+    const auto& wf = estimated ? contact_->foot[k].force : s.foot_wrench[k].force;
+    const auto& wt = estimated ? contact_->foot[k].torque : s.foot_wrench[k].torque;
+    const Eigen::Vector3d fk = Rs * Eigen::Vector3d(wf.data());
+    const Eigen::Vector3d tk = Rs * Eigen::Vector3d(wt.data());
+    st.foot_fz[k] = wf[2];
+    if (estimated ? contact_->foot[k].contact : s.foot_wrench[k].force[2] > 10.0) {
       F += fk;
       M0 += tk + ps.cross(fk);
       z0 += frame_position(m, d, sole_[k]).z();

@@ -14,6 +14,7 @@
 
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
+#include "wbc/types/contact.hpp"
 #include "wbc/types/qp.hpp"
 #include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
@@ -36,6 +37,7 @@ class TaskSet : public Component {
   Input<CentroidalReference> com_ref_;
   Input<Support> support_;
   Input<SwingFootReference> swing_;
+  Input<ContactWrenches> contact_;
   Output<QpProblem> problem_;
   Output<TaskSetStatus> status_;
 

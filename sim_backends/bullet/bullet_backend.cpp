@@ -232,6 +232,8 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     if (site.body != f.body) throw ConfigError("robot '" + r.file + "': F/T site '" + site.name + "' must be on the foot body");
     foot.site_pos = site.pos;
     foot.site_rot = site.quat.toRotationMatrix();
+    foot.sole_pos = r.sites[f.sole_site].pos;
+    foot.inertia = r.bodies[f.body].inertia;
   }
 }
 
@@ -326,7 +328,9 @@ void BulletBackend::update_feet() {
     const Eigen::Vector3d pb = cL - Rb * com_[f.body];
     const Eigen::Vector3d s = pb + Rb * f.site_pos;
     const Eigen::Matrix3d Rs = Rb * f.site_rot;
+    const Eigen::Vector3d sole = pb + Rb * f.sole_pos;
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    Eigen::Vector3d torque_sole = Eigen::Vector3d::Zero();
     f.contact = false;
     const btCollisionObject* mine = mb_->getLink(f.link).m_collider;
     for (int m = 0; m < disp->getNumManifolds(); ++m) {
@@ -344,8 +348,13 @@ void BulletBackend::update_feet() {
         const Eigen::Vector3d at = eig(a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
         force += fi;
         torque += (at - s).cross(fi);
+        torque_sole += (at - sole).cross(fi);
         if (pt.getDistance() <= 1e-4) f.contact = true;
       }
+    }
+    for (int i = 0; i < 3; ++i) {
+      f.ground.force[i] = force[i];
+      f.ground.torque[i] = torque_sole[i];
     }
     // m·a of the CoM by a second difference of its last three positions.
     f.com_hist[2] = f.com_hist[1];
@@ -357,6 +366,17 @@ void BulletBackend::update_feet() {
     const Eigen::Vector3d body_force = f.mass * (g - acc);
     force += body_force;
     torque += (cL - s).cross(body_force);
+    // The rate of the foot's angular momentum about its CoM: ω_n from R_n = exp(ω_n dt) R_n−1.
+    Eigen::Vector3d omega = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
+    if (f.hist >= 2) {
+      const Eigen::AngleAxisd turn(Rb * f.last_rot.transpose());
+      omega = turn.angle() * turn.axis() / dt_;
+      if (f.hist == 3) alpha = (omega - f.last_omega) / dt_;
+    }
+    f.last_rot = Rb;
+    f.last_omega = omega;
+    const Eigen::Matrix3d Iw = Rb * f.inertia * Rb.transpose();
+    torque -= Iw * alpha + omega.cross(Iw * omega);
     const Eigen::Vector3d fs = Rs.transpose() * force, ts = Rs.transpose() * torque;
     for (int i = 0; i < 3; ++i) {
       f.ft.force[i] = fs[i];
@@ -387,6 +407,10 @@ void BulletBackend::read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::Vector
     ft[k] = feet_[k].ft;
     foot_contact[k] = feet_[k].contact;
   }
+}
+
+void BulletBackend::read_ground_wrench(std::array<Wrench, 2>& w) const {
+  for (int k = 0; k < 2; ++k) w[k] = feet_[k].ground;
 }
 
 const char* BulletBackend::body_in_contact() const {

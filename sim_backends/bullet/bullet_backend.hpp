@@ -9,8 +9,9 @@
 // equivalent: it is added to the link's inertia about the joint axis, i.e. a rotor turning with
 // the link, which differs from MuJoCo's diag(armature) by terms in the parent's rotation about the
 // axis. Every contact has friction sim.friction. The F/T wrench is the foot's own balance: the
-// contact forces on the foot plus its weight minus m·a of its centre of mass (finite differences),
-// about the sensor site; the foot's rotational inertia is neglected.
+// contact forces on the foot plus its weight minus m·a of its centre of mass and minus its rate of
+// angular momentum I α + ω × I ω (finite differences of the step's positions and orientations,
+// exact for Bullet's semi-implicit Euler), about the sensor site.
 
 #include <Eigen/LU>
 #include <memory>
@@ -35,6 +36,7 @@ class BulletBackend : public SimBackend {
   double time() const override { return time_; }
   void read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
             std::array<Wrench, 2>& ft, std::array<bool, 2>& foot_contact) const override;
+  void read_ground_wrench(std::array<Wrench, 2>& w) const override;
   const char* body_in_contact() const override;
 
  private:
@@ -66,9 +68,14 @@ class BulletBackend : public SimBackend {
     double mass = 0;
     Eigen::Vector3d site_pos = Eigen::Vector3d::Zero();
     Eigen::Matrix3d site_rot = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d sole_pos = Eigen::Vector3d::Zero();  // sole centre, foot body frame
     Eigen::Vector3d com_hist[3];
     int hist = 0;
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the CoM, foot body frame
+    Eigen::Matrix3d last_rot = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d last_omega = Eigen::Vector3d::Zero();
     Wrench ft;
+    Wrench ground;  // contact forces only, world, about the sole centre
     bool contact = false;
   };
   std::array<Foot, 2> feet_;

@@ -92,6 +92,7 @@ void MujocoBackend::load(const RobotDescription& robot, const Scene& scene, cons
     const FootDesc& f = robot.feet[k];
     foot_body_[k] = mj_name2id(m_, mjOBJ_BODY, robot.bodies[f.body].name.c_str());
     int site = mj_name2id(m_, mjOBJ_SITE, robot.sites[f.ft_site].name.c_str());
+    sole_site_[k] = mj_name2id(m_, mjOBJ_SITE, robot.sites[f.sole_site].name.c_str());
     for (int n = 0; n < m_->nsensor; ++n) {
       if (m_->sensor_objtype[n] != mjOBJ_SITE || m_->sensor_objid[n] != site) continue;
       if (m_->sensor_type[n] == mjSENS_FORCE) force_adr_[k] = m_->sensor_adr[n];
@@ -155,6 +156,36 @@ void MujocoBackend::read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::Vector
         foot_contact[k] = true;
     }
   }
+}
+
+void MujocoBackend::read_ground_wrench(std::array<Wrench, 2>& w) const {
+  Eigen::Vector3d F[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d T[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.efc_address < 0) continue;  // excluded or inactive: no force
+    const int b1 = m_->geom_bodyid[con.geom1], b2 = m_->geom_bodyid[con.geom2];
+    for (int k = 0; k < 2; ++k) {
+      const bool on2 = b2 == foot_body_[k] && is_world_geom_[con.geom1];
+      const bool on1 = b1 == foot_body_[k] && is_world_geom_[con.geom2];
+      if (!on1 && !on2) continue;
+      mjtNum f6[6];
+      mj_contactForce(m_, d_, c, f6);
+      // The contact frame's rows are the normal (from geom1 to geom2) and two tangents; the
+      // force in it is the one geom1 exerts on geom2.
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(con.frame);
+      Eigen::Vector3d fw = frame.transpose() * Eigen::Vector3d(f6[0], f6[1], f6[2]);
+      if (on1) fw = -fw;
+      const Eigen::Vector3d sole(d_->site_xpos + 3 * sole_site_[k]);
+      F[k] += fw;
+      T[k] += (Eigen::Vector3d(con.pos) - sole).cross(fw);
+    }
+  }
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 3; ++i) {
+      w[k].force[i] = F[k][i];
+      w[k].torque[i] = T[k][i];
+    }
 }
 
 const char* MujocoBackend::body_in_contact() const {

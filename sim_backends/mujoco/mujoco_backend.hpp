@@ -20,6 +20,7 @@ class MujocoBackend : public SimBackend {
   double time() const override { return d_->time; }
   void read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
             std::array<Wrench, 2>& ft, std::array<bool, 2>& foot_contact) const override;
+  void read_ground_wrench(std::array<Wrench, 2>& w) const override;
   const char* body_in_contact() const override;
 
   const mjModel* model() const { return m_; }
@@ -31,7 +32,7 @@ class MujocoBackend : public SimBackend {
   int nj_ = 0, base_body_ = 1;
   bool prepared_ = false;  // mj_step1 of the next step done
   std::vector<int> actuator_of_joint_;  // description joint index -> actuator id
-  std::array<int, 2> foot_body_{}, force_adr_{}, torque_adr_{};
+  std::array<int, 2> foot_body_{}, force_adr_{}, torque_adr_{}, sole_site_{};
   std::vector<char> is_world_geom_;     // ground and boxes
 };
 

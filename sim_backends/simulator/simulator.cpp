@@ -47,10 +47,21 @@ void Simulator::declare(Interface& io) {
   io.param("fall.tilt_deg", fall_tilt_deg_, 45.0).unit("deg").range(0, 180)
       .doc("fall when the pelvis tilts more than this from upright");
   io.param("stop_on_fall", stop_on_fall_, true).doc("end the run when the robot falls");
+  io.param("ft_noise", ft_noise_, {0, 0}).doc("F/T noise: Gaussian σ of every force (N) and torque (N m) axis, \"σf,στ\"");
+  io.param("ft_bias", ft_bias_, {0, 0}).doc("F/T bias: constant offset of every force (N) and torque (N m) axis, \"f,τ\"");
+  io.param("seed", seed_, 0).min(0).doc("seed of the F/T noise");
 }
 
 void Simulator::configure() {
   if (push_force_.size() != 3) throw ParamError("push.force", "expects 3 numbers fx,fy,fz");
+  for (auto [name, v] : {std::pair{"ft_noise", &ft_noise_}, std::pair{"ft_bias", &ft_bias_}}) {
+    if (v->size() != 2) throw ParamError(name, "expects 2 numbers: force (N), torque (N m)");
+    for (double x : *v)
+      if (!std::isfinite(x) || std::fabs(x) > 1e4) throw ParamError(name, "values must be finite, |x| <= 1e4");
+  }
+  if (ft_noise_[0] < 0 || ft_noise_[1] < 0) throw ParamError("ft_noise", "a standard deviation cannot be negative");
+  rng_.seed(static_cast<std::uint64_t>(seed_));
+  gauss_.reset();
   const double ratio = period() / timestep_;
   substeps_ = static_cast<int>(std::lround(ratio));
   if (substeps_ < 1 || std::fabs(ratio - substeps_) > 1e-9 * ratio)
@@ -91,9 +102,20 @@ void Simulator::configure() {
   publish(0, 0.0);
 }
 
-void Simulator::publish(std::uint64_t step, double time) {
+void Simulator::publish(std::uint64_t step, double time, bool averaged) {
   RobotState& s = *state_;
   backend_->read(q_, v_, s.foot_wrench, s.foot_contact);
+  backend_->read_ground_wrench(s.ground_wrench);
+  if (averaged) {  // the tick's F/T and ground wrenches: means over its substeps
+    s.foot_wrench = ft_mean_;
+    s.ground_wrench = ground_mean_;
+  }
+  if (ft_noise_[0] > 0 || ft_noise_[1] > 0 || ft_bias_[0] != 0 || ft_bias_[1] != 0)
+    for (auto& w : s.foot_wrench)
+      for (int i = 0; i < 3; ++i) {
+        w.force[i] += ft_bias_[0] + (ft_noise_[0] > 0 ? ft_noise_[0] * gauss_(rng_) : 0.0);
+        w.torque[i] += ft_bias_[1] + (ft_noise_[1] > 0 ? ft_noise_[1] * gauss_(rng_) : 0.0);
+      }
   s.step = step;
   s.time = time;  // the tick's time, exact (the backend's clock accumulates rounding)
   for (int i = 0; i < 3; ++i) {
@@ -127,9 +149,22 @@ void Simulator::update(const Tick& tick) {
       if (push_duration_ > 0 && t >= push_start_ - 1e-12 && t < push_start_ + push_duration_ - 1e-12)
         push << push_force_[0], push_force_[1], push_force_[2];
       backend_->step(tau_.data(), push);
+      // A sensor sampled at the control rate sees the mean over its sample period (its
+      // anti-aliasing), which is also what the velocity change over the tick integrates.
+      backend_->read(q_, v_, ft_sub_, contact_sub_);
+      backend_->read_ground_wrench(ground_sub_);
+      const double w = 1.0 / substeps_;
+      for (int f = 0; f < 2; ++f)
+        for (int i = 0; i < 3; ++i) {
+          const double a = k == 0 ? 0.0 : 1.0;
+          ft_mean_[f].force[i] = a * ft_mean_[f].force[i] + w * ft_sub_[f].force[i];
+          ft_mean_[f].torque[i] = a * ft_mean_[f].torque[i] + w * ft_sub_[f].torque[i];
+          ground_mean_[f].force[i] = a * ground_mean_[f].force[i] + w * ground_sub_[f].force[i];
+          ground_mean_[f].torque[i] = a * ground_mean_[f].torque[i] + w * ground_sub_[f].torque[i];
+        }
     }
   }
-  publish(tick.index, tick.time);
+  publish(tick.index, tick.time, tick.index > 0);
 
   const RobotState& s = *state_;
   for (int k = 0; k < 2; ++k) peak_fz_[k] = std::max(peak_fz_[k], s.foot_wrench[k].force[2]);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "impedance_filter.hpp"
+#include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
 #include "support/component_harness.hpp"
 #include "support/test_util.hpp"
@@ -38,14 +39,14 @@ TEST(ImpedanceFilter, StepResponseMatchesTheClosedForm) {
 }
 
 struct Compensator : ComponentHarness {
-  RobotState state;
+  ContactWrenches contact;
   Support support;
   SwingFootReference plan;
   Compensator() : ComponentHarness("ImpedanceCompensator", WBC_TEST_PLUGIN_DIR) {
-    wire("state", &state);
+    wire("contact", &contact);
     wire("support", &support);
     wire("plan", &plan);
-    state.nj = 22;
+    contact.valid = true;
     support.valid = true;
     support.in_support = {true, false};  // right foot swinging
     plan.foot = 1;
@@ -62,11 +63,11 @@ bool same(const SwingFootReference& a, const SwingFootReference& b) {
          a.ang_vel == b.ang_vel && a.ang_acc == b.ang_acc;
 }
 
-TEST(ImpedanceCompensator, BelowThresholdThePlanPassesUnchanged) {
+TEST(ImpedanceCompensator, WithoutContactThePlanPassesUnchanged) {
   Compensator c;
   c.plan.phase = 0.8;
-  c.state.foot_wrench[1].force = {0, 0, 9.0};    // < 10 N
-  c.state.foot_wrench[1].torque = {2.5, -2.5, 0};  // < 3 N m (sensor 5 cm above the sole centre)
+  c.contact.foot[1].force = {0, 0, 9.0};  // below the estimator's thresholds: no contact flag
+  c.contact.foot[1].torque = {2.5, -2.5, 0};
   for (int k = 0; k < 50; ++k) {
     c.tick(k);
     EXPECT_TRUE(same(c.out(), c.plan)) << k;
@@ -76,7 +77,8 @@ TEST(ImpedanceCompensator, BelowThresholdThePlanPassesUnchanged) {
 TEST(ImpedanceCompensator, ContactBeforeHalfTheSwingIsIgnored) {
   Compensator c;
   c.plan.phase = 0.3;
-  c.state.foot_wrench[1].force = {0, 0, 200};
+  c.contact.foot[1].force = {0, 0, 200};
+  c.contact.foot[1].contact = true;
   c.tick(0);
   EXPECT_TRUE(same(c.out(), c.plan));
 }
@@ -84,10 +86,9 @@ TEST(ImpedanceCompensator, ContactBeforeHalfTheSwingIsIgnored) {
 TEST(ImpedanceCompensator, ContactRaisesTheReferenceByTheImpedanceAndResetsInSupport) {
   Compensator c;
   c.plan.phase = 0.7;
-  // A push up under the sole centre (0.03 m ahead of and 0.02 m below the F/T sensor): at the
-  // sensor it reads as 200 N up and −6 N m of pitch torque.
-  c.state.foot_wrench[1].force = {0, 0, 200};
-  c.state.foot_wrench[1].torque = {0, -6, 0};
+  // A push up under the sole centre.
+  c.contact.foot[1].force = {0, 0, 200};
+  c.contact.foot[1].contact = true;
   ImpedanceFilter ref;
   ref.configure(5, 300, 2000, 1e-3);  // the defaults m_z, b_z, k_z
   for (int k = 0; k < 100; ++k) {
@@ -108,7 +109,7 @@ TEST(ImpedanceCompensator, ContactRaisesTheReferenceByTheImpedanceAndResetsInSup
   EXPECT_TRUE(same(c.out(), c.plan));
   // ...and the next swing starts from the plan again.
   c.support.in_support = {true, false};
-  c.state.foot_wrench[1] = Wrench{};
+  c.contact.foot[1] = FootContactEstimate{};
   c.tick(101);
   EXPECT_TRUE(same(c.out(), c.plan));
 }
@@ -116,8 +117,8 @@ TEST(ImpedanceCompensator, ContactRaisesTheReferenceByTheImpedanceAndResetsInSup
 TEST(ImpedanceCompensator, TorqueAboutTheSoleTiltsTheFoot) {
   Compensator c;
   c.plan.phase = 0.9;
-  c.state.foot_wrench[1].force = {0, 0, 0};
-  c.state.foot_wrench[1].torque = {0, -20, 0};  // a push under the toe pitches the foot toe-up
+  c.contact.foot[1].torque = {0, -20, 0};  // a push under the toe pitches the foot toe-up
+  c.contact.foot[1].contact = true;
   for (int k = 0; k < 50; ++k) c.tick(k);
   const SwingFootReference& o = c.out();
   const double pitch = 2 * std::atan2(o.quat[2], o.quat[0]);

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "support/component_harness.hpp"
+#include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
-#include "wbc/types/robot_state.hpp"
 
 using namespace wbc;
 using namespace wbc::test;
@@ -15,11 +15,12 @@ using namespace wbc::test;
 namespace {
 
 struct Guard : ComponentHarness {
-  RobotState state;
+  ContactWrenches contact;
   Support support;
   SwingFootReference swing;
   Guard() : ComponentHarness("TouchdownGuard", WBC_TEST_PLUGIN_DIR) {
-    wire("state", &state);
+    wire("contact", &contact);
+    contact.valid = true;
     wire("support_in", &support);
     wire("swing_in", &swing);
     component->configure();
@@ -48,7 +49,7 @@ struct Guard : ComponentHarness {
 
 TEST(TouchdownGuard, OnTimeContactPassesThePlan) {
   Guard g;
-  g.state.foot_wrench[1].force[2] = 150;  // the foot is on the ground at the planned time
+  g.contact.foot[1].contact = true;  // the foot is on the ground at the planned time
   g.touchdown();
   for (int i = 0; i < 20; ++i) {
     g.tick();
@@ -59,7 +60,7 @@ TEST(TouchdownGuard, OnTimeContactPassesThePlan) {
 
 TEST(TouchdownGuard, LateContactKeepsTheFootDescendingUntilItTouches) {
   Guard g;
-  g.state.foot_wrench[1].force[2] = 2;  // below the 10 N threshold: not down yet
+  g.contact.foot[1].contact = false;  // below the 10 N threshold: not down yet
   g.touchdown();
   for (int i = 0; i < 50; ++i) {
     g.tick();
@@ -73,7 +74,7 @@ TEST(TouchdownGuard, LateContactKeepsTheFootDescendingUntilItTouches) {
     EXPECT_EQ(r.vel[2], -0.3);
     EXPECT_EQ(r.vel[0], 0.0);
   }
-  g.state.foot_wrench[1].force[2] = 40;  // contact
+  g.contact.foot[1].contact = true;  // contact
   g.tick();
   EXPECT_TRUE(g.out_support().in_support[1]);
   EXPECT_EQ(g.out_swing().foot, -1);

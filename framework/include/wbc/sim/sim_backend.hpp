@@ -39,6 +39,10 @@ class SimBackend {
   // The state after the last step; q and v must already have the right sizes (no allocation).
   virtual void read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
                     std::array<Wrench, 2>& ft, std::array<bool, 2>& foot_contact) const = 0;
+  // Ground truth, for evaluation only (landing metrics, estimator tests; a controller must not
+  // read it): the total wrench the ground and obstacles apply to each foot, world frame, torque
+  // about the sole centre. Describes the same step as read().
+  virtual void read_ground_wrench(std::array<Wrench, 2>& w) const = 0;
   // The name of a robot body other than a foot that touches the ground or an obstacle, or null.
   virtual const char* body_in_contact() const = 0;
 };

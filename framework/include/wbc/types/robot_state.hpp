@@ -6,7 +6,9 @@
 // Conventions: quaternion (w, x, y, z); base_linvel in the world frame, base_angvel in the BASE
 // frame (so [base_linvel; base_angvel; qd] is the model's generalised velocity v); foot wrenches
 // in the F/T sensor frame, the wrench the foot applies to the leg (standing: force z > 0);
-// index 0 left, 1 right.
+// index 0 left, 1 right. ground_wrench is simulation ground truth for evaluation (landing metrics,
+// estimator tests), never for a controller: the wrench the ground and obstacles apply to each foot,
+// world frame, torque about the sole centre.
 
 #include <array>
 #include <cstdint>
@@ -35,6 +37,7 @@ struct RobotState {
   std::array<double, kMaxJoints> q{}, qd{}, tau{};  // tau: the torque applied (after limits)
   std::array<Wrench, 2> foot_wrench{};
   std::array<bool, 2> foot_contact{};
+  std::array<Wrench, 2> ground_wrench{};
 };
 
 struct JointCommand {
@@ -58,6 +61,8 @@ struct wbc::PortTraits<wbc::RobotState> {
       for (const char* n : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) c.push_back(std::string(f) + n);
     c.push_back("left_contact");
     c.push_back("right_contact");
+    for (const char* f : {"left", "right"})
+      for (const char* n : {"_gfx", "_gfy", "_gfz", "_gtx", "_gty", "_gtz"}) c.push_back(std::string(f) + n);
   }
   static void write(const wbc::RobotState& s, double* o) {
     for (double v : s.base_pos) *o++ = v;
@@ -72,6 +77,10 @@ struct wbc::PortTraits<wbc::RobotState> {
       for (double v : w.torque) *o++ = v;
     }
     for (bool b : s.foot_contact) *o++ = b ? 1.0 : 0.0;
+    for (const auto& w : s.ground_wrench) {
+      for (double v : w.force) *o++ = v;
+      for (double v : w.torque) *o++ = v;
+    }
   }
 };
 

@@ -1,0 +1,41 @@
+#pragma once
+// What the ground does to each foot, as the controller estimates it from the ankle F/T sensors:
+// the sensor wrench minus the foot's own gravity and inertia below the sensor
+// (plugins/contact_estimator). Index 0 left, 1 right.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "wbc/port_type.hpp"
+
+namespace wbc {
+
+struct FootContactEstimate {
+  std::array<double, 3> force{};   // ground on foot, sole frame (z up out of the sole), N
+  std::array<double, 3> torque{};  // about the sole centre, sole frame, N m
+  bool contact = false;            // over the contact thresholds, confirmed over a few ticks
+};
+
+struct ContactWrenches {
+  bool valid = false;  // false before the first estimate
+  std::array<FootContactEstimate, 2> foot{};
+};
+
+}  // namespace wbc
+
+template <>
+struct wbc::PortTraits<wbc::ContactWrenches> {
+  static constexpr const char* name = "ContactWrenches";
+  static void columns(const wbc::ContactWrenches&, std::vector<std::string>& c) {
+    for (const char* f : {"left", "right"})
+      for (const char* n : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz", "_contact"}) c.push_back(std::string(f) + n);
+  }
+  static void write(const wbc::ContactWrenches& w, double* o) {
+    for (const auto& f : w.foot) {
+      for (double v : f.force) *o++ = v;
+      for (double v : f.torque) *o++ = v;
+      *o++ = f.contact ? 1.0 : 0.0;
+    }
+  }
+};

@@ -1,0 +1,118 @@
+#include "landing_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "wbc/error.hpp"
+
+namespace wbc::plugins {
+
+void LandingMonitor::declare(Interface& io) {
+  io.doc("Landing metrics of every touchdown (ground truth): peak force, contact losses, slip");
+  io.input("state", state_).doc("the simulator's state: contact flags, ground wrenches, q");
+  io.input("support", support_).doc("the plan's support: which foot swings, the step index");
+  io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
+  io.param("peak_window", peak_window_, 0.1).unit("s").range(0.001, 10)
+      .doc("the peak force is the largest within this time after first contact");
+  io.param("loss_min", loss_min_, 0.002).unit("s").range(0, 1)
+      .doc("a contact loss lasts at least this long");
+  io.param("max_landings", max_landings_, 10000).range(1, 10000000).doc("landings recorded at most");
+}
+
+void LandingMonitor::configure() {
+  model_ = build_model(load_robot_parameter(robot_file_));
+  data_ = std::make_unique<Data>(model_);
+  q_.setZero(model_.nq);
+  const RobotDescription& r = model_.description;
+  for (int k = 0; k < 2; ++k) sole_[k] = model_.frame(r.sites[r.feet[k].sole_site].name);
+  weight_ = r.total_mass * -r.gravity.z();
+  landings_.clear();
+  landings_.reserve(static_cast<size_t>(max_landings_));
+  for (auto& t : track_) t = FootTrack{};
+}
+
+void LandingMonitor::update(const Tick& tick) {
+  const RobotState& s = *state_;
+  const Support& sup = *support_;
+  state_to_configuration(model_.description, s, q_, nullptr);
+  forward_kinematics(model_, *data_, q_);
+  const double t = tick.time, eps = 1e-9;
+  for (int k = 0; k < 2; ++k) {
+    FootTrack& f = track_[k];
+    const bool swinging = sup.valid && !sup.in_support[k];
+    const bool contact = s.foot_contact[k];
+    const Eigen::Vector3d sole = frame_position(model_, *data_, sole_[k]);
+    if (swinging && !f.swinging) {  // lift-off in the plan: the last landing's support has ended
+      f.open = -1;
+      f.lifted = false;
+      if (static_cast<int>(landings_.size()) < max_landings_) {
+        Landing l;
+        l.foot = k;
+        l.step = sup.step;
+        landings_.push_back(l);  // within the reserved capacity: no allocation
+        f.open = static_cast<int>(landings_.size()) - 1;
+      } else {
+        ++dropped_;
+      }
+      f.had_contact = false;
+      f.off_since = -1;
+    }
+    if (f.open >= 0) {
+      Landing& l = landings_[f.open];
+      if (!swinging && f.swinging && l.planned_time < 0) l.planned_time = t;  // the planned touchdown
+      if (!contact) f.lifted = true;
+      if (!f.had_contact && contact && f.lifted) {
+        f.had_contact = true;
+        l.contact_time = t;
+        f.last_sole = sole;
+      }
+      if (f.had_contact) {
+        if (t - l.contact_time <= peak_window_ + eps) l.peak = std::max(l.peak, s.ground_wrench[k].force[2] / weight_);
+        if (contact) {
+          l.slip += std::hypot(sole.x() - f.last_sole.x(), sole.y() - f.last_sole.y());
+          f.off_since = -1;
+        } else if (f.off_since < 0) {
+          f.off_since = t;
+          f.loss_counted = false;
+        }
+        if (!contact && !f.loss_counted && t - f.off_since >= loss_min_ - eps) {
+          ++l.losses;
+          f.loss_counted = true;
+        }
+        f.last_sole = sole;
+      }
+    }
+    f.swinging = swinging;
+  }
+}
+
+void LandingMonitor::summarize(Summary& s) const {
+  std::ostringstream js;
+  js << "[";
+  double peak_max = 0, slip_max = 0;
+  long long losses = 0;
+  for (size_t i = 0; i < landings_.size(); ++i) {
+    const Landing& l = landings_[i];
+    const bool landed = l.contact_time >= 0;
+    auto num_or_null = [](bool ok, double v) { return ok ? Summary::number(v) : std::string("null"); };
+    js << (i ? ",\n    " : "\n    ") << "{\"foot\": \"" << (l.foot == 0 ? "left" : "right") << "\", \"step\": " << l.step
+       << ", \"planned_time_s\": " << num_or_null(l.planned_time >= 0, l.planned_time)
+       << ", \"contact_time_s\": " << num_or_null(landed, l.contact_time)
+       << ", \"peak_fz_over_weight\": " << num_or_null(landed, l.peak) << ", \"contact_losses\": " << l.losses
+       << ", \"slip_m\": " << num_or_null(landed, l.slip) << "}";
+    if (landed) {
+      peak_max = std::max(peak_max, l.peak);
+      slip_max = std::max(slip_max, l.slip);
+    }
+    losses += l.losses;
+  }
+  js << (landings_.empty() ? "]" : "\n  ]");
+  s.set_json("landings", js.str());
+  s.set("landing_peak_over_weight_max", peak_max);
+  s.set("landing_contact_losses_total", losses);
+  s.set("landing_slip_max_m", slip_max);
+  if (dropped_) s.set("landings_not_recorded", dropped_);
+}
+
+}  // namespace wbc::plugins
