@@ -65,6 +65,9 @@ def run_one(host, job, extra, tmp):
         "max_base_tilt_deg": s.get("max_base_tilt_deg"),
         "peak_force_over_weight": max(peak.values()) / w if peak else None,
         "qp_failures": (s.get("qp") or {}).get("failures"), "realtime_factor": s.get("realtime_factor"),
+        "landing_peak_over_weight_max": s.get("landing_peak_over_weight_max"),
+        "landing_contact_losses_total": s.get("landing_contact_losses_total"),
+        "landing_slip_max_m": s.get("landing_slip_max_m"),
     })
     return row
 
@@ -74,8 +77,9 @@ def margins(rows):
     0 up to it succeeded; for step-downs the deepest pit such that every depth down to it
     succeeded) and every height that succeeded."""
     out = ["| controller | backend | tilt x (deg) | tilt y (deg) | margin: all heights up to (m) | "
-           "step-down margin: all depths down to (m) | succeeded at (m) |",
-           "|---|---|---|---|---|---|---|"]
+           "step-down margin: all depths down to (m) | succeeded at (m) | landing peak / weight, max | "
+           "contact losses, max | slip (m), max |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     keys = sorted({(r["controller"], r["backend"], r["tilt_x_deg"], r["tilt_y_deg"]) for r in rows})
     for k in keys:
         runs = sorted((r["height_m"], bool(r.get("success"))) for r in rows
@@ -90,7 +94,13 @@ def margins(rows):
         up = reach([r for r in runs if r[0] >= 0])
         down = reach([r for r in reversed(runs) if r[0] <= 0]) if any(h < 0 for h, _ in runs) else "-"
         good = ", ".join(f"{h:g}" for h, ok in runs if ok) or "none"
-        out.append(f"| {k[0]} | {k[1]} | {k[2]:g} | {k[3]:g} | {up} | {down} | {good} |")
+        group = [r for r in rows if (r["controller"], r["backend"], r["tilt_x_deg"], r["tilt_y_deg"]) == k]
+        def worst(key, fmt):
+            vals = [r.get(key) for r in group if r.get(key) is not None]
+            return fmt.format(max(vals)) if vals else "-"
+        out.append(f"| {k[0]} | {k[1]} | {k[2]:g} | {k[3]:g} | {up} | {down} | {good} | "
+                   f"{worst('landing_peak_over_weight_max', '{:.2f}')} | "
+                   f"{worst('landing_contact_losses_total', '{:d}')} | {worst('landing_slip_max_m', '{:.3f}')} |")
     return "\n".join(out) + "\n"
 
 

@@ -8,4 +8,6 @@
   <connect from="planner.support" to="impedance.support"/>
   <connect from="planner.swing_ref" to="impedance.plan"/>
   <connect from="impedance.swing_ref" to="tasks.swing_ref"/>
+  <disconnect to="tasks.support"/>
+  <connect from="impedance.task_support" to="tasks.support"/>
 </graph>

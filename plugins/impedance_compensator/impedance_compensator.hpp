@@ -17,6 +17,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "impedance_filter.hpp"
 #include "wbc/component.hpp"
@@ -37,9 +38,13 @@ class ImpedanceCompensator : public Component {
   Input<Support> support_;
   Input<SwingFootReference> plan_;
   Output<SwingFootReference> out_;
+  Output<Support> support_out_;
   double m_z_ = 5, b_z_ = 300, k_z_ = 2000;
   double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
-  double detect_after_ = 0.5;
+  double detect_after_ = 0.5, hold_after_ = 0.0, hold_force_ = 40.0;
+  bool hold_ = false, held_ = false;
+  std::vector<double> hold_cop_{1.0, 1.0};
+  double engaged_since_ = 0;
   ImpedanceFilter filter_[3];  // z, roll, pitch
   int swing_foot_ = -1;
   double swing_start_ = 0, swing_length_ = 0;

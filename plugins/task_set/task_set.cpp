@@ -82,7 +82,7 @@ void TaskSet::configure() {
   }
   edges_world_.resize(3, edges_);
   bvec_.setZero(6);
-  problem_->resize(n_, 6 + 12, 2 * nj_, nj_);
+  problem_->resize(n_, 6 + 12, 2 * nj_ + 2, nj_);
   for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
 }
 
@@ -122,8 +122,18 @@ void TaskSet::update(const Tick& tick) {
                              !support_->valid || support_->in_support[1]};
 
   // Contact model (eq. 8): corner forces f_c = U_c β_c, generalised force Σ J_cᵀ U_c β_c.
+  p.C.bottomRows(2).setZero();
+  p.d.tail(2).setZero();
   for (int k = 0; k < 2; ++k) {
-    edges_world_.noalias() = frame_rotation(m, d, sole_[k]) * edges_local_;
+    const Eigen::Matrix3d Rsole = frame_rotation(m, d, sole_[k]);
+    edges_world_.noalias() = Rsole * edges_local_;
+    // A support foot's smallest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k; zero otherwise).
+    const double fmin = support_->valid && supported[k] ? support_->min_force[k] : 0.0;
+    if (fmin > 0) {
+      for (int c = 0; c < 4; ++c)
+        p.C.row(2 * nj_ + k).segment(nv_ + (4 * k + c) * edges_, edges_) = Rsole.col(2).transpose() * edges_world_;
+      p.d[2 * nj_ + k] = fmin;
+    }
     for (int c = 0; c < 4; ++c) {
       frame_jacobian(m, d, corner_[k][c], J6_);
       JcU_.middleCols((4 * k + c) * edges_, edges_).noalias() = J6_.topRows<3>().transpose() * edges_world_;
@@ -152,8 +162,8 @@ void TaskSet::update(const Tick& tick) {
   }
   p.C.topRows(nj_) = p.T;
   p.d.head(nj_) = -p.y_limit - p.t;
-  p.C.bottomRows(nj_) = -p.T;
-  p.d.tail(nj_) = -p.y_limit + p.t;
+  p.C.middleRows(nj_, nj_) = -p.T;
+  p.d.segment(nj_, nj_) = -p.y_limit + p.t;
   // β ≥ 0 (eq. 8), β = 0 for a foot off support.
   for (int k = 0; k < 2; ++k) {
     p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();

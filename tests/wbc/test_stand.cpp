@@ -95,7 +95,7 @@ TEST(Stand, RecordWritesEveryQp) {
   ASSERT_EQ(qps.size(), 50u);
   EXPECT_EQ(qps[0].problem.n(), 28 + 32);
   EXPECT_EQ(qps[0].problem.b.size(), 18);
-  EXPECT_EQ(qps[0].problem.d.size(), 44);
+  EXPECT_EQ(qps[0].problem.d.size(), 2 * 22 + 2);  // torque limits, each support foot's smallest normal force
   EXPECT_EQ(qps[7].problem.step, 7u);
   // Re-solving a recorded problem gives the recorded solution, bit for bit (same solver, cold).
   GoldfarbIdnani s;

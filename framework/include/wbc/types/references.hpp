@@ -25,6 +25,9 @@ struct Support {
   std::array<bool, 2> in_support{true, true};
   int step = 0;                       // footstep index
   bool plan_done = false;
+  // Smallest normal force (N) the task set plans on each support foot: a foot held in support
+  // after an early landing is pressed onto the ground instead of resting there unloaded.
+  std::array<double, 2> min_force{0, 0};
 };
 
 struct SwingFootReference {
