@@ -150,24 +150,21 @@ void forward_kinematics(const Model& m, Data& d, const Eigen::Ref<const Eigen::V
   d.com = msum > 0 ? Eigen::Vector3d(mc / msum) : Eigen::Vector3d::Zero();
 }
 
-void compute_all(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q,
-                 const Eigen::Ref<const Eigen::VectorXd>& v) {
+void forward_velocities(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& v) {
   forward_kinematics(m, d, q);
   d.v = v;
   const Eigen::Vector3d& o = d.com;
-  // Forward pass: motion subspaces, velocities, velocity-product accelerations, inertias.
+  // Motion subspaces (about the CoM) and body velocities, root to leaves.
   for (int b = 1; b < m.nbody; ++b) {
     const int p = m.parent[b];
     Vector6d vb = d.vel[p];
-    Vector6d ab = d.acc[p];
     const int a = m.vadr[b];
     if (m.joint[b] == JointKind::Hinge) {
       const Eigen::Vector3d u = d.R[b] * m.axis[b];
       const Eigen::Vector3d c = d.x[b] + d.R[b] * m.anchor[b];
       d.S.col(a) << u, (c - o).cross(u);
-      d.Sdot_v.col(a) = cross_motion(d.vel[p], d.S.col(a)) * v[a];
       vb += d.S.col(a) * v[a];
-      ab += d.Sdot_v.col(a);
     } else if (m.joint[b] == JointKind::Free) {
       for (int k = 0; k < 3; ++k) {
         d.S.col(a + k).setZero();
@@ -176,6 +173,25 @@ void compute_all(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd
         d.S.col(a + 3 + k) << s, (d.x[b] - o).cross(s);
       }
       vb += d.S.middleCols<6>(a) * v.segment<6>(a);
+    }
+    d.vel[b] = vb;
+  }
+}
+
+void compute_all(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const Eigen::Ref<const Eigen::VectorXd>& v) {
+  forward_velocities(m, d, q, v);
+  const Eigen::Vector3d& o = d.com;
+  // Forward pass: velocity-product accelerations, inertias, net forces at v̇ = 0.
+  for (int b = 1; b < m.nbody; ++b) {
+    const int p = m.parent[b];
+    const Vector6d& vb = d.vel[b];
+    Vector6d ab = d.acc[p];
+    const int a = m.vadr[b];
+    if (m.joint[b] == JointKind::Hinge) {
+      d.Sdot_v.col(a) = cross_motion(d.vel[p], d.S.col(a)) * v[a];
+      ab += d.Sdot_v.col(a);
+    } else if (m.joint[b] == JointKind::Free) {
       // Translational axes are fixed in the world; rotational ones turn with the base itself.
       for (int k = 0; k < 3; ++k) {
         d.Sdot_v.col(a + k).setZero();
@@ -183,7 +199,6 @@ void compute_all(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd
         ab += d.Sdot_v.col(a + 3 + k);
       }
     }
-    d.vel[b] = vb;
     d.acc[b] = ab;
     d.I[b] = spatial_inertia(m.mass[b], d.xcom[b], d.R[b] * m.inertia[b] * d.R[b].transpose(), o);
     d.Ic[b] = d.I[b];

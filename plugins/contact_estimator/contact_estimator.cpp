@@ -42,7 +42,7 @@ void ContactEstimator::configure() {
 void ContactEstimator::update(const Tick& tick) {
   const RobotState& s = *state_;
   state_to_configuration(model_.description, s, q_, &v_);
-  compute_all(model_, *data_, q_, v_);
+  forward_velocities(model_, *data_, q_, v_);  // the foot's velocities are all it needs
   const Model& m = model_;
   const Data& d = *data_;
   ContactWrenches& out = *out_;

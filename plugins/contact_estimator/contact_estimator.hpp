@@ -4,7 +4,8 @@
 // inertia I from the robot description) gives the ground's part,
 //   F_g = R_s F_s + m (a_c − g),   τ_g(s) = R_s τ_s + (c − s) × m (a_c − g) + I α + ω × I ω,
 // moved to the sole centre and expressed in the sole frame. The foot's velocities come from the
-// model at the measured q, v; its accelerations a_c, α by a backward difference over one tick.
+// model at the measured q, v (a velocity pass, no dynamics); its accelerations a_c, α by a
+// backward difference over one tick.
 // A foot is in contact when F_z or |τ_x|, |τ_y| exceed the thresholds on `confirm_ticks`
 // consecutive ticks, and out of contact after as many ticks below them: single noisy samples
 // neither make nor break a contact.

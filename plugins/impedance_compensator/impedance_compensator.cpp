@@ -20,12 +20,11 @@ void ImpedanceCompensator::declare(Interface& io) {
   io.param("m_rot", m_rot_, 0.05).unit("kg m^2").min(1e-9).doc("M_d on roll and pitch");
   io.param("b_rot", b_rot_, 3.0).unit("N m s/rad").min(0).doc("B_d on roll and pitch");
   io.param("k_rot", k_rot_, 30.0).unit("N m/rad").min(0).doc("K_d on roll and pitch");
-  io.param("hold", hold_, false).doc("a swing foot in contact becomes a support foot after hold_after");
+  io.param("hold", hold_, false).doc("a swing foot in contact becomes a support foot (output task_support)");
   io.param("hold_force", hold_force_, 40.0).unit("N").range(0, 1e4)
       .doc("normal force the task set keeps on a held foot until the plan puts it down");
   io.param("hold_cop", hold_cop_, {1.0, 1.0}).unit("m")
       .doc("a foot is held once its centre of pressure is within ±x, ±y of the sole centre (flat on the ground; default 1,1: at once)");
-  io.param("hold_after", hold_after_, 0.0).unit("s").range(0, 1).doc("time in contact before the foot is held");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
 }
 
@@ -37,7 +36,7 @@ void ImpedanceCompensator::configure() {
   filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
 }
 
-void ImpedanceCompensator::update(const Tick& tick) {
+void ImpedanceCompensator::update(const Tick&) {
   const SwingFootReference& plan = *plan_;
   SwingFootReference& out = *out_;
   out = plan;
@@ -58,14 +57,13 @@ void ImpedanceCompensator::update(const Tick& tick) {
   const double lambda[3] = {c.force[2], c.torque[0], c.torque[1]};
   if (!engaged_ && plan.phase >= detect_after_ && contact_->valid && c.contact) {
     engaged_ = true;
-    engaged_since_ = tick.time;
     ++contacts_detected_;
   }
   // Held once flat on the ground: the centre of pressure well inside the sole (an edge contact
   // first turns the foot onto the surface through the roll and pitch impedance).
   const bool flat = c.force[2] > 0 && std::fabs(c.torque[1]) <= hold_cop_[0] * c.force[2] &&
                     std::fabs(c.torque[0]) <= hold_cop_[1] * c.force[2];
-  if (engaged_ && hold_ && !held_ && flat && tick.time - engaged_since_ >= hold_after_ - 1e-9) held_ = true;
+  if (engaged_ && hold_ && flat) held_ = true;
   if (held_) {
     support_out_->in_support[k] = true;
     support_out_->phase = SupportPhase::Double;

@@ -11,6 +11,10 @@
 // engaged until the foot is in support, where the modification resets to the plan. Before that
 // the plan passes unchanged.
 //
+// The held landing (beyond the paper, `hold`, off by default): once contact is seen (and the centre
+// of pressure is within `hold_cop` of the sole centre), `task_support` puts the foot into support
+// for the task set with a smallest normal force `hold_force`, until the plan puts it down.
+//
 // Why δ = x_m − x_d and not the paper's e = x_d − x (measured): the filter then depends only on
 // λ, not on the QP's tracking error, which eq. 3 already feeds back; using the measured x would
 // count that error twice and couple the impedance with the tracking gains.
@@ -41,10 +45,9 @@ class ImpedanceCompensator : public Component {
   Output<Support> support_out_;
   double m_z_ = 5, b_z_ = 300, k_z_ = 2000;
   double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
-  double detect_after_ = 0.5, hold_after_ = 0.0, hold_force_ = 40.0;
+  double detect_after_ = 0.5, hold_force_ = 40.0;
   bool hold_ = false, held_ = false;
   std::vector<double> hold_cop_{1.0, 1.0};
-  double engaged_since_ = 0;
   ImpedanceFilter filter_[3];  // z, roll, pitch
   int swing_foot_ = -1;
   double swing_start_ = 0, swing_length_ = 0;

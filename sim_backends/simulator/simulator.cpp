@@ -105,10 +105,11 @@ void Simulator::configure() {
 void Simulator::publish(std::uint64_t step, double time, bool averaged) {
   RobotState& s = *state_;
   backend_->read(q_, v_, s.foot_wrench, s.foot_contact);
-  backend_->read_ground_wrench(s.ground_wrench);
   if (averaged) {  // the tick's F/T and ground wrenches: means over its substeps
     s.foot_wrench = ft_mean_;
     s.ground_wrench = ground_mean_;
+  } else {
+    backend_->read_ground_wrench(s.ground_wrench);
   }
   if (ft_noise_[0] > 0 || ft_noise_[1] > 0 || ft_bias_[0] != 0 || ft_bias_[1] != 0)
     for (auto& w : s.foot_wrench)
@@ -153,14 +154,14 @@ void Simulator::update(const Tick& tick) {
       // anti-aliasing), which is also what the velocity change over the tick integrates.
       backend_->read(q_, v_, ft_sub_, contact_sub_);
       backend_->read_ground_wrench(ground_sub_);
+      if (k == 0) ft_mean_ = ground_mean_ = {};
       const double w = 1.0 / substeps_;
       for (int f = 0; f < 2; ++f)
         for (int i = 0; i < 3; ++i) {
-          const double a = k == 0 ? 0.0 : 1.0;
-          ft_mean_[f].force[i] = a * ft_mean_[f].force[i] + w * ft_sub_[f].force[i];
-          ft_mean_[f].torque[i] = a * ft_mean_[f].torque[i] + w * ft_sub_[f].torque[i];
-          ground_mean_[f].force[i] = a * ground_mean_[f].force[i] + w * ground_sub_[f].force[i];
-          ground_mean_[f].torque[i] = a * ground_mean_[f].torque[i] + w * ground_sub_[f].torque[i];
+          ft_mean_[f].force[i] += w * ft_sub_[f].force[i];
+          ft_mean_[f].torque[i] += w * ft_sub_[f].torque[i];
+          ground_mean_[f].force[i] += w * ground_sub_[f].force[i];
+          ground_mean_[f].torque[i] += w * ground_sub_[f].torque[i];
         }
     }
   }

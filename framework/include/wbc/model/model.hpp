@@ -79,6 +79,10 @@ struct Data {
 
 // Positions only: body poses and the CoM.
 void forward_kinematics(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q);
+// Kinematics, motion subspaces and body velocities only (enough for frame_velocity and
+// frame_jacobian; not for frame_jdot_v, M, bias or A_G).
+void forward_velocities(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& v);
 // Everything: kinematics, velocities, M (CRBA), bias (RNEA), A_G and Ȧ_G v.
 void compute_all(const Model& m, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q,
                  const Eigen::Ref<const Eigen::VectorXd>& v);
