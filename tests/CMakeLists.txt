@@ -113,6 +113,7 @@ endfunction()
 
 wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed_loop)
 wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm LABEL closed_loop)
+wbc_host_test(task_set_tests SOURCES wbc/test_task_set.cpp LIBRARIES wbc_model)
 
 add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_touchdown_guard.cpp wbc/test_contact_estimator.cpp
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
@@ -125,3 +126,6 @@ gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 
 wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds)
 wbc_host_test(bullet_tests SOURCES wbc/test_bullet.cpp LIBRARIES wbc_model LABEL closed_loop_bullet)
+wbc_host_test(paper_table_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop)
+wbc_host_test(paper_table_bullet_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop_bullet)
+target_compile_definitions(paper_table_bullet_tests PRIVATE WBC_TEST_BULLET)

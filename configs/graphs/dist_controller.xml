@@ -18,7 +18,7 @@
   <connect from="dds.state" to="tasks.state"/>
   <connect from="dds.state" to="torque.state"/>
   <connect from="planner.com_ref" to="tasks.com_ref"/>
-  <connect from="planner.support" to="tasks.support"/>
+  <connect from="impedance.task_support" to="tasks.support"/>
   <connect from="planner.support" to="impedance.support"/>
   <connect from="planner.swing_ref" to="impedance.plan"/>
   <connect from="impedance.swing_ref" to="tasks.swing_ref"/>

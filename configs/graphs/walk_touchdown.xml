@@ -7,7 +7,7 @@
   <disconnect to="tasks.support"/>
   <disconnect to="tasks.swing_ref"/>
   <connect from="contact.contact" to="touchdown.contact"/>
-  <connect from="planner.support" to="touchdown.support_in"/>
+  <connect from="impedance.task_support" to="touchdown.support_in"/>
   <connect from="impedance.swing_ref" to="touchdown.swing_in"/>
   <connect from="touchdown.support" to="tasks.support"/>
   <connect from="touchdown.swing_ref" to="tasks.swing_ref"/>

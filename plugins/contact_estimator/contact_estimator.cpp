@@ -1,5 +1,6 @@
 #include "contact_estimator.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "wbc/error.hpp"
@@ -72,7 +73,10 @@ void ContactEstimator::update(const Tick& tick) {
     for (int i = 0; i < 3; ++i) {
       e.force[i] = Fl[i];
       e.torque[i] = Tl[i];
+      e.sole_ang_vel[i] = w[i];  // one rigid body: the sole turns with the foot's CoM frame
     }
+    const Eigen::Quaterniond qs(Rsole);
+    e.sole_quat = {qs.w(), qs.x(), qs.y(), qs.z()};
     const bool over = Fl.z() > force_threshold_ || std::fabs(Tl.x()) > torque_threshold_ ||
                       std::fabs(Tl.y()) > torque_threshold_;
     f.over = over ? f.over + 1 : 0;

@@ -20,20 +20,27 @@ void ImpedanceCompensator::declare(Interface& io) {
   io.param("m_rot", m_rot_, 0.05).unit("kg m^2").min(1e-9).doc("M_d on roll and pitch");
   io.param("b_rot", b_rot_, 3.0).unit("N m s/rad").min(0).doc("B_d on roll and pitch");
   io.param("k_rot", k_rot_, 30.0).unit("N m/rad").min(0).doc("K_d on roll and pitch");
-  io.param("hold", hold_, false).doc("a swing foot in contact becomes a support foot (output task_support)");
+  io.param("hold", hold_, true).doc("a swing foot in contact becomes a support foot (output task_support)");
   io.param("hold_force", hold_force_, 40.0).unit("N").range(0, 1e4)
       .doc("normal force the task set keeps on a held foot until the plan puts it down");
-  io.param("hold_cop", hold_cop_, {1.0, 1.0}).unit("m")
-      .doc("a foot is held once its centre of pressure is within ±x, ±y of the sole centre (flat on the ground; default 1,1: at once)");
+  io.param("hold_damping", hold_damping_, 60.0).unit("1/s").range(0, 1e4)
+      .doc("velocity damping of a held foot's contact rows: its landing velocity decays at this rate");
+  io.param("hold_tilt", hold_tilt_, 1.0).unit("deg").range(0, 90)
+      .doc("a held foot turning away from the plan's orientation by more than this is on an edge: let go");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
 }
 
 void ImpedanceCompensator::configure() {
-  if (hold_cop_.size() != 2 || !(hold_cop_[0] >= 0) || !(hold_cop_[1] >= 0))
-    throw ParamError("hold_cop", "expects 2 non-negative numbers x,y (m)");
+  hold_tilt_rad_ = hold_tilt_ * M_PI / 180.0;
   filter_[0].configure(m_z_, b_z_, k_z_, period());
   filter_[1].configure(m_rot_, b_rot_, k_rot_, period());
   filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
+}
+
+void ImpedanceCompensator::reset_landing(int foot) {
+  for (auto& f : filter_) f.reset();
+  mode_ = Mode::Free;
+  swing_foot_ = foot;
 }
 
 void ImpedanceCompensator::update(const Tick&) {
@@ -43,33 +50,51 @@ void ImpedanceCompensator::update(const Tick&) {
   *support_out_ = *support_;
   const int k = plan.foot;
   const bool swinging = k >= 0 && k < 2 && !(support_->valid && support_->in_support[k]);
-  if (!swinging || k != swing_foot_) {
-    // In support (or a new swing): the modification resets to the plan.
-    for (auto& f : filter_) f.reset();
-    engaged_ = false;
-    held_ = false;
-    swing_foot_ = swinging ? k : -1;
+  if (!swinging) {
+    // In support: the modification resets to the plan. Through the double support after a step
+    // the foot that landed stays pressed down until the shift of the weight loads it (it would
+    // otherwise float off the ground at a few newtons).
+    if (swing_foot_ >= 0) landed_foot_ = swing_foot_;
+    if (swing_foot_ >= 0 || mode_ != Mode::Free) reset_landing(-1);
+    if (hold_ && k < 0 && landed_foot_ >= 0 && support_->valid && support_->in_support[landed_foot_])
+      support_out_->min_force[landed_foot_] = std::max(support_out_->min_force[landed_foot_], hold_force_);
+    return;
   }
-  if (!swinging) return;
+  if (k != swing_foot_) reset_landing(k);  // a new swing
+  landed_foot_ = -1;
 
   // λ: the ground's wrench on the foot in its contact frame, torques about the sole centre.
   const FootContactEstimate& c = contact_->foot[k];
   const double lambda[3] = {c.force[2], c.torque[0], c.torque[1]};
-  if (!engaged_ && plan.phase >= detect_after_ && contact_->valid && c.contact) {
-    engaged_ = true;
+  if (mode_ == Mode::Free && plan.phase >= detect_after_ && contact_->valid && c.contact) {
+    mode_ = hold_ ? Mode::Held : Mode::Engaged;
     ++contacts_detected_;
   }
-  // Held once flat on the ground: the centre of pressure well inside the sole (an edge contact
-  // first turns the foot onto the surface through the roll and pitch impedance).
-  const bool flat = c.force[2] > 0 && std::fabs(c.torque[1]) <= hold_cop_[0] * c.force[2] &&
-                    std::fabs(c.torque[0]) <= hold_cop_[1] * c.force[2];
-  if (engaged_ && hold_ && flat) held_ = true;
-  if (held_) {
+  if (mode_ == Mode::Free) return;  // no contact in swing: the plan goes in unchanged
+
+  if (mode_ == Mode::Held) {
+    // The sole's tilt from the orientation it was to land with, and its rate, in that frame. A
+    // held foot turning away from it (more than hold_tilt) is on an edge or a corner of a tilted
+    // surface: it is let go, and the roll and pitch impedance turns it onto the surface (eq. 2).
+    const auto& qt = plan.touchdown_quat;
+    const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
+    const Eigen::Quaterniond qs(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]);
+    const Eigen::AngleAxisd tilt(Rt.transpose() * qs.normalized().toRotationMatrix());
+    const Eigen::Vector2d e = (tilt.angle() * tilt.axis()).head<2>();
+    const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
+    const bool away = (std::fabs(e.x()) > hold_tilt_rad_ && e.x() * w.x() > 0) ||
+                      (std::fabs(e.y()) > hold_tilt_rad_ && e.y() * w.y() > 0);
+    if (away) {
+      mode_ = Mode::Engaged;
+      ++holds_released_;
+    }
+  }
+  if (mode_ == Mode::Held) {
     support_out_->in_support[k] = true;
     support_out_->phase = SupportPhase::Double;
-    support_out_->min_force[k] = hold_force_;
+    support_out_->min_force[k] = std::max(support_out_->min_force[k], hold_force_);
+    support_out_->damping[k] = hold_damping_;
   }
-  if (!engaged_) return;  // no contact in swing: the plan goes in unchanged
 
   double delta[3], rate[3], acc[3];
   for (int a = 0; a < 3; ++a) {
@@ -96,6 +121,7 @@ void ImpedanceCompensator::update(const Tick&) {
 
 void ImpedanceCompensator::summarize(Summary& s) const {
   s.set("impedance_contacts_detected", contacts_detected_);
+  s.set("impedance_holds_released", holds_released_);
 }
 
 }  // namespace wbc::plugins

@@ -7,14 +7,17 @@
 // ẍ_r = ẍ_m + K_v (ẋ_m − ẋ) + K_p (x_m − x) (tasks.swing_kp / swing_kd).
 // λ is the ground's wrench on the sole (plugins/contact_estimator: the ankle F/T without the foot's
 // own weight and inertia). Contact: the estimator's flag (F_z > 10 N or |τ_x|, |τ_y| > 3 N·m at
-// the sole, confirmed), checked from `detect_after` of the swing on (early contact checks start after half the swing); once seen, the compensator stays
-// engaged until the foot is in support, where the modification resets to the plan. Before that
-// the plan passes unchanged.
+// the sole, confirmed), checked from `detect_after` of the swing on; once seen, the compensator
+// stays engaged until the foot is in support, where the modification resets to the plan. Before
+// that the plan passes unchanged.
 //
-// The held landing (beyond the paper, `hold`, off by default): once contact is seen (and the centre
-// of pressure is within `hold_cop` of the sole centre), `task_support` puts the foot into support
-// for the task set with a smallest normal force `hold_force`, until the plan puts it down.
-//
+// The held landing (beyond the paper, `hold`, on by default): from the contact on, `task_support`
+// puts the foot into support for the task set, pressed down with at least `hold_force` and its
+// remaining velocity damped out (`hold_damping`), until the plan puts it down; through the double
+// support that follows, the foot that landed keeps `hold_force`. A held foot that turns away from
+// the orientation it was to land with (more than `hold_tilt`) is on the edge of a tilted surface:
+// it is let go, and the roll and pitch impedance turns it onto the surface as in the paper.
+
 // Why δ = x_m − x_d and not the paper's e = x_d − x (measured): the filter then depends only on
 // λ, not on the QP's tracking error, which eq. 3 already feeds back; using the measured x would
 // count that error twice and couple the impedance with the tracking gains.
@@ -43,16 +46,21 @@ class ImpedanceCompensator : public Component {
   Input<SwingFootReference> plan_;
   Output<SwingFootReference> out_;
   Output<Support> support_out_;
+  void reset_landing(int foot);
+
   double m_z_ = 5, b_z_ = 300, k_z_ = 2000;
   double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
-  double detect_after_ = 0.5, hold_force_ = 40.0;
-  bool hold_ = false, held_ = false;
-  std::vector<double> hold_cop_{1.0, 1.0};
+  double detect_after_ = 0.5, hold_force_ = 40.0, hold_damping_ = 60.0, hold_tilt_ = 1.0, hold_tilt_rad_ = 0;
+  bool hold_ = true;
   ImpedanceFilter filter_[3];  // z, roll, pitch
+
+  // The landing of the current swing foot: Free (no contact yet), Held (in support for the task
+  // set), Engaged (the paper's impedance-modified swing: hold off, or let go on an edge).
+  enum class Mode { Free, Held, Engaged };
+  Mode mode_ = Mode::Free;
   int swing_foot_ = -1;
-  double swing_start_ = 0, swing_length_ = 0;
-  bool engaged_ = false;
-  long long contacts_detected_ = 0;
+  int landed_foot_ = -1;  // the foot of the last swing, through the double support after it
+  long long contacts_detected_ = 0, holds_released_ = 0;
 };
 
 }  // namespace wbc::plugins

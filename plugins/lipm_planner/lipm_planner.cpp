@@ -24,6 +24,8 @@ void LipmPlanner::declare(Interface& io) {
   io.param("lift_height", lift_, 0.12).unit("m").range(0, 0.4).doc("swing-foot apex above the higher end");
   io.param("touchdown_velocity", touchdown_velocity_, -0.1).unit("m/s").range(-2, 0)
       .doc("planned vertical sole velocity at touchdown");
+  io.param("heel_pitch", heel_pitch_, 4.0).unit("deg").range(0, 20)
+      .doc("toe-up pitch of the swing foot over the descent (back to flat at touchdown): an early contact meets the heel first");
   io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");
   io.param("preview_time", preview_time_, 1.6).unit("s").range(0.1, 5).doc("preview horizon");
   io.param("qe", qe_, 1.0).min(1e-12).doc("preview control: weight of the ZMP error");
@@ -190,7 +192,7 @@ void LipmPlanner::update(const Tick& tick) {
       if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
         state_to_configuration(model_.description, s, q_, nullptr);
         forward_kinematics(model_, *data_, q_);
-        swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_);
+        swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0);
         swing_step_ = step;
       }
       sup.in_support[f] = false;
@@ -203,9 +205,18 @@ void LipmPlanner::update(const Tick& tick) {
         sw.pos[i] = p[i];
         sw.vel[i] = v[i];
         sw.acc[i] = a[i];
-        sw.ang_vel[i] = sw.ang_acc[i] = 0;
       }
-      const Eigen::Quaterniond& qf = foot_quat_[f];
+      // Toe up about the sole's y axis (a negative pitch) for the heel strike.
+      const Eigen::Quaterniond& qt = foot_quat_[f];
+      double th, th_d, th_dd;
+      swing_traj_.eval_pitch(ts, th, th_d, th_dd);
+      const Eigen::Vector3d yaxis = qt * Eigen::Vector3d::UnitY();
+      const Eigen::Quaterniond qf = Eigen::AngleAxisd(-th, yaxis) * qt;
+      for (int i = 0; i < 3; ++i) {
+        sw.ang_vel[i] = -th_d * yaxis[i];
+        sw.ang_acc[i] = -th_dd * yaxis[i];
+      }
+      sw.touchdown_quat = {qt.w(), qt.x(), qt.y(), qt.z()};
       sw.quat = {qf.w(), qf.x(), qf.y(), qf.z()};
     }
   }

@@ -29,8 +29,11 @@ void Quintic::eval(double t, double& p, double& v, double& a) const {
 }
 
 void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, double T, double lift,
-                           double vtd) {
+                           double vtd, double heel_pitch) {
   T_ = T;
+  heel_ = heel_pitch;
+  pitch_up_ = Quintic::make(0, 0, 0, heel_pitch, 0, 0, (kPitchTop - kPitchStart) * T);
+  pitch_down_ = Quintic::make(heel_pitch, 0, 0, 0, 0, 0, (1 - kPitchTop) * T);
   x_ = Quintic::make(s.x(), 0, 0, e.x(), 0, 0, T);
   y_ = Quintic::make(s.y(), 0, 0, e.y(), 0, 0, T);
   const double top = std::max(s.z(), e.z()) + lift;
@@ -44,6 +47,15 @@ void SwingTrajectory::eval(double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eig
   y_.eval(t, p.y(), v.y(), a.y());
   if (t < T_ / 2) z_up_.eval(t, p.z(), v.z(), a.z());
   else z_down_.eval(t - T_ / 2, p.z(), v.z(), a.z());
+}
+
+
+void SwingTrajectory::eval_pitch(double t, double& angle, double& rate, double& acc) const {
+  angle = rate = acc = 0;
+  if (heel_ == 0) return;
+  t = std::clamp(t, 0.0, T_);
+  if (t >= kPitchTop * T_) pitch_down_.eval(t - kPitchTop * T_, angle, rate, acc);
+  else if (t > kPitchStart * T_) pitch_up_.eval(t - kPitchStart * T_, angle, rate, acc);
 }
 
 }  // namespace wbc

@@ -3,6 +3,9 @@
 // footstep; z by two quintics, up to `lift` above the higher end at mid-swing (zero velocity and
 // acceleration there) and down to the footstep, arriving with `touchdown_velocity` (≤ 0) and zero
 // acceleration. Continuous in position, velocity and acceleration.
+// Heel strike: the sole pitches toe-up by `heel_pitch` (rad) about its y axis over the middle of
+// the descent and back to flat at the touchdown (two quintics), so that a foot meeting ground
+// earlier than planned meets it with the heel first and rolls onto it.
 
 #include <Eigen/Core>
 
@@ -18,14 +21,17 @@ struct Quintic {
 class SwingTrajectory {
  public:
   void plan(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double duration, double lift,
-            double touchdown_velocity);
+            double touchdown_velocity, double heel_pitch = 0);
   // t in [0, duration] (clamped).
   void eval(double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) const;
+  // The toe-up pitch angle (rad, ≥ 0), its rate and acceleration at t.
+  void eval_pitch(double t, double& angle, double& rate, double& acc) const;
   double duration() const { return T_; }
 
  private:
-  Quintic x_, y_, z_up_, z_down_;
-  double T_ = 0;
+  Quintic x_, y_, z_up_, z_down_, pitch_up_, pitch_down_;
+  double T_ = 0, heel_ = 0;
+  static constexpr double kPitchStart = 0.4, kPitchTop = 0.75;  // fractions of the swing
 };
 
 }  // namespace wbc

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "wbc/error.hpp"
@@ -29,7 +30,7 @@ void TaskSet::declare(Interface& io) {
       .doc("its weight in double support only; -1 (default): w_angmom");
   io.param("w_pelvis", w_pelvis_, 10.0).min(0).doc("weight of the pelvis (body) orientation task");
   io.param("w_torso", w_torso_, 2.0).min(0).doc("weight of the torso (trunk) orientation task");
-  io.param("w_swing", w_swing_, 100.0).min(0).doc("weight of the swing-foot task");
+  io.param("w_swing", w_swing_, 300.0).min(0).doc("weight of the swing-foot task");
   io.param("w_posture", w_posture_, 0.05).min(0).doc("weight of the joint posture task");
   io.param("w_acc", w_acc_, 1e-4).min(1e-12).doc("W3: regularisation of ξ̈");
   io.param("w_force", w_force_, 1e-5).min(1e-12).doc("W4: regularisation of β");
@@ -45,8 +46,12 @@ void TaskSet::declare(Interface& io) {
   io.param("swing_kd", swing_kd_, 40.0).unit("1/s").min(0).doc("K_V of the swing-foot task");
   io.param("posture_kp", posture_kp_, 50.0).unit("1/s^2").min(0);
   io.param("posture_kd", posture_kd_, 10.0).unit("1/s").min(0);
-  io.param("contact_damping", contact_damping_, 0.0).unit("1/s").min(0)
-      .doc("support feet: J ξ̈ + J̇ ξ̇ = −k J ξ̇ (0: the paper's constraint)");
+  io.param("limit_horizon", limit_horizon_, 0.1).unit("s").range(0, 10)
+      .doc("joint position limits bound ξ̈ so a joint stops at its limit within this time (0: no limits)");
+  io.param("damping_compensation", damping_compensation_, true)
+      .doc("add the joints' viscous damping (robot description) to the torques: the model the QP plans with is the robot's");
+  io.param("contact_damping", contact_damping_, 20.0).unit("1/s").min(0)
+      .doc("support feet: J ξ̈ + J̇ ξ̇ = −k J ξ̇, a rocking or sliding foot's velocity decays (0: the paper's constraint)");
 }
 
 void TaskSet::configure() {
@@ -149,21 +154,37 @@ void TaskSet::update(const Tick& tick) {
     rows.setZero();
     p.b.segment<6>(6 + 6 * k).setZero();
     if (!supported[k]) continue;
+    const double kc = contact_damping_ + (support_->valid ? support_->damping[k] : 0.0);
     frame_jacobian(m, d, sole_[k], J6_);
     rows.leftCols(nv_) = J6_;
-    p.b.segment<6>(6 + 6 * k) = -frame_jdot_v(m, d, sole_[k]) - contact_damping_ * (J6_ * v_);
+    p.b.segment<6>(6 + 6 * k) = -frame_jdot_v(m, d, sole_[k]) - kc * (J6_ * v_);
   }
   // Torques of eq. 9, τ = M_q ξ̈ + h_q − (JᵀU)_q β, within ±limit.
   for (int j = 0; j < nj_; ++j) {
     const int r = m.description.joints[j].vadr;
     p.T.row(j).head(nv_) = d.M.row(r);
     p.T.row(j).tail(nb_) = -JcU_.row(r);
-    p.t[j] = d.bias[r];
+    p.t[j] = d.bias[r] + (damping_compensation_ ? m.description.joints[j].damping * s.qd[j] : 0.0);
   }
   p.C.topRows(nj_) = p.T;
   p.d.head(nj_) = -p.y_limit - p.t;
   p.C.middleRows(nj_, nj_) = -p.T;
   p.d.segment(nj_, nj_) = -p.y_limit + p.t;
+  // Joint position limits as bounds on ξ̈_j: the acceleration that brings the joint to rest at its
+  // limit within limit_horizon (T), q̈ ≤ 2 (q_max − q − q̇ T) / T² and likewise below; a joint at
+  // its stop is not pushed further into it.
+  if (limit_horizon_ > 0) {
+    const double T = limit_horizon_;
+    for (int j = 0; j < nj_; ++j) {
+      const JointDesc& jd = m.description.joints[j];
+      const int r = jd.vadr;
+      const double q = s.q[j], qd = s.qd[j];
+      // lb < ub always (the same q̇ T shifts both); a joint racing at a stop may ask for more
+      // deceleration than the torques give: the QP then fails and TaskTorque's fallback acts.
+      p.lb[r] = std::isfinite(jd.lower) ? 2 * (jd.lower - q - qd * T) / (T * T) : -std::numeric_limits<double>::infinity();
+      p.ub[r] = std::isfinite(jd.upper) ? 2 * (jd.upper - q - qd * T) / (T * T) : std::numeric_limits<double>::infinity();
+    }
+  }
   // β ≥ 0 (eq. 8), β = 0 for a foot off support.
   for (int k = 0; k < 2; ++k) {
     p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();

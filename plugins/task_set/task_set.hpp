@@ -3,10 +3,12 @@
 // pyramid edges)].
 //   equalities  : floating-base rows of eq. 5 with λ = R U β (eq. 6, 8);  support feet
 //                 J ξ̈ + J̇ ξ̇ = −k_c J ξ̇ (k_c = contact_damping, 0 = the paper's Φ ξ̈ + Φ̇ ξ̇ = 0)
-//   inequalities: joint torques of eq. 9 within the robot's limits; β ≥ 0; β = 0 off support
+//   inequalities: joint torques of eq. 9 within the robot's limits; β ≥ 0; β = 0 off support;
+//                 joint accelerations that keep the joints inside their position limits
 //   cost        : centroidal momentum (CoM with K_h, K_I feedback), pelvis and torso orientation,
 //                 swing foot, joint posture, and the W3 / W4 regularisation of ξ̈ and β.
-// The problem carries the affine map τ = T x + t of eq. 9 for TaskTorque.
+// The problem carries the affine map τ = T x + t of eq. 9 for TaskTorque; t includes the joints'
+// viscous damping D q̇ (the robot description's), which the drives must supply too.
 
 #include <Eigen/Core>
 #include <memory>
@@ -45,12 +47,14 @@ class TaskSet : public Component {
   std::string robot_file_;
   double mu_ = 0.7;
   int edges_ = 4;
-  double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = -1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 100,
+  double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = -1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 300,
          w_posture_ = 0.05, w_acc_ = 1e-4, w_force_ = 1e-5;
   double com_kp_ = 100, com_kd_ = 20, angmom_kd_ = 5, angmom_ki_ = 0;
   double pelvis_kp_ = 200, pelvis_kd_ = 30, torso_kp_ = 200, torso_kd_ = 30;
   double swing_kp_ = 400, swing_kd_ = 40, posture_kp_ = 50, posture_kd_ = 10;
-  double contact_damping_ = 0;
+  double contact_damping_ = 20;
+  bool damping_compensation_ = true;
+  double limit_horizon_ = 0.1;
 
   // model and workspace, sized in configure
   Model model_;

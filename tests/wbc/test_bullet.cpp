@@ -63,26 +63,7 @@ TEST(Bullet, WalksOnFlatGroundWithImpedance) {
   EXPECT_LT(summary_number(b.summary, "max_base_tilt_deg"), 5.0);
 }
 
-// The paper's experiments (configs/scenes/step_obstacle.xml) in Bullet. Margins: README
-// "Cross-validation".
-TEST(BulletObstacle, QpOnlyFourCentimetres) {
-  GraphRun b = run("walk_qp_only.xml", "qp4",
-                   "--set sim.backend=bullet --set sim.scene=configs/scenes/step_obstacle.xml "
-                   "--set sim.scene.obstacle.height=0.04");
-  ASSERT_EQ(b.r.exit_code, 0) << b.r.err;
-  EXPECT_THAT(b.summary, HasSubstr("\"success\": true"));
-}
-
-TEST(BulletObstacle, WithImpedanceFiveCentimetresFlatAndTilted) {
-  // −20° about x falls since the compensator reads the contact wrench (issue #13).
-  for (const char* tilt : {"tilt_x_deg=0", "tilt_x_deg=20", "tilt_y_deg=-20"}) {
-    GraphRun b = run("walk_impedance.xml", std::string("imp5_") + tilt,
-                     std::string("--set sim.backend=bullet --set sim.scene=configs/scenes/step_obstacle.xml "
-                                 "--set sim.scene.obstacle.height=0.05 --set sim.scene.obstacle.") + tilt);
-    ASSERT_EQ(b.r.exit_code, 0) << b.r.err;
-    EXPECT_THAT(b.summary, HasSubstr("\"success\": true")) << tilt;
-  }
-}
+// The paper's experiments in Bullet: tests/wbc/test_paper_table.cpp (paper_table_bullet_tests).
 
 TEST(BulletContactWrench, SwingFootReadsNoGroundForce) {
   GraphRun b = run("walk_impedance.xml", "swing_wrench", "--set sim.backend=bullet", true);

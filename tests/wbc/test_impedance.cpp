@@ -1,12 +1,14 @@
 // The impedance compensator alone (eq. 1-3): the filter's step response against the closed-form
 // solution, the plan passing unchanged below the contact thresholds and before half the swing,
 // the modification while in contact, its reset in support.
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "impedance_filter.hpp"
 #include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
 #include "support/component_harness.hpp"
+#include "wbc/parameter.hpp"
 #include "support/test_util.hpp"
 
 using namespace wbc;
@@ -42,7 +44,8 @@ struct Compensator : ComponentHarness {
   ContactWrenches contact;
   Support support;
   SwingFootReference plan;
-  Compensator() : ComponentHarness("ImpedanceCompensator", WBC_TEST_PLUGIN_DIR) {
+  explicit Compensator(bool hold = true) : ComponentHarness("ImpedanceCompensator", WBC_TEST_PLUGIN_DIR) {
+    EXPECT_EQ(assign_param(*io.find_param("hold"), "hold", hold ? "true" : "false"), "");
     wire("contact", &contact);
     wire("support", &support);
     wire("plan", &plan);
@@ -56,6 +59,18 @@ struct Compensator : ComponentHarness {
     component->configure();
   }
   const SwingFootReference& out() const { return output<SwingFootReference>("swing_ref"); }
+  const Support& task_support() const { return output<Support>("task_support"); }
+  // The right sole turned by roll, pitch (rad) from flat, turning at rate (rad/s) about x, y.
+  void sole(double roll, double pitch, double roll_rate, double pitch_rate) {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+    contact.foot[1].sole_quat = {q.w(), q.x(), q.y(), q.z()};
+    contact.foot[1].sole_ang_vel = {roll_rate, pitch_rate, 0};
+  }
+  void touch(double fz) {
+    contact.foot[1].force = {0, 0, fz};
+    contact.foot[1].contact = true;
+  }
 };
 
 bool same(const SwingFootReference& a, const SwingFootReference& b) {
@@ -84,7 +99,7 @@ TEST(ImpedanceCompensator, ContactBeforeHalfTheSwingIsIgnored) {
 }
 
 TEST(ImpedanceCompensator, ContactRaisesTheReferenceByTheImpedanceAndResetsInSupport) {
-  Compensator c;
+  Compensator c(false);  // the paper's compensator: the foot stays a swing foot
   c.plan.phase = 0.7;
   // A push up under the sole centre.
   c.contact.foot[1].force = {0, 0, 200};
@@ -115,7 +130,7 @@ TEST(ImpedanceCompensator, ContactRaisesTheReferenceByTheImpedanceAndResetsInSup
 }
 
 TEST(ImpedanceCompensator, TorqueAboutTheSoleTiltsTheFoot) {
-  Compensator c;
+  Compensator c(false);
   c.plan.phase = 0.9;
   c.contact.foot[1].torque = {0, -20, 0};  // a push under the toe pitches the foot toe-up
   c.contact.foot[1].contact = true;
@@ -124,6 +139,92 @@ TEST(ImpedanceCompensator, TorqueAboutTheSoleTiltsTheFoot) {
   const double pitch = 2 * std::atan2(o.quat[2], o.quat[0]);
   EXPECT_LT(pitch, -0.05);
   EXPECT_LT(o.ang_vel[1], 0);
+}
+
+// The held landing (impedance.hold, the default).
+TEST(ImpedanceCompensator, AFootInContactIsHeldInSupportPressedAndDamped) {
+  Compensator c;
+  c.plan.phase = 0.7;
+  c.tick(0);
+  EXPECT_FALSE(c.task_support().in_support[1]);  // no contact yet: the plan's support
+  EXPECT_EQ(c.task_support().min_force[1], 0);
+  c.touch(200);
+  c.tick(1);
+  const Support& s = c.task_support();
+  EXPECT_TRUE(s.in_support[0] && s.in_support[1]);
+  EXPECT_EQ(s.phase, SupportPhase::Double);
+  EXPECT_EQ(s.min_force[1], 40.0);  // impedance.hold_force
+  EXPECT_EQ(s.damping[1], 60.0);    // impedance.hold_damping
+  EXPECT_EQ(s.min_force[0], 0.0);
+}
+
+TEST(ImpedanceCompensator, AHeldFootSettlingOntoTheGroundStaysHeld) {
+  // Heel first (toe up 3°) and rolling flat: turning toward the orientation it was to land with.
+  Compensator c;
+  c.plan.phase = 0.7;
+  c.touch(200);
+  for (int k = 0; k < 30; ++k) {
+    const double pitch = -0.05 + 0.0015 * k;
+    c.sole(0, pitch, 0, 1.5);
+    c.tick(k);
+    EXPECT_TRUE(c.task_support().in_support[1]) << k;
+  }
+}
+
+TEST(ImpedanceCompensator, AHeldFootTurningAwayOnAnEdgeIsLetGo) {
+  // Rolling away from flat past hold_tilt (1°): an edge of a tilted surface.
+  for (int axis = 0; axis < 2; ++axis) {
+    Compensator c;
+    c.plan.phase = 0.7;
+    c.touch(200);
+    c.sole(0, 0, 0, 0);
+    c.tick(0);
+    ASSERT_TRUE(c.task_support().in_support[1]);
+    int k = 1;
+    for (double angle = 0.002; angle < 0.04 && c.task_support().in_support[1]; angle += 0.002, ++k) {
+      if (axis == 0) c.sole(angle, 0, 2.0, 0);
+      else c.sole(0, -angle, 0, -2.0);
+      c.tick(k);
+      if (angle < 0.0174) EXPECT_TRUE(c.task_support().in_support[1]) << axis << " " << angle;
+    }
+    EXPECT_FALSE(c.task_support().in_support[1]) << axis;  // let go past 1°
+    EXPECT_EQ(c.task_support().min_force[1], 0) << axis;
+    // It stays let go for the rest of the swing, with the impedance-modified reference.
+    c.sole(0, 0, 0, 0);
+    c.tick(k);
+    EXPECT_FALSE(c.task_support().in_support[1]) << axis;
+    EXPECT_GT(c.out().pos[2], c.plan.pos[2]) << axis;
+  }
+}
+
+TEST(ImpedanceCompensator, TheFootThatLandedStaysPressedThroughTheDoubleSupport) {
+  Compensator c;
+  c.plan.phase = 0.9;
+  c.tick(0);
+  // The plan puts the right foot down: double support, no swing foot.
+  c.support.in_support = {true, true};
+  c.plan.foot = -1;
+  c.tick(1);
+  EXPECT_EQ(c.task_support().min_force[1], 40.0);
+  EXPECT_EQ(c.task_support().min_force[0], 0.0);
+  // The left foot lifts: the right one is the stance foot, no floor any more.
+  c.support.in_support = {false, true};
+  c.plan.foot = 0;
+  c.plan.phase = 0.1;
+  c.tick(2);
+  EXPECT_EQ(c.task_support().min_force[1], 0.0);
+  EXPECT_EQ(c.task_support().min_force[0], 0.0);
+}
+
+TEST(ImpedanceCompensator, WithoutHoldTheSupportIsThePlans) {
+  Compensator c(false);
+  c.plan.phase = 0.7;
+  c.touch(200);
+  for (int k = 0; k < 20; ++k) {
+    c.tick(k);
+    EXPECT_FALSE(c.task_support().in_support[1]) << k;
+    EXPECT_EQ(c.task_support().min_force[1], 0.0) << k;
+  }
 }
 
 }  // namespace

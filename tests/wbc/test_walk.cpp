@@ -165,58 +165,32 @@ Walk obstacle(const std::string& name, const std::string& graph, double height) 
                    false);
 }
 
-TEST(Obstacle, WithImpedanceFiveCentimetres) {
-  Walk w = obstacle("imp5", "walk_impedance.xml", 0.05);
-  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
-  EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
-  EXPECT_GE(summary_number(w.summary, "impedance_contacts_detected"), 1);
+TEST(Obstacle, BothControllersRecoverFromAStepDownOfAnyDepthToFiveCentimetres) {
+  // configs/scenes/step_down.xml: the right foot's first landing is lower than planned, and the
+  // next right step climbs out of the pit (its swing starts with the leg stretched: the task
+  // set's joint-limit bounds keep the knee off its stop).
+  for (const char* graph : {"walk_qp_only.xml", "walk_impedance.xml"})
+    for (double depth : {0.005, 0.01, 0.02, 0.03, 0.05}) {
+      Walk w = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph,
+                         std::string("step_down_") + graph + std::to_string(depth),
+                         "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=" + std::to_string(-depth),
+                         false);
+      ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+      EXPECT_THAT(w.summary, HasSubstr("\"success\": true")) << graph << " " << depth;
+    }
 }
 
-TEST(Obstacle, WithImpedanceFiveCentimetresTilted) {
-  // 5 cm boxes tilted ±20° about x and −20° about y. +10° and +20° about y fall since the
-  // compensator reads the contact wrench (README "Obstacle sweeps"; issue #13).
-  for (const char* tilt : {"tilt_x_deg=20", "tilt_x_deg=-20", "tilt_y_deg=-20"}) {
-    auto dir = temp_dir(std::string("tilt_") + tilt);
-    RunResult r = run_command("cd " + kRoot + " && " + kHost +
-                              " configs/graphs/walk_impedance.xml --quiet --set sim.scene=configs/scenes/step_obstacle.xml"
-                              " --set sim.scene.obstacle.height=0.05 --set sim.scene.obstacle." + tilt +
-                              " --summary " + (dir / "s.json").string());
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_THAT(read_file(dir / "s.json"), HasSubstr("\"success\": true")) << tilt;
+TEST(Obstacle, TouchdownGuardExtendsALateFootUntilItTouches) {
+  // With the guard the foot keeps descending below the plan until it touches (README "Step-down").
+  for (double depth : {0.01, 0.02}) {
+    Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "td_guard" + std::to_string(depth),
+                        "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=" + std::to_string(-depth),
+                        false);
+    ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
+    EXPECT_THAT(td.summary, HasSubstr("\"success\": true")) << depth;
+    EXPECT_GE(summary_number(td.summary, "touchdown_extensions"), 1) << depth;
+    EXPECT_GT(summary_number(td.summary, "touchdown_longest_extension_m"), depth - 0.005) << depth;
   }
-}
-
-TEST(Obstacle, QpOnlyThreeCentimetres) {
-  // The baseline's margin with the default weights (see README "Obstacle sweeps").
-  Walk w = obstacle("qp3", "walk_qp_only.xml", 0.03);
-  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
-  EXPECT_THAT(w.summary, HasSubstr("\"success\": true"));
-}
-
-TEST(Obstacle, QpOnlyFourCentimetresWithTheStifferDoubleSupport) {
-  // The paper's baseline margin: 4 cm overcome, 5 cm not, with the angular momentum weight
-  // doubled in double support only (tasks.w_angmom_double=4; README "Obstacle sweeps").
-  for (double h : {0.04, 0.05}) {
-    Walk w = run_graph(kRoot, kHost, "configs/graphs/walk_qp_only.xml", "obstacle_qp_ds" + std::to_string(h),
-                       "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=" +
-                           std::to_string(h) + " --set tasks.w_angmom_double=4",
-                       false);
-    ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
-    EXPECT_THAT(w.summary, HasSubstr(h < 0.045 ? "\"success\": true" : "\"success\": false")) << h;
-  }
-}
-
-TEST(Obstacle, TouchdownGuardOvercomesAStepDownThePaperControllerFallsOn) {
-  // 1.5 cm lower than planned: walk_impedance falls (README "Step-down"); with the touchdown
-  // guard the foot keeps descending until it touches.
-  const std::string pit = "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=-0.015";
-  Walk imp = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "td_imp", pit, false);
-  Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "td_guard", pit, false);
-  ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
-  EXPECT_THAT(imp.summary, HasSubstr("\"success\": false"));
-  EXPECT_THAT(td.summary, HasSubstr("\"success\": true"));
-  EXPECT_GE(summary_number(td.summary, "touchdown_extensions"), 1);
-  EXPECT_GT(summary_number(td.summary, "touchdown_longest_extension_m"), 0.015);
 }
 
 TEST(Obstacle, TouchdownGuardKeepsThePapersExperiment) {
@@ -225,17 +199,6 @@ TEST(Obstacle, TouchdownGuardKeepsThePapersExperiment) {
                       "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0.05", false);
   ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
   EXPECT_THAT(td.summary, HasSubstr("\"success\": true"));
-}
-
-TEST(Obstacle, StepDownOneCentimetre) {
-  // configs/scenes/step_down.xml: the right foot's first landing is 1 cm lower than planned.
-  // Both controllers recover (deeper pits: README "Step-down").
-  for (const char* graph : {"walk_qp_only.xml", "walk_impedance.xml"}) {
-    Walk w = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph, std::string("step_down_") + graph,
-                       "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=-0.01", false);
-    ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
-    EXPECT_THAT(w.summary, HasSubstr("\"success\": true")) << graph;
-  }
 }
 
 TEST(Obstacle, ImpedanceSoftensTheLanding) {
@@ -303,21 +266,6 @@ TEST(Landings, EveryTouchdownIsMeasured) {
   EXPECT_GT(summary_number(w.summary, "landing_peak_over_weight_max"), 0.5);
   EXPECT_GE(summary_number(w.summary, "landing_contact_losses_total"), 0);
   EXPECT_GT(summary_number(w.summary, "landing_slip_max_m"), 0);
-}
-
-// The held landing (impedance.hold with contact damping): a foot that meets a flat box early is
-// held in support, pressed with hold_force, its rebound damped: no contact loss, a soft peak.
-TEST(Landings, HeldLandingOnFlatBoxesIsSoft) {
-  for (double h : {0.03, 0.05}) {
-    Walk w = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "held" + std::to_string(h),
-                       "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=" +
-                           std::to_string(h) + " --set impedance.hold=true --set tasks.contact_damping=60",
-                       false);
-    ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
-    EXPECT_THAT(w.summary, HasSubstr("\"success\": true")) << h;
-    EXPECT_EQ(summary_number(w.summary, "landing_contact_losses_total"), 0) << h;
-    EXPECT_LE(summary_number(w.summary, "landing_peak_over_weight_max"), 1.5) << h;
-  }
 }
 
 TEST(Walk, Deterministic) {
@@ -424,6 +372,42 @@ TEST(Planner, SwingTrajectoryIsC2) {
   EXPECT_LT(worst_v, 1e-5);
   EXPECT_LT(worst_a, 1e-3);
   EXPECT_LT(worst_jump, 1e-3);  // no acceleration step, also at mid-swing
+}
+
+TEST(Planner, HeelStrikePitchIsC2AndFlatAtBothEnds) {
+  SwingTrajectory s;
+  const double T = 0.56, heel = 4.0 * M_PI / 180;
+  s.plan(Eigen::Vector3d(0.1, 0.09, 0), Eigen::Vector3d(0.8, 0.09, 0), T, 0.12, -0.1, heel);
+  double th, w, a;
+  s.eval_pitch(0, th, w, a);
+  EXPECT_EQ(th, 0);
+  s.eval_pitch(0.3 * T, th, w, a);  // flat until 40 % of the swing
+  EXPECT_EQ(th, 0);
+  s.eval_pitch(0.75 * T, th, w, a);  // toe up by heel_pitch at 75 %
+  EXPECT_NEAR(th, heel, 1e-12);
+  EXPECT_NEAR(w, 0, 1e-12);
+  s.eval_pitch(T, th, w, a);  // flat again at the planned touchdown
+  EXPECT_NEAR(th, 0, 1e-12);
+  EXPECT_NEAR(w, 0, 1e-12);
+  EXPECT_NEAR(a, 0, 1e-9);
+  const double h = 1e-6;
+  double worst_w = 0, worst_a = 0, max_th = 0;
+  for (double t = h; t <= T; t += 1e-3) {
+    double tm, wm, am, tp, wp, ap;
+    s.eval_pitch(t - h, tm, wm, am);
+    s.eval_pitch(t + h, tp, wp, ap);
+    s.eval_pitch(t, th, w, a);
+    worst_w = std::max(worst_w, std::fabs((tp - tm) / (2 * h) - w));
+    worst_a = std::max(worst_a, std::fabs((wp - wm) / (2 * h) - a));
+    max_th = std::max(max_th, th);
+  }
+  EXPECT_LT(worst_w, 1e-6);
+  EXPECT_LT(worst_a, 1e-3);
+  EXPECT_NEAR(max_th, heel, 1e-9);  // never more than heel_pitch
+  // No heel pitch: flat all the way.
+  s.plan(Eigen::Vector3d(0.1, 0.09, 0), Eigen::Vector3d(0.8, 0.09, 0), T, 0.12, -0.1, 0);
+  s.eval_pitch(0.75 * T, th, w, a);
+  EXPECT_EQ(th, 0);
 }
 
 }  // namespace

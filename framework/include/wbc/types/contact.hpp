@@ -15,6 +15,10 @@ struct FootContactEstimate {
   std::array<double, 3> force{};   // ground on foot, sole frame (z up out of the sole), N
   std::array<double, 3> torque{};  // about the sole centre, sole frame, N m
   bool contact = false;            // over the contact thresholds, confirmed over a few ticks
+  // The sole's measured motion (from q, v through the model): orientation (w, x, y, z) and
+  // angular velocity, world frame; how a landing foot turns tells an edge from a flat contact.
+  std::array<double, 4> sole_quat{1, 0, 0, 0};
+  std::array<double, 3> sole_ang_vel{};
 };
 
 struct ContactWrenches {

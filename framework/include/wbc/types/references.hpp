@@ -28,6 +28,9 @@ struct Support {
   // Smallest normal force (N) the task set plans on each support foot: a foot held in support
   // after an early landing is pressed onto the ground instead of resting there unloaded.
   std::array<double, 2> min_force{0, 0};
+  // Extra velocity damping k of a support foot's contact rows, J ξ̈ + J̇ ξ̇ = −k J ξ̇ (1/s), on top
+  // of the task set's contact_damping: a held foot's landing velocity is taken out.
+  std::array<double, 2> damping{0, 0};
 };
 
 struct SwingFootReference {
@@ -36,6 +39,7 @@ struct SwingFootReference {
   std::array<double, 3> pos{}, vel{}, acc{};
   std::array<double, 4> quat{1, 0, 0, 0};
   std::array<double, 3> ang_vel{}, ang_acc{};
+  std::array<double, 4> touchdown_quat{1, 0, 0, 0};  // the orientation it is to land with
 };
 
 // What the task set reports each tick (for logs): measured and reference CoM, contact forces.
@@ -68,13 +72,16 @@ template <>
 struct wbc::PortTraits<wbc::Support> {
   static constexpr const char* name = "Support";
   static void columns(const wbc::Support&, std::vector<std::string>& c) {
-    for (const char* n : {"phase", "left_support", "right_support", "step"}) c.push_back(n);
+    for (const char* n : {"phase", "left_support", "right_support", "step", "left_min_force", "right_min_force"})
+      c.push_back(n);
   }
   static void write(const wbc::Support& s, double* o) {
     o[0] = static_cast<double>(s.phase);
     o[1] = s.in_support[0];
     o[2] = s.in_support[1];
     o[3] = s.step;
+    o[4] = s.min_force[0];
+    o[5] = s.min_force[1];
   }
 };
 

@@ -1,0 +1,127 @@
+// The paper's table under ONE default configuration (no parameter set per experiment), built
+// twice: for MuJoCo (paper_table_tests) and for Bullet (paper_table_bullet_tests, WBC_TEST_BULLET).
+// configs/scenes/step_obstacle.xml puts a box under the right foot's first landing, unknown to the
+// controller. README "The paper's table".
+#include "support/test_util.hpp"
+
+using namespace wbc;
+using namespace wbc::test;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+#ifdef WBC_TEST_BULLET
+#define PAPER_TABLE PaperTableBullet
+const std::string kBackend = "bullet";
+constexpr double kPeakLimit = 2.0;  // the landing peak target (× weight) in Bullet
+#else
+#define PAPER_TABLE PaperTable
+const std::string kBackend = "mujoco";
+constexpr double kPeakLimit = 1.5;  // in MuJoCo
+#endif
+
+struct Box {
+  double height, tilt_x_deg, tilt_y_deg;
+};
+
+std::string label(const Box& b) {
+  char s[64];
+  std::snprintf(s, sizeof s, "%.0f cm, %+.0f° x, %+.0f° y", b.height * 100, b.tilt_x_deg, b.tilt_y_deg);
+  return s;
+}
+
+GraphRun on_box(const std::string& graph, const Box& b, const std::string& extra = "") {
+  char name[96];
+  std::snprintf(name, sizeof name, "table_%s_%s_%.0f_%.0f_%.0f%s", kBackend.c_str(), graph.c_str(), b.height * 1000,
+                b.tilt_x_deg, b.tilt_y_deg, extra.empty() ? "" : "_x");
+  char args[256];
+  std::snprintf(args, sizeof args,
+                "--set sim.backend=%s --set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=%g "
+                "--set sim.scene.obstacle.tilt_x_deg=%g --set sim.scene.obstacle.tilt_y_deg=%g",
+                kBackend.c_str(), b.height, b.tilt_x_deg, b.tilt_y_deg);
+  return run_graph(kRoot, kHost, "configs/graphs/" + graph + ".xml", name, args + extra, false);
+}
+
+bool succeeded(const GraphRun& g) { return g.summary.find("\"success\": true") != std::string::npos; }
+
+}  // namespace
+
+TEST(PAPER_TABLE, QpOnlyOvercomesFourCentimetresNotFive) {
+  for (const Box& b : {Box{0.04, 0, 0}, Box{0.05, 0, 0}}) {
+    GraphRun g = on_box("walk_qp_only", b);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_EQ(succeeded(g), b.height < 0.045) << label(b);
+  }
+}
+
+TEST(PAPER_TABLE, QpOnlyOvercomesSlightlyTiltedBoxes) {
+  // The paper: 4 cm tilted 1° about both axes; 3 cm up to 9° about x and 8° about y.
+  for (const Box& b : {Box{0.04, 1, 1}, Box{0.03, 9, 8}}) {
+    GraphRun g = on_box("walk_qp_only", b);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << label(b);
+  }
+}
+
+TEST(PAPER_TABLE, ImpedanceOvercomesFiveCentimetresFlatAndTiltedTwentyDegrees) {
+  // +20° about y is the hardest: the box's near edge stands 10 cm up.
+  for (const Box& b : {Box{0.05, 0, 0}, Box{0.05, 20, 0}, Box{0.05, -20, 0}, Box{0.05, 0, -20}, Box{0.05, 0, 20}}) {
+    GraphRun g = on_box("walk_impedance", b);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << label(b);
+    EXPECT_GE(summary_number(g.summary, "impedance_contacts_detected"), 1) << label(b);
+  }
+}
+
+TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
+  // The foot meets the box early, heel first (planner.heel_pitch), and is held in support
+  // (impedance.hold): every landing of the walk stays under the peak target.
+  for (double h : {0.02, 0.03, 0.04, 0.05}) {
+    GraphRun g = on_box("walk_impedance", Box{h, 0, 0});
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << h;
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), kPeakLimit) << h;
+#ifndef WBC_TEST_BULLET
+    // Bullet's heel rebounds for 3 ms on the 5 cm box (README "The paper's table").
+    EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << h;
+#endif
+    std::printf("%s %.0f cm box: peak %.2f x weight, %g contact losses, slip %.1f mm\n", kBackend.c_str(), h * 100,
+                summary_number(g.summary, "landing_peak_over_weight_max"),
+                summary_number(g.summary, "landing_contact_losses_total"),
+                1000 * summary_number(g.summary, "landing_slip_max_m"));
+  }
+}
+
+TEST(PAPER_TABLE, TwentyFlatStepsLandAtLessThanOnePointOneOneWeights) {
+  for (const char* graph : {"walk_qp_only", "walk_impedance"}) {
+    GraphRun g = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph + ".xml",
+                           "table_flat20_" + kBackend + graph, "--set sim.backend=" + kBackend + " --set planner.steps=20",
+                           false);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << graph;
+    EXPECT_EQ(summary_number(g.summary, "steps_completed"), 20) << graph;
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), 1.11) << graph;
+    EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << graph;
+  }
+}
+
+TEST(PAPER_TABLE, HoldsWithANoisyBiasedSensor) {
+  // Item 2 of issue #13: F/T noise σ = 2 N / 0.2 N·m and a 3 N / 0.3 N·m bias on every axis.
+  const std::string noise = " --set sim.ft_noise=2,0.2 --set sim.ft_bias=3,0.3 --set sim.seed=5";
+  struct Case {
+    const char* graph;
+    Box box;
+    bool overcome;
+  };
+  for (const Case& c : {Case{"walk_qp_only", {0.04, 0, 0}, true}, Case{"walk_qp_only", {0.05, 0, 0}, false},
+                        Case{"walk_qp_only", {0.04, 1, 1}, true}, Case{"walk_qp_only", {0.03, 9, 8}, true},
+                        Case{"walk_impedance", {0.05, 0, 0}, true}, Case{"walk_impedance", {0.05, 20, 0}, true},
+                        Case{"walk_impedance", {0.05, -20, 0}, true}, Case{"walk_impedance", {0.05, 0, -20}, true},
+                        Case{"walk_impedance", {0.05, 0, 20}, true}}) {
+    GraphRun g = on_box(c.graph, c.box, noise);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_EQ(succeeded(g), c.overcome) << c.graph << " " << label(c.box);
+  }
+}

@@ -1,0 +1,103 @@
+// The task set alone on a hand-made robot state: the joint-limit bounds on ξ̈ and the joints'
+// viscous damping in the torque map τ = T x + t (eq. 9).
+#include <cmath>
+
+#include "support/component_harness.hpp"
+#include "support/test_util.hpp"
+#include "wbc/model/robot_description.hpp"
+#include "wbc/parameter.hpp"
+#include "wbc/types/contact.hpp"
+#include "wbc/types/qp.hpp"
+#include "wbc/types/references.hpp"
+#include "wbc/types/robot_state.hpp"
+
+using namespace wbc;
+using namespace wbc::test;
+
+namespace {
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+
+struct TaskSetRig : ComponentHarness {
+  RobotDescription robot = load_robot_description(kRoot + "/configs/robots/humanoid28.xml");
+  RobotState state;
+  CentroidalReference com_ref;   // invalid: hold the initial CoM
+  Support support;               // invalid: both feet in support
+  SwingFootReference swing;      // no swing foot
+  ContactWrenches contact;       // no estimate yet
+  explicit TaskSetRig(const std::string& set = "") : ComponentHarness("TaskSet", WBC_TEST_PLUGIN_DIR) {
+    EXPECT_EQ(assign_param(*io.find_param("robot"), "robot", kRoot + "/configs/robots/humanoid28.xml"), "");
+    if (!set.empty()) {
+      const auto eq = set.find('=');
+      EXPECT_EQ(assign_param(*io.find_param(set.substr(0, eq)), set.substr(0, eq), set.substr(eq + 1)), "");
+    }
+    state.nj = static_cast<int>(robot.joints.size());
+    for (int i = 0; i < 3; ++i) state.base_pos[i] = robot.q_stand[i];
+    for (int i = 0; i < 4; ++i) state.base_quat[i] = robot.q_stand[3 + i];
+    for (int j = 0; j < state.nj; ++j) state.q[j] = robot.q_stand[robot.joints[j].qadr];
+    wire("state", &state);
+    wire("com_ref", &com_ref);
+    wire("support", &support);
+    wire("swing_ref", &swing);
+    wire("contact", &contact);
+    component->configure();
+  }
+  int joint(const std::string& name) const {
+    for (int j = 0; j < state.nj; ++j)
+      if (robot.joints[j].name == name) return j;
+    return -1;
+  }
+  const QpProblem& problem() const { return output<QpProblem>("problem"); }
+};
+
+}  // namespace
+
+TEST(TaskSet, AJointAtItsLimitIsNotDrivenFurtherIn) {
+  TaskSetRig rig;
+  const int knee = rig.joint("right_knee");
+  ASSERT_GE(knee, 0);
+  const JointDesc& jd = rig.robot.joints[knee];
+  const int r = jd.vadr;
+  // At the stand pose, still: far from the limits, loose bounds on both sides.
+  rig.tick(0);
+  const double T = 0.1;  // tasks.limit_horizon
+  const double q0 = rig.state.q[knee];
+  EXPECT_NEAR(rig.problem().lb[r], 2 * (jd.lower - q0) / (T * T), 1e-9);
+  EXPECT_NEAR(rig.problem().ub[r], 2 * (jd.upper - q0) / (T * T), 1e-9);
+  EXPECT_LT(rig.problem().lb[r], -10);
+  // Stretched onto its lower stop (0, straight) and still extending: q̈ must be positive.
+  rig.state.q[knee] = jd.lower;
+  rig.state.qd[knee] = -1.0;
+  rig.tick(1);
+  EXPECT_NEAR(rig.problem().lb[r], 2 * (0 - (-1.0) * T) / (T * T), 1e-9);  // 200 rad/s²: brake
+  EXPECT_GT(rig.problem().lb[r], 0);
+  EXPECT_LE(rig.problem().lb[r], rig.problem().ub[r]);
+  // Racing toward it from inside: the bound brakes before the stop is reached.
+  rig.state.q[knee] = 0.2;
+  rig.state.qd[knee] = -4;
+  rig.tick(2);
+  EXPECT_NEAR(rig.problem().lb[r], 2 * (0 - 0.2 + 0.4) / (T * T), 1e-9);
+  EXPECT_GT(rig.problem().lb[r], 0);
+}
+
+TEST(TaskSet, NoLimitsWithAZeroHorizon) {
+  TaskSetRig rig("limit_horizon=0");
+  const int knee = rig.joint("right_knee");
+  rig.state.q[knee] = 0;
+  rig.state.qd[knee] = -1;
+  rig.tick(0);
+  EXPECT_TRUE(std::isinf(rig.problem().lb[rig.robot.joints[knee].vadr]));
+}
+
+TEST(TaskSet, TheTorqueMapCarriesTheJointsDamping) {
+  TaskSetRig with, without("damping_compensation=false");
+  for (TaskSetRig* rig : {&with, &without})
+    for (int j = 0; j < rig->state.nj; ++j) rig->state.qd[j] = 0.5 + 0.1 * j;
+  with.tick(0);
+  without.tick(0);
+  for (int j = 0; j < with.state.nj; ++j) {
+    const double d = with.robot.joints[j].damping;
+    EXPECT_NEAR(with.problem().t[j] - without.problem().t[j], d * with.state.qd[j], 1e-9) << with.robot.joints[j].name;
+  }
+  EXPECT_GT(with.robot.joints[with.joint("right_knee")].damping, 0);
+}
