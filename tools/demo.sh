@@ -2,7 +2,8 @@
 # Installs what is missing, builds, and runs the main demo: the paper's controller
 # (configs/graphs/walk_impedance.xml) walking onto and off a 5 cm box it does not know about,
 # then the same scene on 4 cm with and without the compensator for the paper's figures.
-# Writes out/demo/summary.json, out/demo/log/, out/demo/walk_overview.png and out/demo/figures/.
+# Writes out/demo/summary.json, out/demo/log/, out/demo/walk_overview.png and out/demo/figures/, and
+# prints the 5 cm run's landing metrics.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install_deps.sh
@@ -17,6 +18,18 @@ for c in qp_only impedance; do
   build/bin/wbc_host "configs/graphs/walk_$c.xml" "${scene[@]}" --set sim.scene.obstacle.height=0.04 \
     --quiet --log "out/demo/obstacle4cm_$c" --summary "out/demo/obstacle4cm_$c.json"
 done
-/usr/bin/python3 tools/paper_figures.py out/demo/obstacle4cm_qp_only out/demo/obstacle4cm_impedance -o out/demo/figures
+/usr/bin/python3 tools/paper_figures.py out/demo/obstacle4cm_qp_only out/demo/obstacle4cm_impedance -o out/demo/figures \
+  --summaries out/demo/obstacle4cm_qp_only.json out/demo/obstacle4cm_impedance.json
 grep -E '"(success|steps_completed|base_final_pos|realtime_factor)"' out/demo/summary.json
+# The landing metrics of the 5 cm run (README "Soft landing"): one line per touchdown.
+/usr/bin/python3 -c '
+import json
+s = json.load(open("out/demo/summary.json"))
+for l in s["landings"]:
+    print("landing %-5s step %d: planned %s s, contact %s s, peak %.2f x weight, %d contact losses, slip %.1f mm" % (
+        l["foot"], l["step"], l["planned_time_s"], l["contact_time_s"], l["peak_fz_over_weight"] or 0,
+        l["contact_losses"], 1000 * (l["slip_m"] or 0)))
+print("landing peak max %.2f x weight, contact losses %d, slip max %.1f mm" % (s["landing_peak_over_weight_max"],
+      s["landing_contact_losses_total"], 1000 * s["landing_slip_max_m"]))'
+
 echo "summary: out/demo/summary.json, logs: out/demo/log/, figures: out/demo/walk_overview.png, out/demo/figures/"

@@ -3,12 +3,17 @@
 directories of the same scenario: one of walk_qp_only.xml, one of walk_impedance.xml.
 
     /usr/bin/python3 tools/paper_figures.py QP_ONLY_LOG IMPEDANCE_LOG [--foot right] [-o OUT]
+        [--summaries QP_ONLY.json IMPEDANCE.json]
 
-Writes OUT/fig4_contact_force.png (the foot's F/T z with and without impedance),
-OUT/fig5_swing_z.png (swing-sole z position, velocity, acceleration: actual, planned, modified),
-OUT/fig6_foot_roll.png (sole roll angle, rate, acceleration) and OUT/table.md (energy
-sum |tau . qd| dt over the run and peak F/T z force per controller).
+Compare where both succeed (the paper: the 4 cm box). Writes OUT/fig4_contact_force.png (the foot's
+F/T z with and without impedance, the robot's weight as a line, the foot's stance phases shaded and
+double support labelled), OUT/fig5_swing_z.png (swing-sole z position, velocity, acceleration:
+actual, planned, modified), OUT/fig6_foot_roll.png (sole roll angle, rate, acceleration: both runs,
+and the impedance run's planned and modified roll) and OUT/table.md (energy sum |tau . qd| dt over
+the run and peak F/T z force per controller; with --summaries, the runs' landing metrics too).
 """
+import json
+import math
 import argparse
 import os
 import sys
@@ -41,12 +46,35 @@ def energy(sim):
     return e
 
 
+def support_spans(sup, foot):
+    """(start, end, double) intervals where `foot` is in support in planner.support."""
+    spans, start, dbl = [], None, False
+    t = sup["time"]
+    for i in range(len(t)):
+        on = sup[foot + "_support"][i] > 0.5
+        both = sup["left_support"][i] > 0.5 and sup["right_support"][i] > 0.5
+        if on and start is None:
+            start, dbl = t[i], both
+        elif start is not None and (not on or both != dbl):
+            spans.append((start, t[i], dbl))
+            start, dbl = (t[i], both) if on else (None, False)
+    if start is not None:
+        spans.append((start, t[-1], dbl))
+    return spans
+
+
+def roll_of(qw, qx, qy, qz):
+    return [math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)) for w, x, y, z in zip(qw, qx, qy, qz)]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("qp_only_log")
     ap.add_argument("impedance_log")
     ap.add_argument("--foot", default="right", choices=["left", "right"])
     ap.add_argument("-o", "--out", default="out/figures")
+    ap.add_argument("--summaries", nargs=2, metavar=("QP_ONLY_JSON", "IMPEDANCE_JSON"),
+                    help="the runs' --summary files: their landing metrics go into table.md")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     f = a.foot
@@ -54,15 +82,24 @@ def main():
     st = {k: read(os.path.join(v, "tasks.status.csv")) for k, v in runs.items()}
     sim = {k: read(os.path.join(v, "sim.state.csv")) for k, v in runs.items()}
 
-    # Fig. 4: contact force of the foot.
+    # Fig. 4: contact force of the foot, its stance phases (the plan's) shaded, the weight as a line.
     fig, ax = plt.subplots(figsize=(9, 4))
+    sup = read(os.path.join(a.impedance_log, "planner.support.csv"))
+    for t0, t1, dbl in support_spans(sup, f):
+        ax.axvspan(t0, t1, color="0.75" if dbl else "0.9", lw=0)
+        if dbl:
+            ax.text(0.5 * (t0 + t1), 0.97, "DS", transform=ax.get_xaxis_transform(), ha="center", va="top", fontsize=7)
+    summaries = [json.load(open(p)) for p in a.summaries] if a.summaries else []
+    weight = next((x["robot_weight_n"] for x in summaries if "robot_weight_n" in x), None)
+    if weight:
+        ax.axhline(weight, color="k", ls=":", lw=1, label=f"weight {weight:.0f} N")
     for k, s in st.items():
         ax.plot(s["time"], s[f + "_fz"], label=k)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"{f} F/T z [N]")
     ax.grid(alpha=0.3)
     ax.legend()
-    ax.set_title("contact force")
+    ax.set_title(f"contact force ({f} foot's stance shaded, DS: double support)")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "fig4_contact_force.png"), dpi=90)
 
@@ -109,6 +146,11 @@ def main():
             elif label.startswith("roll acc"):
                 tr = derivative(sk["time"], derivative(sk["time"], tr))
             axis.plot(sk["time"], tr, label=k)
+        if label.startswith("roll [rad]"):
+            axis.plot(plan["time"], masked(roll_of(plan["qw"], plan["qx"], plan["qy"], plan["qz"])), "b--", lw=0.8,
+                      label="planned")
+            axis.plot(mod["time"], masked(roll_of(mod["qw"], mod["qx"], mod["qy"], mod["qz"])), "r", lw=0.8,
+                      label="modified")
         axis.set_ylabel(label)
         axis.grid(alpha=0.3)
         axis.legend(fontsize=8)
@@ -122,6 +164,12 @@ def main():
         out.write("|---|---|---|---|\n")
         for k in runs:
             out.write(f"| {k} | {energy(sim[k]):.1f} | {max(st[k][f + '_fz']):.0f} | {sim[k]['time'][-1]:.2f} |\n")
+        if summaries:
+            out.write("\n| controller | success | landing peak / weight, max | contact losses | slip, max [mm] |\n")
+            out.write("|---|---|---|---|---|\n")
+            for k, x in zip(runs, summaries):
+                out.write(f"| {k} | {x.get('success')} | {x.get('landing_peak_over_weight_max', float('nan')):.2f} | "
+                          f"{x.get('landing_contact_losses_total')} | {1000 * x.get('landing_slip_max_m', float('nan')):.1f} |\n")
     print(open(os.path.join(a.out, "table.md")).read())
 
 
