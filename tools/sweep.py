@@ -12,6 +12,13 @@ weight).
     /usr/bin/python3 tools/sweep.py --heights=-0.04,-0.03,-0.02,-0.01,0   # step-downs
     /usr/bin/python3 tools/sweep.py ... --set tasks.swing_kp=100 --set tasks.swing_kd=20
 
+Monte Carlo over random uneven courses (tools/uneven_course.py, seeds 1..N, each run
+--course-steps footsteps on OUT/courses/seed_S.xml): success rate and landing metrics per
+controller and backend in OUT/monte_carlo.csv, OUT/monte_carlo.md and OUT/monte_carlo.png.
+
+    /usr/bin/python3 tools/sweep.py --courses 100 --course-max-height 0.04 --course-max-tilt 10 \
+        --controllers qp_only,impedance --backends mujoco,bullet --out out/mc
+
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
 (walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + late-contact guard). Backends:
 mujoco, bullet (--backends mujoco,bullet).
@@ -28,6 +35,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import uneven_course  # noqa: E402
 GRAPHS = {"qp_only": "configs/graphs/walk_qp_only.xml", "impedance": "configs/graphs/walk_impedance.xml",
           "touchdown": "configs/graphs/walk_touchdown.xml"}
 
@@ -36,22 +45,22 @@ def floats(text):
     return [float(x) for x in text.split(",") if x.strip()]
 
 
-def run_one(host, job, extra, tmp):
-    h, tx, ty, ctrl, backend = job
-    summary = os.path.join(tmp, f"{ctrl}_{backend}_{h}_{tx}_{ty}.json")
-    cmd = [host, GRAPHS[ctrl], "--quiet", "--summary", summary, "--set", f"sim.backend={backend}"]
+def obstacle_sets(h, tx, ty):
+    """The --set options of one obstacle (h >= 0) or step-down (h < 0) run."""
     if h < 0:
-        cmd += ["--set", "sim.scene=configs/scenes/step_down.xml", "--set", f"sim.scene.ground_z={h}"]
-    else:
-        cmd += ["--set", "sim.scene=configs/scenes/step_obstacle.xml",
-                "--set", f"sim.scene.obstacle.height={h}",
-                "--set", f"sim.scene.obstacle.tilt_x_deg={tx}",
-                "--set", f"sim.scene.obstacle.tilt_y_deg={ty}"]
-    for s in extra:
+        return ["sim.scene=configs/scenes/step_down.xml", f"sim.scene.ground_z={h}"]
+    return ["sim.scene=configs/scenes/step_obstacle.xml", f"sim.scene.obstacle.height={h}",
+            f"sim.scene.obstacle.tilt_x_deg={tx}", f"sim.scene.obstacle.tilt_y_deg={ty}"]
+
+
+def run_one(host, key, ctrl, backend, sets, extra, tmp):
+    """One wbc_host run; returns its row: `key` (a dict of the run's coordinates) plus the summary's figures."""
+    summary = os.path.join(tmp, "_".join([ctrl, backend] + [str(v) for v in key.values()]) + ".json")
+    cmd = [host, GRAPHS[ctrl], "--quiet", "--summary", summary, "--set", f"sim.backend={backend}"]
+    for s in sets + extra:
         cmd += ["--set", s]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    row = {"height_m": h, "tilt_x_deg": tx, "tilt_y_deg": ty, "controller": ctrl, "backend": backend,
-           "exit_code": p.returncode}
+    row = dict(key, controller=ctrl, backend=backend, exit_code=p.returncode)
     if p.returncode != 0 or not os.path.exists(summary):
         row["error"] = (p.stderr.strip().splitlines() or ["?"])[-1]
         return row
@@ -133,6 +142,94 @@ def heatmap(rows, path):
     fig.savefig(path, dpi=90)
 
 
+def run_all(a, jobs, what):
+    """Runs (key, controller, backend, sets) jobs on a.jobs workers with a progress line."""
+    rows, t0 = [], time.time()
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as pool:
+        futures = [pool.submit(run_one, a.host, k, c, b, sets, a.set, tmp) for k, c, b, sets in jobs]
+        for i, f in enumerate(as_completed(futures), 1):
+            rows.append(f.result())
+            ok = sum(1 for r in rows if r.get("success"))
+            print(f"\r[{what}] {i}/{len(jobs)} runs, {ok} succeeded, {time.time() - t0:.0f} s", end="", file=sys.stderr)
+    print(file=sys.stderr)
+    return rows
+
+
+def write_csv(rows, path):
+    fields = sorted({k for r in rows for k in r}, key=lambda k: list(rows[0].keys()).index(k) if k in rows[0] else 99)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+
+
+def report_errors(rows, what):
+    errors = [r for r in rows if r.get("error")]
+    for r in errors:
+        where = ", ".join(f"{k}={v}" for k, v in r.items() if k in ("height_m", "tilt_x_deg", "tilt_y_deg", "seed"))
+        print(f"[{what}] error: {r['controller']} {r['backend']} {where}: {r['error']}", file=sys.stderr)
+    return 1 if errors else 0
+
+
+def monte_carlo(a, ctrls):
+    """Random courses, seeds 1..a.courses: every controller and backend on each."""
+    cdir = os.path.join(a.out, "courses")
+    os.makedirs(cdir, exist_ok=True)
+    jobs = []
+    for seed in range(1, a.courses + 1):
+        path = os.path.join(cdir, f"seed_{seed}.xml")
+        boxes = uneven_course.course(seed, a.course_steps, boxes=a.course_boxes, max_height=a.course_max_height,
+                                     min_height=min(0.01, a.course_max_height), max_tilt=a.course_max_tilt,
+                                     span=a.course_span)
+        with open(path, "w") as f:
+            f.write(uneven_course.scene_xml(boxes, f"tools/sweep.py --courses: seed {seed}"))
+        for c, b in itertools.product(ctrls, a.backends.split(",")):
+            jobs.append(({"seed": seed}, c, b, [f"sim.scene={os.path.abspath(path)}", f"planner.steps={a.course_steps}"]))
+    rows = run_all(a, jobs, "courses")
+    rows.sort(key=lambda r: (r["controller"], r["backend"], r["seed"]))
+    write_csv(rows, os.path.join(a.out, "monte_carlo.csv"))
+    groups = sorted({(r["controller"], r["backend"]) for r in rows})
+    med = lambda v: sorted(v)[len(v) // 2] if v else float("nan")  # noqa: E731
+    lines = [f"{a.courses} random courses (tools/uneven_course.py: {a.course_boxes} boxes, heights 0.01-"
+             f"{a.course_max_height:g} m, tilts up to {a.course_max_tilt:g} deg, {a.course_steps} steps)\n",
+             "| controller | backend | success rate | steps completed, median | landing peak / weight, median (max) "
+             "| contact losses, median | slip (mm), median |", "|---|---|---|---|---|---|---|"]
+    for g in groups:
+        rs = [r for r in rows if (r["controller"], r["backend"]) == g]
+        ok = sum(1 for r in rs if r.get("success"))
+        peaks = [r["landing_peak_over_weight_max"] for r in rs if r.get("landing_peak_over_weight_max") is not None]
+        losses = [r["landing_contact_losses_total"] for r in rs if r.get("landing_contact_losses_total") is not None]
+        slips = [1000 * r["landing_slip_max_m"] for r in rs if r.get("landing_slip_max_m") is not None]
+        steps = [r["steps_completed"] for r in rs if r.get("steps_completed") is not None]
+        lines.append(f"| {g[0]} | {g[1]} | {ok}/{len(rs)} ({100.0 * ok / len(rs):.0f} %) | {med(steps)} | "
+                     f"{med(peaks):.2f} ({max(peaks, default=float('nan')):.2f}) | {med(losses)} | {med(slips):.0f} |")
+    with open(os.path.join(a.out, "monte_carlo.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    names = [f"{c}\n{b}" for c, b in groups]
+    rates = [100.0 * sum(1 for r in rows if (r["controller"], r["backend"]) == g and r.get("success")) /
+             max(1, sum(1 for r in rows if (r["controller"], r["backend"]) == g)) for g in groups]
+    ax[0].bar(names, rates, color=["tab:blue" if g[0] == "qp_only" else "tab:orange" for g in groups])
+    ax[0].set_ylabel("success rate [%]")
+    ax[0].set_ylim(0, 100)
+    ax[0].set_title(f"{a.courses} random courses")
+    for g in groups:
+        rs = [r for r in rows if (r["controller"], r["backend"]) == g]
+        ax[1].plot([r["seed"] for r in rs], [r.get("landing_peak_over_weight_max") or float("nan") for r in rs],
+                   "o", ms=3, label=f"{g[0]} / {g[1]}")
+    ax[1].set_xlabel("course seed")
+    ax[1].set_ylabel("landing peak / weight, max over the walk")
+    ax[1].legend(fontsize=7)
+    ax[1].grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "monte_carlo.png"), dpi=90)
+    print(open(os.path.join(a.out, "monte_carlo.md")).read())
+    return report_errors(rows, "courses")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--heights", default="0,0.01,0.02,0.03,0.04,0.05")
@@ -144,6 +241,12 @@ def main():
     ap.add_argument("--out", default="out/sweep")
     ap.add_argument("--host", default=os.path.join(ROOT, "build/bin/wbc_host"))
     ap.add_argument("--set", action="append", default=[], help="NAME.PARAM=VALUE for every run")
+    ap.add_argument("--courses", type=int, default=0, help="Monte Carlo: this many random courses (seeds 1..N)")
+    ap.add_argument("--course-max-height", type=float, default=0.04, help="m")
+    ap.add_argument("--course-max-tilt", type=float, default=10.0, help="deg")
+    ap.add_argument("--course-boxes", type=int, default=10)
+    ap.add_argument("--course-steps", type=int, default=16)
+    ap.add_argument("--course-span", type=float, default=0.3, help="probability of a box under two footprints")
     a = ap.parse_args()
     ctrls = a.controllers.split(",")
     for c in ctrls:
@@ -151,31 +254,20 @@ def main():
             sys.exit(f"--controllers: unknown controller '{c}' (known: {', '.join(GRAPHS)})")
     if not os.path.exists(a.host):
         sys.exit(f"--host: {a.host} not found (build first)")
-    jobs = [j for j in itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls,
-                                         a.backends.split(",")) if j[0] >= 0 or (j[1] == 0 and j[2] == 0)]
     os.makedirs(a.out, exist_ok=True)
-    rows, t0 = [], time.time()
-    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as pool:
-        futures = [pool.submit(run_one, a.host, j, a.set, tmp) for j in jobs]
-        for i, f in enumerate(as_completed(futures), 1):
-            rows.append(f.result())
-            ok = sum(1 for r in rows if r.get("success"))
-            print(f"\r[sweep] {i}/{len(jobs)} runs, {ok} succeeded, {time.time() - t0:.0f} s", end="", file=sys.stderr)
-    print(file=sys.stderr)
+    if a.courses:
+        return monte_carlo(a, ctrls)
+    jobs = [({"height_m": h, "tilt_x_deg": tx, "tilt_y_deg": ty}, c, b, obstacle_sets(h, tx, ty))
+            for h, tx, ty, c, b in itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls,
+                                                     a.backends.split(",")) if h >= 0 or (tx == 0 and ty == 0)]
+    rows = run_all(a, jobs, "sweep")
     rows.sort(key=lambda r: (r["controller"], r["backend"], r["tilt_x_deg"], r["tilt_y_deg"], r["height_m"]))
-    fields = sorted({k for r in rows for k in r}, key=lambda k: list(rows[0].keys()).index(k) if k in rows[0] else 99)
-    with open(os.path.join(a.out, "sweep.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(rows, os.path.join(a.out, "sweep.csv"))
     with open(os.path.join(a.out, "margins.md"), "w") as f:
         f.write(margins(rows))
     heatmap(rows, os.path.join(a.out, "heatmap.png"))
-    errors = [r for r in rows if r.get("error")]
-    for r in errors:
-        print(f"[sweep] error: {r['controller']} {r['backend']} h={r['height_m']}: {r['error']}", file=sys.stderr)
     print(open(os.path.join(a.out, "margins.md")).read())
-    return 1 if errors else 0
+    return report_errors(rows, "sweep")
 
 
 if __name__ == "__main__":

@@ -125,3 +125,21 @@ TEST(PAPER_TABLE, HoldsWithANoisyBiasedSensor) {
     EXPECT_EQ(succeeded(g), c.overcome) << c.graph << " " << label(c.box);
   }
 }
+
+TEST(PAPER_TABLE, UnevenCourseWalkedWithImpedanceNotWithTheQpAlone) {
+  // The paper's complex task: configs/graphs/walk_uneven.xml, 16 steps over
+  // configs/scenes/uneven_course.xml (10 boxes of 1-5 cm tilted up to 15°, three spanning two
+  // footprints), blind.
+  GraphRun imp = run_graph(kRoot, kHost, "configs/graphs/walk_uneven.xml", "uneven_imp_" + kBackend,
+                           "--set sim.backend=" + kBackend, false);
+  GraphRun qp = run_graph(kRoot, kHost, "configs/graphs/walk_qp_only.xml", "uneven_qp_" + kBackend,
+                          "--set sim.backend=" + kBackend +
+                              " --set planner.steps=16 --set sim.scene=configs/scenes/uneven_course.xml",
+                          false);
+  ASSERT_EQ(imp.r.exit_code, 0) << imp.r.err;
+  ASSERT_EQ(qp.r.exit_code, 0) << qp.r.err;
+  EXPECT_TRUE(succeeded(imp));
+  EXPECT_EQ(summary_number(imp.summary, "steps_completed"), 16);
+  EXPECT_GE(summary_number(imp.summary, "impedance_contacts_detected"), 8);  // it met the boxes early
+  EXPECT_FALSE(succeeded(qp));
+}

@@ -410,4 +410,42 @@ TEST(Planner, HeelStrikePitchIsC2AndFlatAtBothEnds) {
   EXPECT_EQ(th, 0);
 }
 
+// tools/uneven_course.py and the Monte Carlo of tools/sweep.py over its courses.
+TEST(Courses, SeededGeneratorAndMonteCarloSweep) {
+  auto dir = temp_dir("courses");
+  const std::string gen = "/usr/bin/python3 " + kRoot + "/tools/uneven_course.py";
+  ASSERT_EQ(run_command(gen + " --seed 7 -o " + (dir / "a.xml").string()).exit_code, 0);
+  ASSERT_EQ(run_command(gen + " --seed 7 -o " + (dir / "b.xml").string()).exit_code, 0);
+  ASSERT_EQ(run_command(gen + " --seed 8 -o " + (dir / "c.xml").string()).exit_code, 0);
+  const std::string a = read_file(dir / "a.xml");
+  EXPECT_EQ(a, read_file(dir / "b.xml"));  // the same seed, the same course
+  EXPECT_NE(a, read_file(dir / "c.xml"));
+  int boxes = 0;
+  for (size_t p = 0; (p = a.find("<box ", p)) != std::string::npos; ++p) {
+    ++boxes;
+    const double h = std::strtod(a.c_str() + a.find("height=\"", p) + 8, nullptr);
+    EXPECT_GE(h, 0.01);
+    EXPECT_LE(h, 0.05);
+    for (const char* tilt : {"tilt_x_deg=\"", "tilt_y_deg=\""})
+      EXPECT_LE(std::fabs(std::strtod(a.c_str() + a.find(tilt, p) + 12, nullptr)), 15.0);
+  }
+  EXPECT_EQ(boxes, 10);
+  // The host reads it as a scene.
+  RunResult walk = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_impedance.xml --quiet --duration 0.5 " +
+                               "--set sim.scene=" + (dir / "a.xml").string());
+  EXPECT_EQ(walk.exit_code, 0) << walk.err;
+  EXPECT_EQ(run_command(gen + " --seed 7 --min-height 0.05 --max-height 0.01").exit_code, 1);
+  // Monte Carlo: 3 courses x 2 controllers, one row per run, a report per controller.
+  RunResult mc = run_command("cd " + kRoot + " && /usr/bin/python3 tools/sweep.py --courses 3 --course-steps 8 "
+                             "--controllers qp_only,impedance --out " + (dir / "mc").string());
+  ASSERT_EQ(mc.exit_code, 0) << mc.err;
+  const std::string csv = read_file(dir / "mc" / "monte_carlo.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);  // a header and six runs
+  for (const char* seed : {"\n1,", "\n2,", "\n3,"}) EXPECT_THAT(csv, HasSubstr(seed));
+  const std::string md = read_file(dir / "mc" / "monte_carlo.md");
+  EXPECT_THAT(md, HasSubstr("| impedance | mujoco | "));
+  EXPECT_THAT(md, HasSubstr("| qp_only | mujoco | "));
+  EXPECT_TRUE(std::filesystem::exists(dir / "mc" / "monte_carlo.png"));
+}
+
 }  // namespace
