@@ -123,8 +123,11 @@ int run(const HostOptions& o) {
   Graph graph = build_graph(spec, reg, loader.searched_text());
   configure_graph(graph);
   std::optional<double> duration = o.duration_s ? o.duration_s : graph.duration_s;
-  const std::uint64_t max_ticks =
-      duration ? static_cast<std::uint64_t>(std::llround(*duration * graph.rate_hz)) : 0;
+  const std::uint64_t max_ticks = duration ? ticks_of(*duration, graph.rate_hz) : 0;  // 0: until a stop
+  if (o.duration_s && max_ticks == 0)
+    throw ConfigError(SourceLoc{"", 0, "--duration " + Summary::number(*o.duration_s)},
+                      "shorter than one tick at " + Summary::number(graph.rate_hz) + " Hz (" +
+                          Summary::number(1.0 / graph.rate_hz) + " s)");
 
   std::unique_ptr<PortLogger> logger;
   ExecutorOptions eo;

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -239,8 +240,14 @@ class Reader {
       }
     }
     for (const auto& s : sets) apply(s);
-    if (rate) out_.rate_hz = *rate;
-    if (duration) out_.duration_s = duration;
+    if (rate) {
+      out_.rate_hz = *rate;
+      out_.rate_loc = loc(file, root);
+    }
+    if (duration) {
+      out_.duration_s = duration;
+      out_.duration_loc = loc(file, root);
+    }
   }
 
   void read_component(const XMLElement& e, const std::string& file) {
@@ -280,10 +287,29 @@ class Reader {
 
 }  // namespace
 
+namespace {
+
+// A duration of no whole tick would mean "no duration" (run until a stop) downstream.
+void check_duration(const GraphSpec& spec) {
+  if (spec.duration_s && ticks_of(*spec.duration_s, spec.rate_hz) == 0) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "duration %g s is shorter than one tick at %g Hz (%g s)", *spec.duration_s,
+                  spec.rate_hz, 1.0 / spec.rate_hz);
+    throw ConfigError(spec.duration_loc, msg);
+  }
+}
+
+}  // namespace
+
+std::uint64_t ticks_of(double duration_s, double rate_hz) {
+  return static_cast<std::uint64_t>(std::llround(duration_s * rate_hz));
+}
+
 GraphSpec load_graph_file(const std::string& path) {
   GraphSpec spec;
   spec.file = path;
   Reader(spec).read_file(path, nullptr);
+  check_duration(spec);
   return spec;
 }
 
@@ -292,6 +318,7 @@ GraphSpec load_graph_text(const std::string& text, const std::string& name,
   GraphSpec spec;
   spec.file = name;
   Reader(spec).read_text(text, name, base_dir);
+  check_duration(spec);
   return spec;
 }
 

@@ -4,6 +4,7 @@
 // build_graph(). Plain values, no behaviour.
 
 #include <map>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,8 @@ struct GraphSpec {
   std::string file;  // the top-level file as given
   double rate_hz = 1000.0;
   std::optional<double> duration_s;
+  SourceLoc duration_loc;  // where duration_s was given
+  SourceLoc rate_loc;      // where rate_hz was given (builtin: the default)
   std::vector<PluginSpec> plugins;
   std::vector<ComponentSpec> components;
   std::vector<ConnectionSpec> connections;
@@ -62,12 +65,15 @@ struct GraphSpec {
 
 // Reads a graph file with its includes. Throws ConfigError("file:line: ...") on malformed XML,
 // unknown elements or attributes, missing files, include cycles, duplicate instance names,
-// overrides of unknown instances, duplicate or dangling connections.
+// overrides of unknown instances, duplicate or dangling connections, a duration of no whole tick.
 GraphSpec load_graph_file(const std::string& path);
 // The same from text (for tests and the fuzzer); `name` is used in messages and includes resolve
 // relative to `base_dir`.
 GraphSpec load_graph_text(const std::string& text, const std::string& name,
                           const std::string& base_dir);
+
+// Whole ticks in a duration at a rate (rounded to the nearest).
+std::uint64_t ticks_of(double duration_s, double rate_hz);
 
 // Applies "instance.param=value" (from --set); throws ConfigError naming the option.
 void apply_override(GraphSpec& spec, const std::string& assignment);

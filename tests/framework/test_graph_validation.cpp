@@ -178,6 +178,16 @@ TEST(GraphValidation, RateMustDivide) {
             "g.xml:1: attribute 'rate' expects a positive number, got '-5'");
 }
 
+TEST(GraphValidation, DurationOfNoWholeTick) {
+  // It would otherwise mean "no duration" (run until a stop), whichever the rate.
+  EXPECT_EQ(config_error("<graph duration=\"0.0001\">\n  <component name=\"c\" type=\"Counter\"/>\n</graph>"),
+            "g.xml:1: duration 0.0001 s is shorter than one tick at 1000 Hz (0.001 s)");
+  EXPECT_EQ(config_error("\n<graph rate=\"1\" duration=\"0.4\">\n  <component name=\"c\" type=\"Counter\"/>\n</graph>"),
+            "g.xml:2: duration 0.4 s is shorter than one tick at 1 Hz (1 s)");
+  EXPECT_EQ(config_error("<graph rate=\"2\" duration=\"0.4\">\n  <component name=\"c\" type=\"Counter\" rate=\"1\"/>\n</graph>"),
+            "");  // 0.8 rounds to one tick
+}
+
 TEST(GraphValidation, SetOnUnknownInstance) {
   EXPECT_EQ(config_error("<graph>\n  <component name=\"c\" type=\"Counter\"/>\n"
                          "  <set name=\"d.scale\" value=\"1\"/>\n</graph>"),

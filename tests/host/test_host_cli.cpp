@@ -115,6 +115,9 @@ TEST(HostCli, BadOptions) {
   RunResult r = run_command(host(fixture("counter_top.xml") + " --duration abc"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--duration: expects a positive number of seconds, got 'abc'\n");
+  r = run_command(host(fixture("counter_top.xml") + " --duration 0.0004"));  // would run forever
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, ::testing::StartsWith("--duration 4e-04: shorter than one tick at "));
   r = run_command(host(fixture("counter_top.xml") + " --frobnicate"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--frobnicate: unknown option (see --help)\n");
