@@ -51,11 +51,17 @@ HostOptions parse_host_options(int argc, char** argv) {
       if (i + 1 >= argc) fail(a, "needs a value");
       return argv[++i];
     };
+    // A path or name: an empty one (--log "") would otherwise be taken for "not given".
+    auto take_name = [&]() -> std::string {
+      std::string v = take();
+      if (v.empty()) fail(a, "needs a non-empty value, got ''");
+      return v;
+    };
     if (a == "--help" || a == "-h") o.mode = HostOptions::Mode::Help;
     else if (a == "--list") o.mode = HostOptions::Mode::List;
     else if (a == "--describe") {
       o.mode = HostOptions::Mode::Describe;
-      o.describe_type = take();
+      o.describe_type = take_name();
     } else if (a == "--set") {
       std::string s = take();
       size_t eq = s.find('='), dot = s.find('.');
@@ -69,9 +75,9 @@ HostOptions parse_host_options(int argc, char** argv) {
       if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(d) || d <= 0)
         fail("--duration", "expects a positive number of seconds, got '" + s + "'");
       o.duration_s = d;
-    } else if (a == "--summary") o.summary_file = take();
-    else if (a == "--log") o.log_dir = take();
-    else if (a == "--plugin-path") o.plugin_paths.push_back(take());
+    } else if (a == "--summary") o.summary_file = take_name();
+    else if (a == "--log") o.log_dir = take_name();
+    else if (a == "--plugin-path") o.plugin_paths.push_back(take_name());
     else if (a == "--realtime") o.realtime = true;
     else if (a == "--quiet") o.quiet = true;
     else if (a.rfind("-", 0) == 0) fail(a, "unknown option (see --help)");

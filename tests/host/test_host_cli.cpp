@@ -118,6 +118,13 @@ TEST(HostCli, BadOptions) {
   r = run_command(host(fixture("counter_top.xml") + " --duration 0.0004"));  // would run forever
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, ::testing::StartsWith("--duration 4e-04: shorter than one tick at "));
+  for (const char* opt : {"--log", "--summary", "--plugin-path", "--describe"}) {
+    r = run_command(host(fixture("counter_top.xml") + " " + opt + " ''"));
+    EXPECT_EQ(r.exit_code, 2) << opt;
+    EXPECT_EQ(r.err, std::string(opt) + ": needs a non-empty value, got ''\n");
+    r = run_command(host(fixture("counter_top.xml") + " " + opt + "="));
+    EXPECT_EQ(r.exit_code, 2) << opt;
+  }
   r = run_command(host(fixture("counter_top.xml") + " --frobnicate"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--frobnicate: unknown option (see --help)\n");
