@@ -1,6 +1,7 @@
 #include "impedance_compensator.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "wbc/error.hpp"

@@ -24,7 +24,6 @@
 
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "impedance_filter.hpp"
 #include "wbc/component.hpp"
