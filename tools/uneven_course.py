@@ -55,7 +55,7 @@ def course(seed, steps=16, stride=0.35, foot_y=0.09, boxes=10, min_height=0.01, 
         size_y = FOOTPRINT[1] if not two else 2 * foot_y + FOOTPRINT[1] + 0.02
         out.append({
             "name": f"box{len(out)}_step{'_'.join(map(str, ks))}",
-            "x": round(0.5 * (min(xs) + max(xs)), 4), "y": round(sum(ys) / len(ys), 4) if not two else 0.0,
+            "x": round(0.5 * (min(xs) + max(xs)), 4), "y": round(sum(ys) / len(ys), 4),
             "height": round(rng.uniform(min_height, max_height), 4),
             "size_x": round(size_x, 4), "size_y": round(size_y, 4),
             "tilt_x_deg": round(rng.uniform(-max_tilt, max_tilt), 2),

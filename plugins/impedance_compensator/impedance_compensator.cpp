@@ -27,7 +27,7 @@ void ImpedanceCompensator::declare(Interface& io) {
   io.param("hold_damping", hold_damping_, 60.0).unit("1/s").range(0, 1e4)
       .doc("velocity damping of a held foot's contact rows: its landing velocity decays at this rate");
   io.param("hold_tilt", hold_tilt_, 1.0).unit("deg").range(0, 90)
-      .doc("a held foot turning away from the plan's orientation by more than this is on an edge: let go");
+      .doc("a held foot turning away from the orientation it was to land with by more than this is on an edge: let go");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
 }
 
