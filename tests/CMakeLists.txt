@@ -92,7 +92,7 @@ gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 add_custom_target(wbc_runtime)
 add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
   wbc_plugin_joint_pd wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner
-  wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics)
+  wbc_plugin_impedance_compensator wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics)
 
 # A GoogleTest executable that runs the real host and plugins from the source tree. LABEL is one
 # word (a list does not survive gtest_discover_tests' PROPERTIES); ctest -L takes a regular
@@ -115,13 +115,13 @@ wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed
 wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm LABEL closed_loop)
 wbc_host_test(task_set_tests SOURCES wbc/test_task_set.cpp LIBRARIES wbc_model)
 
-add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_touchdown_guard.cpp wbc/test_contact_estimator.cpp
+add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_contact_estimator.cpp
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
 target_include_directories(impedance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator)
 target_link_libraries(impedance_tests PRIVATE wbc_host_core wbc_model Eigen3::Eigen GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_touchdown_guard wbc_plugin_contact_estimator)
+add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_contact_estimator)
 gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 
 wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds)

@@ -20,7 +20,7 @@ controller and backend in OUT/monte_carlo.csv, OUT/monte_carlo.md and OUT/monte_
         --controllers qp_only,impedance --backends mujoco,bullet --out out/mc
 
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
-(walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + late-contact guard). Backends:
+(walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + the planner waiting for a late foot). Backends:
 mujoco, bullet (--backends mujoco,bullet).
 """
 import argparse

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "wbc/error.hpp"
 
@@ -28,6 +29,8 @@ void ImpedanceCompensator::declare(Interface& io) {
       .doc("velocity damping of a held foot's contact rows: its landing velocity decays at this rate");
   io.param("hold_tilt", hold_tilt_, 1.0).unit("deg").range(0, 90)
       .doc("a held foot turning away from the orientation it was to land with by more than this is on an edge: let go");
+  io.param("hold_force_rate", hold_force_rate_, 10000.0).unit("N/s").range(0, 1e7)
+      .doc("a held foot's normal force is bounded by hold_force + this × the time since its contact, through the double support after it (0: no bound)");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
 }
 
@@ -44,7 +47,13 @@ void ImpedanceCompensator::reset_landing(int foot) {
   swing_foot_ = foot;
 }
 
-void ImpedanceCompensator::update(const Tick&) {
+// The bound on a landed foot's normal force at `time` (infinite without a ramp).
+double ImpedanceCompensator::force_bound(double time) const {
+  if (hold_force_rate_ <= 0) return std::numeric_limits<double>::infinity();
+  return hold_force_ + hold_force_rate_ * std::max(0.0, time - contact_time_);
+}
+
+void ImpedanceCompensator::update(const Tick& tick) {
   const SwingFootReference& plan = *plan_;
   SwingFootReference& out = *out_;
   out = plan;
@@ -57,18 +66,27 @@ void ImpedanceCompensator::update(const Tick&) {
     // otherwise float off the ground at a few newtons).
     if (swing_foot_ >= 0) landed_foot_ = swing_foot_;
     if (swing_foot_ >= 0 || mode_ != Mode::Free) reset_landing(-1);
-    if (hold_ && k < 0 && landed_foot_ >= 0 && support_->valid && support_->in_support[landed_foot_])
+    if (hold_ && k < 0 && landed_foot_ >= 0 && support_->valid && support_->in_support[landed_foot_]) {
       support_out_->min_force[landed_foot_] = std::max(support_out_->min_force[landed_foot_], hold_force_);
+      if (!landed_touched_ && contact_->valid && contact_->foot[landed_foot_].contact) {
+        landed_touched_ = true;
+        contact_time_ = tick.time;
+      }
+      if (landed_touched_) support_out_->max_force[landed_foot_] = force_bound(tick.time);
+    }
     return;
   }
   if (k != swing_foot_) reset_landing(k);  // a new swing
   landed_foot_ = -1;
+  if (mode_ == Mode::Free) landed_touched_ = false;
 
   // λ: the ground's wrench on the foot in its contact frame, torques about the sole centre.
   const FootContactEstimate& c = contact_->foot[k];
   const double lambda[3] = {c.force[2], c.torque[0], c.torque[1]};
   if (mode_ == Mode::Free && plan.phase >= detect_after_ && contact_->valid && c.contact) {
     mode_ = hold_ ? Mode::Held : Mode::Engaged;
+    contact_time_ = tick.time;
+    landed_touched_ = true;
     ++contacts_detected_;
   }
   if (mode_ == Mode::Free) return;  // no contact in swing: the plan goes in unchanged
@@ -95,6 +113,7 @@ void ImpedanceCompensator::update(const Tick&) {
     support_out_->phase = SupportPhase::Double;
     support_out_->min_force[k] = std::max(support_out_->min_force[k], hold_force_);
     support_out_->damping[k] = hold_damping_;
+    support_out_->max_force[k] = force_bound(tick.time);
   }
 
   double delta[3], rate[3], acc[3];

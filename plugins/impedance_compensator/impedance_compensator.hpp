@@ -46,11 +46,14 @@ class ImpedanceCompensator : public Component {
   Output<SwingFootReference> out_;
   Output<Support> support_out_;
   void reset_landing(int foot);
+  double force_bound(double time) const;
 
   double m_z_ = 5, b_z_ = 300, k_z_ = 2000;
   double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
   double detect_after_ = 0.5, hold_force_ = 40.0, hold_damping_ = 60.0, hold_tilt_ = 1.0, hold_tilt_rad_ = 0;
+  double hold_force_rate_ = 10000, contact_time_ = 0;
   bool hold_ = true;
+  bool landed_touched_ = false;  // the landing foot has touched (at contact_time_): its force bound ramps from there
   ImpedanceFilter filter_[3];  // z, roll, pitch
 
   // The landing of the current swing foot: Free (no contact yet), Held (in support for the task

@@ -43,7 +43,11 @@ void LandingMonitor::update(const Tick& tick) {
     const bool swinging = sup.valid && !sup.in_support[k];
     const bool contact = s.foot_contact[k];
     const Eigen::Vector3d sole = frame_position(model_, *data_, sole_[k]);
-    if (swinging && !f.swinging) {  // lift-off in the plan: the last landing's support has ended
+    // The same step's foot back in swing before it touched (a late foot seeking the ground, as
+    // plugins/lipm_planner does): the same landing goes on.
+    const bool resumed = swinging && !f.swinging && f.open >= 0 && !f.had_contact &&
+                         landings_[f.open].step == sup.step && landings_[f.open].foot == k;
+    if (swinging && !f.swinging && !resumed) {  // lift-off in the plan: the last landing's support has ended
       f.open = -1;
       f.lifted = false;
       if (static_cast<int>(landings_.size()) < max_landings_) {

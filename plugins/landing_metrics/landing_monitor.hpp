@@ -1,7 +1,8 @@
 #pragma once
 // Measures every touchdown of a walk for the summary (evaluation, not control: it reads the
 // simulator's ground truth, contact flags and ground wrenches). A touchdown is the first contact
-// of a foot after the plan lifted it; per touchdown: the planned and the actual contact time, the
+// of a foot after the plan lifted it (a foot the plan puts back into swing before it touched, to
+// seek lower ground, is the same touchdown); per touchdown: the planned and the actual contact time, the
 // largest ground z force within `peak_window` of first contact over the robot's weight, the
 // contact losses (contact lost for at least `loss_min` after first contact, before the plan lifts
 // that foot again) and the slip (sole-centre travel in the ground plane while in contact).

@@ -1,7 +1,9 @@
 #include "lipm_planner.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "wbc/error.hpp"
 
@@ -10,6 +12,8 @@ namespace wbc::plugins {
 void LipmPlanner::declare(Interface& io) {
   io.doc("LIPM preview-control walking pattern: footsteps, CoM, swing feet, support phases");
   io.input("state", state_);
+  io.input("contact", contact_).optional()
+      .doc("the feet's contact (contact estimator); connected: the plan waits for a late touchdown");
   io.output("com_ref", com_ref_).doc("CoM position, velocity, acceleration and ZMP reference");
   io.output("support", support_).doc("support phase, feet in support, step index");
   io.output("swing_ref", swing_).doc("swing-foot sole reference");
@@ -30,6 +34,11 @@ void LipmPlanner::declare(Interface& io) {
   io.param("preview_time", preview_time_, 1.6).unit("s").range(0.1, 5).doc("preview horizon");
   io.param("qe", qe_, 1.0).min(1e-12).doc("preview control: weight of the ZMP error");
   io.param("r", r_, 1e-6).min(1e-15).doc("preview control: weight of the CoM jerk");
+  io.param("descent_speed", descent_speed_, 0.3).unit("m/s").range(0.01, 2)
+      .doc("late contact: the sole's descent below a footstep it has not found");
+  io.param("max_wait", max_wait_, 0.4).unit("s").range(0, 5).doc("late contact: the longest the plan waits");
+  io.param("max_extension", max_extension_, 0.08).unit("m").range(0, 0.3)
+      .doc("late contact: how far below the footstep the sole seeks the ground");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
       .doc("LIPM height above the soles; 0: from the standing posture");
 }
@@ -39,6 +48,13 @@ void LipmPlanner::configure() {
   model_ = build_model(load_robot_parameter(robot_file_));
   data_ = std::make_unique<Data>(model_);
   q_.setZero(model_.nq);
+  v_.setZero(model_.nv);
+  for (int k = 0; k < 2; ++k) {
+    const FootDesc& f = model_.description.feet[k];
+    sole_[k] = model_.frame(model_.description.sites[f.sole_site].name);
+    corners_[k].clear();
+    for (const Eigen::Vector3d& c : f.contacts) corners_[k].push_back(FrameRef{f.body, c, Eigen::Matrix3d::Identity()});
+  }
   dt_ = period();
   first_ = first_foot_ == "left" ? 0 : 1;
   const double plan_time = initial_ds_ + steps_ * step_time_ + settle_ + preview_time_ + 1.0;
@@ -52,6 +68,13 @@ void LipmPlanner::configure() {
     sole_z += frame_position(model_, *data_, model_.frame(model_.description.sites[f.sole_site].name)).z() / 2;
   zc_ = com_height_ > 0 ? com_height_ : data_->com.z() - sole_z;
   gains_ = compute_preview_gains(dt_, zc_, -model_.gravity.z(), preview_time_, qe_, r_);
+}
+
+// The height of the sole's lowest corner (after forward_kinematics): where a tilted foot touches.
+double LipmPlanner::lowest_sole_point(int foot) const {
+  double z = std::numeric_limits<double>::infinity();
+  for (const FrameRef& c : corners_[foot]) z = std::min(z, frame_position(model_, *data_, c).z());
+  return z;
 }
 
 Eigen::Vector3d LipmPlanner::sole_position(const RobotState& s, int foot) {
@@ -151,6 +174,20 @@ void LipmPlanner::preview_step(long k) {
   lipm_y_ = gains_.A * lipm_y_ + gains_.B * uy;
 }
 
+// How far the CoM goes down for a foot `depth` below its footstep: depth − w/2 beyond w, and
+// depth² / 2w up to it (so that it starts at zero rate), w = kComLoweringBlend.
+double LipmPlanner::com_lowering(double depth) {
+  const double w = kComLoweringBlend;
+  if (depth <= 0) return 0;
+  return depth < w ? depth * depth / (2 * w) : depth - w / 2;
+}
+double LipmPlanner::com_lowering_slope(double depth) {
+  return depth <= 0 ? 0 : std::min(depth / kComLoweringBlend, 1.0);
+}
+double LipmPlanner::com_lowering_curvature(double depth) {
+  return depth <= 0 || depth >= kComLoweringBlend ? 0 : 1 / kComLoweringBlend;
+}
+
 Eigen::Vector2d LipmPlanner::zmp_reference(double t) const {
   const long i = std::clamp<long>(std::lround(t / dt_), 0, static_cast<long>(zmp_.size()) - 1);
   return zmp_[i];
@@ -163,13 +200,82 @@ void LipmPlanner::start() {
 
 void LipmPlanner::update(const Tick& tick) {
   const RobotState& s = *state_;
-  const long k = static_cast<long>(tick.index);
+  const double tss = step_time_ - ds_time_;
+  auto step_at = [&](double t) { return t < initial_ds_ ? -1 : static_cast<int>((t - initial_ds_) / step_time_); };
+  const bool sensing = contact_.connected() && contact_->valid;
+  // Late contact. A seeking foot that touches (or has waited `max_wait`) ends its wait; the depth
+  // where it was found is kept for the CoM height.
+  if (sensing && waiting_step_ >= 0) {
+    const int f = step_foot_[waiting_step_];
+    const double waited = static_cast<double>(late_ticks_) * dt_;
+    if (contact_->foot[f].contact || waited >= max_wait_) {
+      longest_wait_ = std::max(longest_wait_, waited);
+      state_to_configuration(model_.description, s, q_, nullptr);
+      forward_kinematics(model_, *data_, q_);
+      // The CoM follows the sole centre's depth (the heel touches first, ~7 mm lower); the summary
+      // reports the lowest point, where the ground is.
+      landed_depth_[f] = std::max(0.0, targets_[waiting_step_].z() - sole_position(s, f).z());
+      deepest_found_ = std::max(deepest_found_, targets_[waiting_step_].z() - lowest_sole_point(f));
+      waiting_step_ = -1;
+    }
+  }
+  // Still seeking `kLateDoubleSupport` before its double support ends: the plan stays there, so
+  // that the foot, once found, takes the weight over that much double support.
+  auto past_hold = [&](double t) {
+    return t - initial_ds_ - waiting_step_ * step_time_ > step_time_ - std::min(kLateDoubleSupport, ds_time_);
+  };
+  if (waiting_step_ >= 0 && past_hold(tick.time - delay_time_)) {
+    ++delay_;
+    delay_time_ = static_cast<double>(delay_) * dt_;
+  }
+  // The plan's tick and time: the wall clock less the time spent waiting for late contacts.
+  const long k = static_cast<long>(tick.index) - delay_;
+  const double t = tick.time - delay_time_;
+  const int step = step_at(t);
+  const bool in_plan = step >= 0 && step < steps_;
+  const double ts = in_plan ? t - initial_ds_ - step * step_time_ : 0.0;
+  if (sensing) {
+    // At the first tick of a step's double support the foot that swung should touch. If it does
+    // not, the plan goes on (a foot late by its tracking lag lands as planned) while the foot is
+    // watched: once it is kPitDepth below its footstep, or kLateAfter has passed, without contact,
+    // the ground is lower than planned and the foot seeks it from where it is.
+    if (in_plan && ts >= tss && checked_touchdown_ < step) {
+      const int f = step_foot_[step];
+      checked_touchdown_ = step;
+      landed_depth_[f] = 0;
+      if (!contact_->foot[f].contact) {
+        watch_step_ = step;
+        late_ticks_ = 0;
+      }
+    }
+    if (watch_step_ >= 0) {
+      const int f = step_foot_[watch_step_];
+      if (contact_->foot[f].contact) {
+        watch_step_ = -1;
+      } else {
+        state_to_configuration(model_.description, s, q_, &v_);
+        forward_velocities(model_, *data_, q_, v_);
+        const FrameRef& sole = sole_[f];
+        const double z = lowest_sole_point(f), vz = frame_velocity(model_, *data_, sole)[2];
+        if (z < targets_[watch_step_].z() - kPitDepth || static_cast<double>(late_ticks_) * dt_ >= kLateAfter) {
+          waiting_step_ = watch_step_;
+          watch_step_ = -1;
+          seek_z0_ = frame_position(model_, *data_, sole).z();
+          seek_v0_ = std::min(vz, 0.0);
+          seek_ticks_ = 0;
+          ++late_contacts_;
+        }
+      }
+    }
+  }
+  const bool waiting = waiting_step_ >= 0;
+
   const Eigen::Vector2d pk = zmp_at(k);
   CentroidalReference& r = *com_ref_;
   r.valid = true;
-  r.com = {lipm_x_[0], lipm_y_[0], com0_.z()};
-  r.com_vel = {lipm_x_[1], lipm_y_[1], 0};
-  r.com_acc = {lipm_x_[2], lipm_y_[2], 0};
+  r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + com_off_};
+  r.com_vel = {lipm_x_[1], lipm_y_[1], com_off_vel_};
+  r.com_acc = {lipm_x_[2], lipm_y_[2], com_off_acc_};
   r.zmp = {pk.x(), pk.y(), ground_z_};
   preview_step(k);
 
@@ -178,47 +284,56 @@ void LipmPlanner::update(const Tick& tick) {
   SwingFootReference& sw = *swing_;
   sup.valid = true;
   sw.foot = -1;
-  const double t = tick.time;
-  const double tss = step_time_ - ds_time_;
-  const int step = t < initial_ds_ ? -1 : static_cast<int>((t - initial_ds_) / step_time_);
   sup.step = std::max(step, 0);
   sup.plan_done = step >= steps_;
   sup.in_support = {true, true};
   sup.phase = SupportPhase::Double;
-  if (step >= 0 && step < steps_) {
-    const double ts = t - initial_ds_ - step * step_time_;
+  // The CoM height offset's target (position, velocity, acceleration): down by the depth of the
+  // lower foot in support (a foot that climbs out of a pit no longer holds the CoM down).
+  Eigen::Vector3d com_target(-com_lowering(std::max(landed_depth_[0], landed_depth_[1])), 0, 0);
+  if (in_plan && (ts < tss || waiting)) {
     const int f = step_foot_[step];
-    if (ts < tss) {
-      if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
-        state_to_configuration(model_.description, s, q_, nullptr);
-        forward_kinematics(model_, *data_, q_);
-        swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0);
-        swing_step_ = step;
-      }
-      sup.in_support[f] = false;
-      sup.phase = f == 0 ? SupportPhase::RightSupport : SupportPhase::LeftSupport;
-      Eigen::Vector3d p, v, a;
-      swing_traj_.eval(ts, p, v, a);
-      sw.foot = f;
-      sw.phase = ts / tss;
-      for (int i = 0; i < 3; ++i) {
-        sw.pos[i] = p[i];
-        sw.vel[i] = v[i];
-        sw.acc[i] = a[i];
-      }
-      // Toe up about the sole's y axis (a negative pitch) for the heel strike.
-      const Eigen::Quaterniond& qt = foot_quat_[f];
-      double th, th_d, th_dd;
-      swing_traj_.eval_pitch(ts, th, th_d, th_dd);
-      const Eigen::Vector3d yaxis = qt * Eigen::Vector3d::UnitY();
-      const Eigen::Quaterniond qf = Eigen::AngleAxisd(-th, yaxis) * qt;
-      for (int i = 0; i < 3; ++i) {
-        sw.ang_vel[i] = -th_d * yaxis[i];
-        sw.ang_acc[i] = -th_dd * yaxis[i];
-      }
-      sw.touchdown_quat = {qt.w(), qt.x(), qt.y(), qt.z()};
-      sw.quat = {qf.w(), qf.x(), qf.y(), qf.z()};
+    if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
+      state_to_configuration(model_.description, s, q_, nullptr);
+      forward_kinematics(model_, *data_, q_);
+      swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0);
+      swing_step_ = step;
     }
+    sup.in_support[f] = false;
+    sup.phase = f == 0 ? SupportPhase::RightSupport : SupportPhase::LeftSupport;
+    Eigen::Vector3d p, v, a;
+    if (waiting) {
+      const double tau = static_cast<double>(seek_ticks_) * dt_;
+      swing_traj_.eval_seek(tau, seek_z0_, seek_v0_, descent_speed_, targets_[step].z() - max_extension_, p, v, a);
+      // The CoM goes down with the seeking sole (after a smooth start), so that the leg meets the
+      // ground bent, not stretched.
+      const double depth = targets_[step].z() - p.z(), rate = -v.z(), acc = -a.z();
+      const double g1 = com_lowering_slope(depth);
+      com_target = {-com_lowering(depth), -g1 * rate, -(g1 * acc + com_lowering_curvature(depth) * rate * rate)};
+    } else {
+      swing_traj_.eval(ts, p, v, a);
+      com_target[0] = -com_lowering(landed_depth_[1 - f]);
+    }
+    sw.foot = f;
+    sw.phase = waiting ? 1.0 : ts / tss;
+    for (int i = 0; i < 3; ++i) {
+      sw.pos[i] = p[i];
+      sw.vel[i] = v[i];
+      sw.acc[i] = a[i];
+    }
+    // Toe up about the sole's y axis (a negative pitch) for the heel strike.
+    const Eigen::Quaterniond& qt = foot_quat_[f];
+    double th, th_d, th_dd;
+    if (waiting) swing_traj_.eval_seek_pitch(static_cast<double>(seek_ticks_) * dt_, th, th_d, th_dd);
+    else swing_traj_.eval_pitch(ts, th, th_d, th_dd);
+    const Eigen::Vector3d yaxis = qt * Eigen::Vector3d::UnitY();
+    const Eigen::Quaterniond qf = Eigen::AngleAxisd(-th, yaxis) * qt;
+    for (int i = 0; i < 3; ++i) {
+      sw.ang_vel[i] = -th_d * yaxis[i];
+      sw.ang_acc[i] = -th_dd * yaxis[i];
+    }
+    sw.touchdown_quat = {qt.w(), qt.x(), qt.y(), qt.z()};
+    sw.quat = {qf.w(), qf.x(), qf.y(), qf.z()};
   }
   // A step is completed when its foot is on the ground at the end of the following double
   // support.
@@ -229,11 +344,23 @@ void LipmPlanner::update(const Tick& tick) {
     checked_step_ = j;
   }
   phase_text_.store(sup.plan_done                           ? "standing after the plan"
+                    : waiting                                 ? "waiting for a late contact"
                     : sup.phase == SupportPhase::LeftSupport  ? "left support"
                     : sup.phase == SupportPhase::RightSupport ? "right support"
                                                               : "double support",
                     std::memory_order_relaxed);
-  if (k + 1 >= end_tick_) tick.request_stop("plan done");
+  if (contact_.connected()) {  // the CoM height follows the lower foot, for the next tick
+    const double w = kComHeightRate;
+    com_off_acc_ = std::clamp(com_target[2] + w * w * (com_target[0] - com_off_) + 2 * w * (com_target[1] - com_off_vel_),
+                              -kComAccMax, kComAccMax);
+    com_off_vel_ += com_off_acc_ * dt_;
+    com_off_ += com_off_vel_ * dt_;
+  }
+  if (waiting) ++seek_ticks_;
+  if (waiting || watch_step_ >= 0) ++late_ticks_;
+  if (!waiting && k + 1 >= end_tick_) {
+    tick.request_stop("plan done");
+  }
 }
 
 void LipmPlanner::summarize(Summary& s) const {
@@ -242,6 +369,11 @@ void LipmPlanner::summarize(Summary& s) const {
   const double advance = steps_ == 1 ? stride_ : (steps_ - 1) * stride_;
   s.set("planned_final_base_pos", std::vector<double>{base0_.x() + advance, base0_.y(), base0_.z()});
   s.set("lipm_com_height_m", zc_);
+  if (contact_.connected()) {
+    s.set("late_contacts", late_contacts_);
+    s.set("late_contact_longest_wait_s", longest_wait_);
+    s.set("late_contact_deepest_m", deepest_found_);
+  }
 }
 
 }  // namespace wbc::plugins

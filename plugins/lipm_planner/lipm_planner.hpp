@@ -8,6 +8,17 @@
 // foot swinging, and double support while the ZMP moves to the foot that landed. Step k places
 // the swing foot at x0 + (k + 1)·stride (the last step closes beside the other foot), keeping its
 // y. After the last step the ZMP goes to the middle of the feet; the run ends `settle_time` later.
+//
+// Late contact (beyond the paper; on when the `contact` input is connected). A foot without
+// contact at its planned touchdown is first left to the plan (late by its tracking lag, it lands
+// as planned); once it is kPitDepth below its footstep, or kLateAfter has passed, still without
+// contact, the ground is lower than planned: the foot goes back to swing and seeks it from where
+// it is, heel first, at `descent_speed` (SwingTrajectory::eval_seek), and the plan waits for it —
+// its clock stops kLateDoubleSupport before that double support ends, so the found foot takes the
+// weight over that much double support — until contact, `max_wait` after the planned touchdown
+// or `max_extension` below the footstep. The CoM goes down with the seeking sole and stays at the
+// depth where the foot was found while that foot is in support (kComHeightRate, at most
+// kComAccMax), so that the leg in the pit meets its floor bent and the other leg bends.
 
 #include <Eigen/Core>
 #include <atomic>
@@ -19,6 +30,7 @@
 #include "swing_trajectory.hpp"
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
+#include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
 
@@ -44,6 +56,7 @@ class LipmPlanner : public Component {
   Eigen::Vector3d sole_position(const RobotState& s, int foot);
 
   Input<RobotState> state_;
+  Input<ContactWrenches> contact_;
   Output<CentroidalReference> com_ref_;
   Output<Support> support_;
   Output<SwingFootReference> swing_;
@@ -54,10 +67,14 @@ class LipmPlanner : public Component {
   double stride_ = 0.35, step_time_ = 0.7, ds_time_ = 0.14, initial_ds_ = 1.0, settle_ = 2.0;
   double lift_ = 0.12, touchdown_velocity_ = -0.1, preview_time_ = 1.6, qe_ = 1.0, r_ = 1e-6;
   double com_height_ = 0.0;
+  double descent_speed_ = 0.3, max_wait_ = 0.4, max_extension_ = 0.08;
 
   Model model_;
   std::unique_ptr<Data> data_;
-  Eigen::VectorXd q_;
+  Eigen::VectorXd q_, v_;
+  FrameRef sole_[2];
+  std::vector<FrameRef> corners_[2];  // sole corner points
+  double lowest_sole_point(int foot) const;
   PreviewGains gains_;
   int first_ = 0;  // foot of the first step
   double zc_ = 0, ground_z_ = 0, dt_ = 0.001;
@@ -77,6 +94,26 @@ class LipmPlanner : public Component {
   int steps_completed_ = 0;
   int checked_step_ = -1;
   long long end_tick_ = 0;
+  // late contact: plan tick = tick − delay_
+  long delay_ = 0;
+  double delay_time_ = 0;
+  int watch_step_ = -1;         // step whose foot is late, watched for a pit, or -1
+  int waiting_step_ = -1;       // step whose foot seeks the ground (the plan waits for it), or -1
+  int checked_touchdown_ = -1;  // last step whose touchdown was checked for contact
+  long late_ticks_ = 0, seek_ticks_ = 0;  // since the planned touchdown, since the seek began
+  double seek_z0_ = 0, seek_v0_ = 0;      // the sole's height and vertical velocity when it began
+  static constexpr double kPitDepth = 0.005, kLateAfter = 0.04;  // m, s
+  double landed_depth_[2] = {0, 0};  // how far below its footstep each foot was found
+  double com_off_ = 0, com_off_vel_ = 0, com_off_acc_ = 0;  // CoM height offset from the plan's
+  static constexpr double kComHeightRate = 40;  // rad/s
+  static constexpr double kComLoweringBlend = 0.005;  // m
+  static constexpr double kComAccMax = 3.0;           // m/s², the CoM height offset's acceleration
+  static double com_lowering(double depth);
+  static double com_lowering_slope(double depth);
+  static double com_lowering_curvature(double depth);
+  static constexpr double kLateDoubleSupport = 0.06;  // s of double support left after a late contact
+  long long late_contacts_ = 0;
+  double longest_wait_ = 0, deepest_found_ = 0;  // s, m below the footstep (measured)
   std::atomic<const char*> phase_text_{"not started"};
 };
 

@@ -34,21 +34,65 @@ void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, d
   heel_ = heel_pitch;
   pitch_up_ = Quintic::make(0, 0, 0, heel_pitch, 0, 0, (kPitchTop - kPitchStart) * T);
   pitch_down_ = Quintic::make(heel_pitch, 0, 0, 0, 0, 0, (1 - kPitchTop) * T);
-  x_ = Quintic::make(s.x(), 0, 0, e.x(), 0, 0, T);
-  y_ = Quintic::make(s.y(), 0, 0, e.y(), 0, 0, T);
   const double top = std::max(s.z(), e.z()) + lift;
   z_up_ = Quintic::make(s.z(), 0, 0, top, 0, 0, T / 2);
   z_down_ = Quintic::make(top, 0, 0, e.z(), vtd, 0, T / 2);
+  // A foot lifting off more than kStepUp below its footstep (out of a pit) first rises clear of
+  // the footstep's height, then moves across, so that its toe does not catch the edge it steps
+  // over. Below kStepUp the lift leads the advance enough on its own: near lift-off z rises
+  // 8 (top − s_z) / (e_x − s_x) times as fast as x (≈ 1.5 for the default lift and stride), so the
+  // toe clears an edge a centimetre ahead.
+  t_xy_ = 0;
+  if (s.z() < e.z() - kStepUp && top > e.z() + kStepClearance) {
+    double lo = 0, hi = T / 2, p, v, a;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      z_up_.eval(mid, p, v, a);
+      (p < e.z() + kStepClearance ? lo : hi) = mid;
+    }
+    t_xy_ = hi;
+  }
+  x_ = Quintic::make(s.x(), 0, 0, e.x(), 0, 0, T - t_xy_);
+  y_ = Quintic::make(s.y(), 0, 0, e.y(), 0, 0, T - t_xy_);
 }
 
 void SwingTrajectory::eval(double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) const {
   t = std::clamp(t, 0.0, T_);
-  x_.eval(t, p.x(), v.x(), a.x());
-  y_.eval(t, p.y(), v.y(), a.y());
+  const double txy = std::max(t - t_xy_, 0.0);
+  x_.eval(txy, p.x(), v.x(), a.x());
+  y_.eval(txy, p.y(), v.y(), a.y());
   if (t < T_ / 2) z_up_.eval(t, p.z(), v.z(), a.z());
   else z_down_.eval(t - T_ / 2, p.z(), v.z(), a.z());
 }
 
+void SwingTrajectory::eval_seek(double tau, double z0, double v0, double descent_speed, double floor_z,
+                                Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) const {
+  eval(T_, p, v, a);
+  v.setZero();
+  a.setZero();
+  // v(τ) = v0 + Δv·s(x), x = τ / kSeekBlend, s(x) = 3x² − 2x³, Δv = −descent_speed − v0; z its
+  // integral from z0, with ∫₀ˣ s = x³ − x⁴/2 (= 1/2 at x = 1).
+  const double dv = -descent_speed - v0, x = tau / kSeekBlend;
+  if (x < 1) {
+    p.z() = z0 + v0 * tau + dv * kSeekBlend * (x * x * x - 0.5 * x * x * x * x);
+    v.z() = v0 + dv * x * x * (3 - 2 * x);
+    a.z() = dv / kSeekBlend * 6 * x * (1 - x);
+  } else {
+    p.z() = z0 + v0 * kSeekBlend + dv * kSeekBlend * 0.5 - descent_speed * (tau - kSeekBlend);
+    v.z() = -descent_speed;
+  }
+  if (p.z() <= floor_z) {
+    p.z() = floor_z;
+    v.z() = a.z() = 0;
+  }
+}
+
+void SwingTrajectory::eval_seek_pitch(double tau, double& angle, double& rate, double& acc) const {
+  const double x = std::clamp(tau / kSeekBlend, 0.0, 1.0);
+  angle = heel_ * x * x * (3 - 2 * x);
+  rate = x > 0 && x < 1 ? heel_ * 6 * x * (1 - x) / kSeekBlend : 0;
+  acc = x > 0 && x < 1 ? heel_ * (6 - 12 * x) / (kSeekBlend * kSeekBlend) : 0;
+}
 
 void SwingTrajectory::eval_pitch(double t, double& angle, double& rate, double& acc) const {
   angle = rate = acc = 0;

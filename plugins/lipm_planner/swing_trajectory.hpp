@@ -1,6 +1,7 @@
 #pragma once
 // A swing foot's path: x, y by a quintic from lift-off (zero velocity and acceleration) to the
-// footstep; z by two quintics, up to `lift` above the higher end at mid-swing (zero velocity and
+// footstep (starting once the sole is kStepClearance above the footstep's height when it lifts off
+// more than kStepUp below it); z by two quintics, up to `lift` above the higher end at mid-swing (zero velocity and
 // acceleration there) and down to the footstep, arriving with `touchdown_velocity` (≤ 0) and zero
 // acceleration. Continuous in position, velocity and acceleration.
 // Heel strike: the sole pitches toe-up by `heel_pitch` (rad) about its y axis over the middle of
@@ -27,10 +28,21 @@ class SwingTrajectory {
   // The toe-up pitch angle (rad, ≥ 0), its rate and acceleration at t.
   void eval_pitch(double t, double& angle, double& rate, double& acc) const;
   double duration() const { return T_; }
+  // For a foot that has passed its footstep without finding the ground (tau ≥ 0 from then): from
+  // its measured height z0 and vertical velocity v0, the sole keeps descending, its velocity
+  // blending (smoothstep over kSeekBlend) to −descent_speed, down to floor_z where it stops; x, y
+  // stay at the footstep.
+  void eval_seek(double tau, double z0, double v0, double descent_speed, double floor_z, Eigen::Vector3d& p,
+                 Eigen::Vector3d& v, Eigen::Vector3d& a) const;
+  // Meanwhile it turns toe up again by heel_pitch over the same blend, so that the ground it finds
+  // meets its heel first.
+  void eval_seek_pitch(double tau, double& angle, double& rate, double& acc) const;
+  static constexpr double kSeekBlend = 0.05;  // s
+  static constexpr double kStepClearance = 0.01, kStepUp = 0.02;  // m
 
  private:
   Quintic x_, y_, z_up_, z_down_, pitch_up_, pitch_down_;
-  double T_ = 0, heel_ = 0;
+  double T_ = 0, heel_ = 0, t_xy_ = 0;  // t_xy_: when x, y start moving
   static constexpr double kPitchStart = 0.4, kPitchTop = 0.75;  // fractions of the swing
 };
 

@@ -10,6 +10,10 @@
 
 namespace wbc::plugins {
 
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
 void TaskSet::declare(Interface& io) {
   io.doc("Whole-body QP of eq. 10: centroidal dynamics, friction pyramids, tasks");
   io.input("state", state_);
@@ -87,7 +91,7 @@ void TaskSet::configure() {
   }
   edges_world_.resize(3, edges_);
   bvec_.setZero(6);
-  problem_->resize(n_, 6 + 12, 2 * nj_ + 2, nj_);
+  problem_->resize(n_, 6 + 12, 2 * nj_ + 4, nj_);
   for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
 }
 
@@ -127,18 +131,22 @@ void TaskSet::update(const Tick& tick) {
                              !support_->valid || support_->in_support[1]};
 
   // Contact model (eq. 8): corner forces f_c = U_c β_c, generalised force Σ J_cᵀ U_c β_c.
-  p.C.bottomRows(2).setZero();
-  p.d.tail(2).setZero();
+  p.C.bottomRows(4).setZero();
+  p.d.tail(4).setZero();
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d Rsole = frame_rotation(m, d, sole_[k]);
     edges_world_.noalias() = Rsole * edges_local_;
-    // A support foot's smallest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k; zero otherwise).
+    // A support foot's smallest and largest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k) and
+    // −Σ nᵀ U β ≥ −f_max (row 2 nj + 2 + k); zero rows otherwise.
     const double fmin = support_->valid && supported[k] ? support_->min_force[k] : 0.0;
-    if (fmin > 0) {
-      for (int c = 0; c < 4; ++c)
-        p.C.row(2 * nj_ + k).segment(nv_ + (4 * k + c) * edges_, edges_) = Rsole.col(2).transpose() * edges_world_;
-      p.d[2 * nj_ + k] = fmin;
+    const double fmax = support_->valid && supported[k] ? support_->max_force[k] : kInf;
+    for (int c = 0; c < 4; ++c) {
+      const auto cols = [&](int row) { return p.C.row(row).segment(nv_ + (4 * k + c) * edges_, edges_); };
+      if (fmin > 0) cols(2 * nj_ + k) = Rsole.col(2).transpose() * edges_world_;
+      if (std::isfinite(fmax)) cols(2 * nj_ + 2 + k) = -Rsole.col(2).transpose() * edges_world_;
     }
+    if (fmin > 0) p.d[2 * nj_ + k] = fmin;
+    if (std::isfinite(fmax)) p.d[2 * nj_ + 2 + k] = -fmax;
     for (int c = 0; c < 4; ++c) {
       frame_jacobian(m, d, corner_[k][c], J6_);
       JcU_.middleCols((4 * k + c) * edges_, edges_).noalias() = J6_.topRows<3>().transpose() * edges_world_;

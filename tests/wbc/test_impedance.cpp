@@ -216,6 +216,57 @@ TEST(ImpedanceCompensator, TheFootThatLandedStaysPressedThroughTheDoubleSupport)
   EXPECT_EQ(c.task_support().min_force[0], 0.0);
 }
 
+TEST(ImpedanceCompensator, ALandedFootTakesTheWeightOverARamp) {
+  // impedance.hold_force_rate (10,000 N/s): from its first contact a landed foot's normal force is
+  // bounded by hold_force + rate × time, held in swing and through the double support after it.
+  const double inf = std::numeric_limits<double>::infinity();
+  {
+    Compensator c;  // early contact, in swing
+    c.plan.phase = 0.9;
+    c.tick(0);
+    EXPECT_EQ(c.task_support().max_force[1], inf);  // no contact yet: no bound
+    c.touch(100);
+    c.tick(1);
+    EXPECT_DOUBLE_EQ(c.task_support().max_force[1], 40.0);
+    c.tick(11);
+    EXPECT_DOUBLE_EQ(c.task_support().max_force[1], 40.0 + 10000 * 0.010);
+    c.support.in_support = {true, true};  // the plan puts it down: the ramp goes on
+    c.plan.foot = -1;
+    c.tick(21);
+    EXPECT_DOUBLE_EQ(c.task_support().max_force[1], 40.0 + 10000 * 0.020);
+    EXPECT_EQ(c.task_support().max_force[0], inf);  // the stance foot is never bounded
+    c.support.in_support = {false, true};  // the next swing: the bound is gone
+    c.plan.foot = 0;
+    c.plan.phase = 0.1;
+    c.contact.foot[0].contact = false;
+    c.tick(22);
+    EXPECT_EQ(c.task_support().max_force[1], inf);
+    EXPECT_EQ(c.task_support().max_force[0], inf);
+  }
+  {
+    Compensator c;  // late contact: the plan puts the foot down first, the ground comes after
+    c.plan.phase = 0.9;
+    c.tick(0);
+    c.support.in_support = {true, true};
+    c.plan.foot = -1;
+    c.tick(1);
+    EXPECT_EQ(c.task_support().max_force[1], inf);
+    c.touch(30);
+    c.tick(6);
+    EXPECT_DOUBLE_EQ(c.task_support().max_force[1], 40.0);
+    c.tick(16);
+    EXPECT_DOUBLE_EQ(c.task_support().max_force[1], 40.0 + 10000 * 0.010);
+  }
+  {
+    Compensator c;  // rate 0: no bound
+    EXPECT_EQ(assign_param(*c.io.find_param("hold_force_rate"), "hold_force_rate", "0"), "");
+    c.plan.phase = 0.9;
+    c.touch(100);
+    c.tick(0);
+    EXPECT_EQ(c.task_support().max_force[1], inf);
+  }
+}
+
 TEST(ImpedanceCompensator, WithoutHoldTheSupportIsThePlans) {
   Compensator c(false);
   c.plan.phase = 0.7;

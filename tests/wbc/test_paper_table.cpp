@@ -143,3 +143,28 @@ TEST(PAPER_TABLE, UnevenCourseWalkedWithImpedanceNotWithTheQpAlone) {
   EXPECT_GE(summary_number(imp.summary, "impedance_contacts_detected"), 8);  // it met the boxes early
   EXPECT_FALSE(succeeded(qp));
 }
+
+TEST(PAPER_TABLE, BlindStepDownAtEveryDepthToFiveCentimetres) {
+  // Item 7 of issue #13: configs/scenes/step_down.xml lowers the right foot's first landing into a
+  // pit the controller does not know of; walk_touchdown.xml (the paper's controller, the planner
+  // waiting for a late foot) steps down and out of it at every depth.
+  for (double depth : {0.005, 0.02, 0.03, 0.045, 0.05}) {
+    char name[64], args[160];
+    std::snprintf(name, sizeof name, "table_%s_pit_%.0f", kBackend.c_str(), depth * 1000);
+    std::snprintf(args, sizeof args, "--set sim.backend=%s --set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=%g",
+                  kBackend.c_str(), -depth);
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", name, args, false);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << depth;
+    EXPECT_GE(summary_number(g.summary, "late_contacts"), 1) << depth;
+#ifndef WBC_TEST_BULLET
+    // The issue's target, every landing of the walk. Bullet's peaks are 2.0-2.2 x weight from 3 cm
+    // down (README "Step-down"): not asserted there.
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), 2.0) << depth;
+#endif
+    std::printf("%s %.1f cm pit: peak %.2f x weight, %g contact losses, found %.1f cm down\n", kBackend.c_str(),
+                depth * 100, summary_number(g.summary, "landing_peak_over_weight_max"),
+                summary_number(g.summary, "landing_contact_losses_total"),
+                100 * summary_number(g.summary, "late_contact_deepest_m"));
+  }
+}

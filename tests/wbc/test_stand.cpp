@@ -2,6 +2,7 @@
 // standing, a 2 cm lateral CoM sine at 0.5 Hz tracked to < 5 mm RMS, 50 N pushes along x and y,
 // the safe fallback when the QP fails, qp.record, and no allocation in a controller tick.
 #include <atomic>
+#include <functional>
 #include <cstdlib>
 #include <new>
 
@@ -30,6 +31,39 @@ using HostRun = GraphRun;
 
 HostRun run_stand(const std::string& name, const std::string& args) {
   return run_graph(kRoot, kHost, "configs/graphs/stand.xml", "stand_" + name, args, false);
+}
+
+// A graph from the source tree built and configured in-process (plugins from the build), for
+// ticking it by hand; `edit` changes the spec first (as --set does).
+struct InProcessGraph {
+  TypeRegistry reg;
+  PluginLoader loader{reg};
+  Graph g;
+  explicit InProcessGraph(const std::string& file, const std::function<void(GraphSpec&)>& edit = {})
+      : g(build(file, edit)) {}
+
+ private:
+  Graph build(const std::string& file, const std::function<void(GraphSpec&)>& edit) {
+    loader.load_dir(WBC_TEST_PLUGIN_DIR, true);
+    const auto cwd = std::filesystem::current_path();
+    std::filesystem::current_path(kRoot);
+    GraphSpec spec = load_graph_file(file);
+    if (edit) edit(spec);
+    Graph built = build_graph(spec, reg);
+    configure_graph(built);
+    std::filesystem::current_path(cwd);
+    return built;
+  }
+};
+
+// Allocations in `ticks` steps after `warmup` steps.
+long long allocations_while_ticking(Executor& ex, int warmup, int ticks) {
+  for (int i = 0; i < warmup; ++i) ex.step();
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int i = 0; i < ticks; ++i) ex.step();
+  g_count_allocs = false;
+  return g_allocs.load();
 }
 
 TEST(Stand, TwentySecondsOnFlatGround) {
@@ -95,11 +129,11 @@ TEST(Stand, RecordWritesEveryQp) {
   ASSERT_EQ(qps.size(), 50u);
   EXPECT_EQ(qps[0].problem.n(), 28 + 32);
   EXPECT_EQ(qps[0].problem.b.size(), 18);
-  EXPECT_EQ(qps[0].problem.d.size(), 2 * 22 + 2);  // torque limits, each support foot's smallest normal force
+  EXPECT_EQ(qps[0].problem.d.size(), 2 * 22 + 4);  // torque limits, each support foot's smallest and largest normal force
   EXPECT_EQ(qps[7].problem.step, 7u);
   // Re-solving a recorded problem gives the recorded solution, bit for bit (same solver, cold).
   GoldfarbIdnani s;
-  s.resize(60, 18, 44);
+  s.resize(qps[0].problem.n(), static_cast<int>(qps[0].problem.b.size()), static_cast<int>(qps[0].problem.d.size()));
   Eigen::VectorXd x(60);
   ASSERT_EQ(s.solve(qps[0].problem, x, false), QpStatus::Optimal);
   EXPECT_EQ(x, qps[0].solution.x);
@@ -109,43 +143,41 @@ TEST(Stand, RecordWritesEveryQp) {
 TEST(Walk, NoAllocationWhileWalking) {
   // Through lift-offs, single and double support, touchdowns: walk_impedance (which includes
   // walk_qp_only) from the first swing to the third step.
-  TypeRegistry reg;
-  PluginLoader loader(reg);
-  loader.load_dir(WBC_TEST_PLUGIN_DIR, true);
-  const auto cwd = std::filesystem::current_path();
-  std::filesystem::current_path(kRoot);
-  Graph g = build_graph(load_graph_file("configs/graphs/walk_impedance.xml"), reg);
-  configure_graph(g);
-  std::filesystem::current_path(cwd);
-  Executor ex(g, ExecutorOptions{});
+  InProcessGraph w("configs/graphs/walk_impedance.xml");
+  Executor ex(w.g, ExecutorOptions{});
   ex.start();
-  for (int i = 0; i < 900; ++i) ex.step();
-  g_allocs = 0;
-  g_count_allocs = true;
-  for (int i = 0; i < 2000; ++i) ex.step();  // t = 0.9 ... 2.9 s: steps 1 to 3
-  g_count_allocs = false;
-  EXPECT_EQ(g_allocs.load(), 0) << "allocations in 2000 walking ticks";
+  EXPECT_EQ(allocations_while_ticking(ex, 900, 2000), 0) << "allocations in 2000 walking ticks, t = 0.9 ... 2.9 s";
   EXPECT_EQ(ex.stop_reason(), nullptr);
   ex.stop();
 }
 
-TEST(Stand, NoAllocationInAControllerTick) {
-  TypeRegistry reg;
-  PluginLoader loader(reg);
-  loader.load_dir(WBC_TEST_PLUGIN_DIR, true);
-  const auto cwd = std::filesystem::current_path();
-  std::filesystem::current_path(kRoot);
-  Graph g = build_graph(load_graph_file("configs/graphs/stand.xml"), reg);
-  configure_graph(g);
-  std::filesystem::current_path(cwd);
-  Executor ex(g, ExecutorOptions{});
+TEST(Walk, NoAllocationWhileSeekingTheGround) {
+  // walk_touchdown.xml over a 3 cm pit: the right foot's late contact (watched, sought, found;
+  // the plan waits, the CoM goes down) from t = 2.0 to 3.0 s.
+  InProcessGraph w("configs/graphs/walk_touchdown.xml", [](GraphSpec& spec) {
+    for (auto& c : spec.components)
+      if (c.name == "sim") {
+        c.params["scene"].value = "configs/scenes/step_down.xml";
+        c.params["scene.ground_z"].value = "-0.03";
+      }
+  });
+  Executor ex(w.g, ExecutorOptions{});
   ex.start();
-  for (int i = 0; i < 50; ++i) ex.step();
-  g_allocs = 0;
-  g_count_allocs = true;
-  for (int i = 0; i < 500; ++i) ex.step();
-  g_count_allocs = false;
-  EXPECT_EQ(g_allocs.load(), 0) << "allocations in 500 ticks of stand.xml (simulator included)";
+  EXPECT_EQ(allocations_while_ticking(ex, 2000, 1000), 0) << "allocations in 1000 ticks around a late contact";
+  EXPECT_EQ(ex.stop_reason(), nullptr);
+  ex.stop();
+  Summary sum;
+  for (auto& inst : w.g.instances)
+    if (inst->name == "planner") inst->component->summarize(sum);
+  ASSERT_NE(sum.raw("late_contacts"), nullptr);
+  EXPECT_EQ(*sum.raw("late_contacts"), "1");  // the pit's late contact happened in those ticks
+}
+
+TEST(Stand, NoAllocationInAControllerTick) {
+  InProcessGraph w("configs/graphs/stand.xml");
+  Executor ex(w.g, ExecutorOptions{});
+  ex.start();
+  EXPECT_EQ(allocations_while_ticking(ex, 50, 500), 0) << "allocations in 500 ticks of stand.xml (simulator included)";
   ex.stop();
 }
 

@@ -1,6 +1,7 @@
 // The task set alone on a hand-made robot state: the joint-limit bounds on ξ̈ and the joints'
 // viscous damping in the torque map τ = T x + t (eq. 9).
 #include <cmath>
+#include <limits>
 
 #include "support/component_harness.hpp"
 #include "support/test_util.hpp"
@@ -100,4 +101,31 @@ TEST(TaskSet, TheTorqueMapCarriesTheJointsDamping) {
     EXPECT_NEAR(with.problem().t[j] - without.problem().t[j], d * with.state.qd[j], 1e-9) << with.robot.joints[j].name;
   }
   EXPECT_GT(with.robot.joints[with.joint("right_knee")].damping, 0);
+}
+
+TEST(TaskSet, ASupportFootsNormalForceIsBoundedAboveWhenAsked) {
+  // Support::max_force (a landed foot's ramp, impedance.hold_force_rate): the row
+  // −Σ nᵀ U β ≥ −f_max, the negated row of the smallest force; no row without a bound.
+  TaskSetRig rig;
+  rig.support.valid = true;
+  rig.support.in_support = {true, true};
+  rig.support.min_force = {0, 10};
+  rig.tick(0);
+  const int nj = rig.state.nj;
+  const QpProblem& p = rig.problem();
+  ASSERT_EQ(p.C.rows(), 2 * nj + 4);
+  EXPECT_EQ(p.C.row(2 * nj + 3).norm(), 0);  // infinite max_force: no bound
+  EXPECT_EQ(p.d[2 * nj + 3], 0);
+  EXPECT_GT(p.C.row(2 * nj + 1).norm(), 0);  // the floor of 10 N
+  EXPECT_EQ(p.d[2 * nj + 1], 10);
+  rig.support.max_force = {std::numeric_limits<double>::infinity(), 100};
+  rig.tick(1);
+  EXPECT_EQ(p.d[2 * nj + 3], -100);
+  EXPECT_LT((p.C.row(2 * nj + 3) + p.C.row(2 * nj + 1)).norm(), 1e-12);
+  EXPECT_EQ(p.C.row(2 * nj + 2).norm(), 0);  // the left foot's bound stays off
+  // A foot out of support has neither.
+  rig.support.in_support = {true, false};
+  rig.tick(2);
+  EXPECT_EQ(p.C.row(2 * nj + 3).norm(), 0);
+  EXPECT_EQ(p.C.row(2 * nj + 1).norm(), 0);
 }

@@ -180,25 +180,36 @@ TEST(Obstacle, BothControllersRecoverFromAStepDownOfAnyDepthToFiveCentimetres) {
     }
 }
 
-TEST(Obstacle, TouchdownGuardExtendsALateFootUntilItTouches) {
-  // With the guard the foot keeps descending below the plan until it touches (README "Step-down").
-  for (double depth : {0.01, 0.02}) {
-    Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "td_guard" + std::to_string(depth),
+TEST(Obstacle, LateFootSeeksTheGroundWhileThePlanWaits) {
+  // walk_touchdown.xml: the planner reads the contact; a foot that passes its footstep without
+  // contact seeks the pit floor (README "Step-down"), found within a few mm of its depth.
+  for (double depth : {0.015, 0.035}) {
+    Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "late_" + std::to_string(depth),
                         "--set sim.scene=configs/scenes/step_down.xml --set sim.scene.ground_z=" + std::to_string(-depth),
                         false);
     ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
     EXPECT_THAT(td.summary, HasSubstr("\"success\": true")) << depth;
-    EXPECT_GE(summary_number(td.summary, "touchdown_extensions"), 1) << depth;
-    EXPECT_GT(summary_number(td.summary, "touchdown_longest_extension_m"), depth - 0.005) << depth;
+    EXPECT_EQ(summary_number(td.summary, "late_contacts"), 1) << depth;
+    EXPECT_NEAR(summary_number(td.summary, "late_contact_deepest_m"), depth, 0.005) << depth;
+    EXPECT_GT(summary_number(td.summary, "late_contact_longest_wait_s"), 0.0) << depth;
   }
+  // On flat ground a foot late by its tracking lag touches before it is 5 mm down: nothing seeks.
+  Walk flat = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "late_flat", "", false);
+  ASSERT_EQ(flat.r.exit_code, 0) << flat.r.err;
+  EXPECT_EQ(summary_number(flat.summary, "late_contacts"), 0);
 }
 
-TEST(Obstacle, TouchdownGuardKeepsThePapersExperiment) {
-  // The guard changes nothing where the foot lands on time or early: the 5 cm box still works.
-  Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "td_box",
-                      "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0.05", false);
-  ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
-  EXPECT_THAT(td.summary, HasSubstr("\"success\": true"));
+TEST(Obstacle, LateContactHandlingLeavesOnTimeLandingsBitIdentical) {
+  // Flat ground and the 5 cm box (an early contact): walk_touchdown.xml runs exactly as
+  // walk_impedance.xml, the same simulated trajectory to the last bit.
+  for (const std::string scene : {"", "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0.05"}) {
+    Walk imp = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "ontime_imp" + std::to_string(scene.size()), scene, true);
+    Walk td = run_graph(kRoot, kHost, "configs/graphs/walk_touchdown.xml", "ontime_td" + std::to_string(scene.size()), scene, true);
+    ASSERT_EQ(imp.r.exit_code, 0) << imp.r.err;
+    ASSERT_EQ(td.r.exit_code, 0) << td.r.err;
+    EXPECT_THAT(td.summary, HasSubstr("\"success\": true")) << scene;
+    EXPECT_EQ(read_file(imp.log / "sim.state.csv"), read_file(td.log / "sim.state.csv")) << scene;
+  }
 }
 
 TEST(Obstacle, ImpedanceSoftensTheLanding) {
@@ -411,6 +422,68 @@ TEST(Planner, HeelStrikePitchIsC2AndFlatAtBothEnds) {
 }
 
 // tools/uneven_course.py and the Monte Carlo of tools/sweep.py over its courses.
+TEST(Planner, GroundSeekContinuesFromTheMeasuredFootAndStopsAtTheFloor) {
+  SwingTrajectory s;
+  const double T = 0.56, heel = 4.0 * M_PI / 180, vd = 0.3;
+  s.plan(Eigen::Vector3d(0.1, -0.09, 0), Eigen::Vector3d(0.8, -0.09, 0), T, 0.12, -0.1, heel);
+  const double z0 = -0.006, v0 = -0.14, floor_z = -0.08;
+  Eigen::Vector3d p, v, a, pm, vm, am, pp, vp, ap;
+  s.eval_seek(0, z0, v0, vd, floor_z, p, v, a);
+  EXPECT_EQ(p.z(), z0);  // from where the foot is, as fast as it goes
+  EXPECT_EQ(v.z(), v0);
+  EXPECT_EQ(a.z(), 0);
+  EXPECT_NEAR(p.x(), 0.8, 1e-12);  // over the footstep
+  EXPECT_NEAR(v.x(), 0, 1e-12);
+  const double h = 1e-6;
+  double worst_v = 0, worst_a = 0;
+  for (double tau = h; tau < 0.2; tau += 1e-3) {
+    s.eval_seek(tau - h, z0, v0, vd, floor_z, pm, vm, am);
+    s.eval_seek(tau + h, z0, v0, vd, floor_z, pp, vp, ap);
+    s.eval_seek(tau, z0, v0, vd, floor_z, p, v, a);
+    worst_v = std::max(worst_v, std::fabs((pp.z() - pm.z()) / (2 * h) - v.z()));
+    worst_a = std::max(worst_a, std::fabs((vp.z() - vm.z()) / (2 * h) - a.z()));
+  }
+  EXPECT_LT(worst_v, 1e-6);  // C1 ...
+  EXPECT_LT(worst_a, 1e-3);  // ... and C2 before the floor
+  s.eval_seek(SwingTrajectory::kSeekBlend + 0.01, z0, v0, vd, floor_z, p, v, a);
+  EXPECT_NEAR(v.z(), -vd, 1e-12);  // then at the descent speed
+  s.eval_seek(1.0, z0, v0, vd, floor_z, p, v, a);
+  EXPECT_EQ(p.z(), floor_z);  // no deeper than max_extension
+  EXPECT_EQ(v.z(), 0);
+  // Toe up again by heel_pitch over the blend, heel first.
+  double th, w, al;
+  s.eval_seek_pitch(0, th, w, al);
+  EXPECT_EQ(th, 0);
+  s.eval_seek_pitch(SwingTrajectory::kSeekBlend, th, w, al);
+  EXPECT_NEAR(th, heel, 1e-12);
+  EXPECT_NEAR(w, 0, 1e-12);
+}
+
+TEST(Planner, AFootSteppingUpRisesBeforeItMovesAcross) {
+  // Lift-off 4 cm below the footstep (out of a pit): x and y wait until the sole is
+  // kStepClearance above the footstep's height.
+  SwingTrajectory s;
+  const double T = 0.56;
+  s.plan(Eigen::Vector3d(0.7, -0.09, -0.04), Eigen::Vector3d(1.4, -0.09, 0), T, 0.12, -0.1);
+  Eigen::Vector3d p, v, a;
+  double first_move = -1;
+  for (double t = 0; t <= T; t += 1e-3) {
+    s.eval(t, p, v, a);
+    if (first_move < 0 && p.x() > 0.7 + 1e-9) first_move = t;
+    if (t < T / 2 && p.x() > 0.7 + 1e-9) EXPECT_GT(p.z(), SwingTrajectory::kStepClearance - 1e-3) << t;
+  }
+  EXPECT_GT(first_move, 0.05);
+  s.eval(T, p, v, a);
+  EXPECT_NEAR(p.x(), 1.4, 1e-9);  // still at the footstep on time
+  EXPECT_NEAR(v.x(), 0, 1e-9);
+  // From level ground, or less than kStepUp below, x starts at once (the lift leads it enough).
+  for (double z0 : {0.0, -0.01}) {
+    s.plan(Eigen::Vector3d(0.7, -0.09, z0), Eigen::Vector3d(1.4, -0.09, 0), T, 0.12, -0.1);
+    s.eval(0.01, p, v, a);
+    EXPECT_GT(p.x(), 0.7) << z0;
+  }
+}
+
 TEST(Courses, SeededGeneratorAndMonteCarloSweep) {
   auto dir = temp_dir("courses");
   const std::string gen = "/usr/bin/python3 " + kRoot + "/tools/uneven_course.py";

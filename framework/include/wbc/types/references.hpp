@@ -4,6 +4,7 @@
 // foot's frame is its sole site; quaternions (w, x, y, z).
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct Support {
   // Smallest normal force (N) the task set plans on each support foot: a foot held in support
   // after an early landing is pressed onto the ground instead of resting there unloaded.
   std::array<double, 2> min_force{0, 0};
+  // Largest normal force (N) the task set plans on each support foot (infinite: no bound): a foot
+  // that has just landed takes the weight over a ramp instead of at once.
+  std::array<double, 2> max_force{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   // Extra velocity damping k of a support foot's contact rows, J ξ̈ + J̇ ξ̇ = −k J ξ̇ (1/s), on top
   // of the task set's contact_damping: a held foot's landing velocity is taken out.
   std::array<double, 2> damping{0, 0};
@@ -72,7 +76,8 @@ template <>
 struct wbc::PortTraits<wbc::Support> {
   static constexpr const char* name = "Support";
   static void columns(const wbc::Support&, std::vector<std::string>& c) {
-    for (const char* n : {"phase", "left_support", "right_support", "step", "left_min_force", "right_min_force"})
+    for (const char* n : {"phase", "left_support", "right_support", "step", "left_min_force", "right_min_force",
+                          "left_max_force", "right_max_force"})
       c.push_back(n);
   }
   static void write(const wbc::Support& s, double* o) {
@@ -82,6 +87,8 @@ struct wbc::PortTraits<wbc::Support> {
     o[3] = s.step;
     o[4] = s.min_force[0];
     o[5] = s.min_force[1];
+    o[6] = s.max_force[0];
+    o[7] = s.max_force[1];
   }
 };
 
