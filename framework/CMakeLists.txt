@@ -3,7 +3,8 @@ add_library(wbc_framework SHARED
   component/parameter.cpp
   component/interface.cpp
   component/summary.cpp
-  component/data_path.cpp)
+  component/data_path.cpp
+  component/xml_error.cpp)
 add_library(wbc::framework ALIAS wbc_framework)
 target_compile_definitions(wbc_framework PRIVATE WBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(wbc_framework PUBLIC
@@ -29,7 +30,9 @@ add_library(wbc_host_core STATIC
   graph/graph_file.cpp
   graph/graph_builder.cpp
   executor/executor.cpp
-  log/port_logger.cpp)
+  log/port_logger.cpp
+  output/output_file.cpp
+  output/log_dir.cpp)
 target_include_directories(wbc_host_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wbc_host_core PUBLIC wbc_framework tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(wbc_host_core PRIVATE WBC_BUILD_TYPE="$<IF:$<CONFIG:>,None,$<CONFIG>>")

@@ -36,7 +36,7 @@ add_dependencies(framework_tests wbc_plugin_no_entry wbc_plugin_abi_mismatch
   wbc_plugin_compiler_mismatch wbc_plugin_duplicate_type wbc_plugin_signal_source wbc_plugin_gain_filter)
 gtest_discover_tests(framework_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(host_tests host/test_host_cli.cpp)
+add_executable(host_tests host/test_host_cli.cpp host/test_host_outputs.cpp)
 target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(host_tests PRIVATE wbc_host_core GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(host_tests PRIVATE

@@ -6,7 +6,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -16,6 +15,9 @@
 #include "host_options.hpp"
 #include "loader/plugin_loader.hpp"
 #include "log/port_logger.hpp"
+#include "output/log_dir.hpp"
+#include "output/output_file.hpp"
+#include "wbc/data_path.hpp"
 
 namespace {
 
@@ -113,6 +115,25 @@ void add_timing(Summary& s, const std::string& key, const TimingHistogram& h) {
                  {"median", h.quantile_us(0.5)}, {"p99", h.quantile_us(0.99)}, {"max", h.max_us()}});
 }
 
+// The files this run reads: the graph files (top level and includes), the plugins it loads, and
+// every file a string parameter names (robots, scenes, ...). No output may be one of them.
+std::vector<std::string> input_files(const GraphSpec& spec, const Graph& graph, const HostOptions& o) {
+  std::vector<std::string> in;
+  auto add = [&](const std::string& p) {
+    std::error_code ec;
+    if (!p.empty() && std::filesystem::is_regular_file(p, ec)) in.push_back(p);
+  };
+  add(spec.file);
+  for (const auto& c : spec.components) add(c.loc.file);
+  for (const auto& c : spec.connections) add(c.loc.file);
+  for (const auto& p : spec.plugins) add(p.path);
+  for (const auto& p : o.plugin_paths) add(p);
+  for (const auto& inst : graph.instances)
+    for (const auto& p : inst->io.params())
+      if (p.kind == ParamKind::String && p.target) add(find_data_file(*static_cast<const std::string*>(p.target)));
+  return in;
+}
+
 int run(const HostOptions& o) {
   const auto t_launch = std::chrono::steady_clock::now();
   GraphSpec spec = load_graph_file(o.graph);
@@ -128,6 +149,19 @@ int run(const HostOptions& o) {
     throw ConfigError(SourceLoc{"", 0, "--duration " + Summary::number(*o.duration_s)},
                       "shorter than one tick at " + Summary::number(graph.rate_hz) + " Hz (" +
                           Summary::number(1.0 / graph.rate_hz) + " s)");
+
+  // Outputs checked, the log directory taken, before anything runs.
+  const std::vector<std::string> inputs = input_files(spec, graph, o);
+  if (!o.summary_file.empty()) check_output_target("--summary " + o.summary_file, o.summary_file, false, inputs);
+  std::unique_ptr<LogDir> log_dir;
+  if (!o.log_dir.empty()) {
+    check_output_target("--log " + o.log_dir, o.log_dir, true, inputs);
+    if (std::filesystem::is_directory(o.log_dir))  // its files: none may be an input, a directory, ...
+      for (const auto& name : PortLogger::file_names(graph.logged))
+        check_output_target("--log " + o.log_dir, o.log_dir + "/" + name, false, inputs);
+    log_dir = std::make_unique<LogDir>(o.log_dir);
+    log_dir->replace_earlier_run(PortLogger::file_names(graph.logged));
+  }
 
   std::unique_ptr<PortLogger> logger;
   ExecutorOptions eo;
@@ -179,7 +213,13 @@ int run(const HostOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   running.store(false);
   if (progress.joinable()) progress.join();
-  if (logger) logger->finish();
+  if (logger) {
+    try {
+      logger->finish();
+    } catch (const RunError& e) {
+      if (error.empty()) error = e.what();
+    }
+  }
 
   {
     Summary s;
@@ -225,10 +265,11 @@ int run(const HostOptions& o) {
       }
     }
     if (!o.summary_file.empty()) {
-      std::ofstream f(o.summary_file);
-      f << s.to_json();
-      if (!f) {
-        std::fprintf(stderr, "--summary %s: cannot write\n", o.summary_file.c_str());
+      try {
+        write_file_atomically(o.summary_file, s.to_json(), "--summary");
+      } catch (const RunError& e) {
+        std::fprintf(stderr, "wbc_host: %s\n", e.what());
+        if (!error.empty()) std::fprintf(stderr, "wbc_host: %s\n", error.c_str());
         return 1;
       }
     }

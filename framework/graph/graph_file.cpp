@@ -25,6 +25,7 @@
 #include <set>
 
 #include "graph/graph_spec.hpp"
+#include "wbc/xml_error.hpp"
 
 namespace fs = std::filesystem;
 
@@ -54,17 +55,7 @@ class Reader {
   void read_text(const std::string& text, const std::string& name, const std::string& base_dir) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      // "XML_ERROR_MISMATCHED_ELEMENT" -> "mismatched element", then tinyxml2's detail, if any.
-      std::string what = doc.ErrorName();
-      if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
-      else if (what.rfind("XML_", 0) == 0) what = what.substr(4);
-      for (char& ch : what) ch = ch == '_' ? ' ' : static_cast<char>(std::tolower(ch));
-      std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
-      if (auto p = detail.find(": "); p != std::string::npos) detail = detail.substr(p + 2);
-      else detail.clear();
-      if (what == "parsing" && detail.empty()) what = "unclosed element or unexpected end of file";
-      throw ConfigError({name, std::max(1, doc.ErrorLineNum()), ""},
-                        "malformed XML: " + what + (detail.empty() ? "" : " (" + detail + ")"));
+      throw ConfigError({name, std::max(1, doc.ErrorLineNum()), ""}, describe_xml_error(doc.ErrorName(), doc.ErrorStr()));
     }
     const XMLElement* root = doc.RootElement();
     if (!root) throw ConfigError({name, 1, ""}, "malformed XML: no root element");

@@ -1,8 +1,11 @@
 #include "log/port_logger.hpp"
 
 #include <charconv>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
+
+#include "output/output_file.hpp"
 
 namespace wbc {
 
@@ -15,13 +18,14 @@ PortLogger::PortLogger(const std::string& dir, const std::vector<LoggedPort>& po
   for (const auto& p : ports_) {
     std::vector<std::string> cols;
     p.type->columns(p.value, cols);
-    std::string path = dir + "/" + p.name + ".csv";
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    if (!f) throw RunError("--log: cannot write " + path + ": " + std::strerror(errno));
-    std::fputs("time", f);
-    for (const auto& c : cols) std::fprintf(f, ",%s", c.c_str());
-    std::fputc('\n', f);
-    files_.push_back({nullptr, f, row_width_, cols.size()});
+    const std::string path = dir + "/" + p.name + ".csv", tmp = path + ".partial";
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    if (!f) throw RunError("--log: cannot write " + tmp + ": " + std::strerror(errno));
+    files_.push_back({nullptr, f, row_width_, cols.size(), tmp, path});
+    std::string header = "time";
+    for (const auto& c : cols) header += "," + c;
+    header += "\n";
+    if (std::fputs(header.c_str(), f) == EOF) throw RunError("--log: cannot write " + tmp + ": " + std::strerror(errno));
     row_width_ += cols.size();
   }
   for (size_t i = 0; i < files_.size(); ++i) files_[i].port = &ports_[i];
@@ -29,9 +33,24 @@ PortLogger::PortLogger(const std::string& dir, const std::vector<LoggedPort>& po
   thread_ = std::thread([this] { writer(); });
 }
 
-PortLogger::~PortLogger() { finish(); }
+PortLogger::~PortLogger() {
+  try {
+    finish();
+  } catch (const RunError&) {  // reported by an explicit finish(); a destructor cannot throw
+  }
+}
+
+std::vector<std::string> PortLogger::file_names(const std::vector<LoggedPort>& ports) {
+  std::vector<std::string> names;
+  for (const auto& p : ports) {
+    names.push_back(p.name + ".csv");
+    names.push_back(p.name + ".csv.partial");
+  }
+  return names;
+}
 
 void PortLogger::record(double time) {
+  if (failed_.load(std::memory_order_acquire)) throw RunError(error_);
   std::uint64_t h = head_.load(std::memory_order_relaxed);
   while (h - tail_.load(std::memory_order_acquire) >= rows_) std::this_thread::yield();
   double* row = &ring_[(h % rows_) * row_width_];
@@ -56,14 +75,19 @@ void PortLogger::writer() {
     for (; t < h; ++t) {
       const double* row = &ring_[(t % rows_) * row_width_];
       for (const auto& f : files_) {
+        if (failed_.load(std::memory_order_relaxed)) break;  // rows are consumed, not written
         auto r = std::to_chars(buf, buf + sizeof buf, row[0]);
-        std::fwrite(buf, 1, r.ptr - buf, f.f);
-        for (size_t c = 0; c < f.width; ++c) {
+        bool ok = std::fwrite(buf, 1, r.ptr - buf, f.f) == static_cast<size_t>(r.ptr - buf);
+        for (size_t c = 0; ok && c < f.width; ++c) {
           buf[0] = ',';
           r = std::to_chars(buf + 1, buf + sizeof buf, row[f.offset + c]);
-          std::fwrite(buf, 1, r.ptr - buf, f.f);
+          ok = std::fwrite(buf, 1, r.ptr - buf, f.f) == static_cast<size_t>(r.ptr - buf);
         }
-        std::fputc('\n', f.f);
+        if (ok) ok = std::fputc('\n', f.f) != EOF;
+        if (!ok) {
+          error_ = "--log: cannot write " + f.tmp + ": " + std::strerror(errno) + " (logs left as .partial)";
+          failed_.store(true, std::memory_order_release);
+        }
       }
       tail_.store(t + 1, std::memory_order_release);
     }
@@ -71,11 +95,27 @@ void PortLogger::writer() {
 }
 
 void PortLogger::finish() {
-  if (!thread_.joinable()) return;
-  done_.store(true, std::memory_order_release);
-  cv_.notify_one();
-  thread_.join();
-  for (auto& f : files_) std::fclose(f.f);
+  if (finished_) return;
+  finished_ = true;
+  if (thread_.joinable()) {
+    done_.store(true, std::memory_order_release);
+    cv_.notify_one();
+    thread_.join();
+  }
+  std::string error = failed_.load() ? error_ : "";
+  for (auto& f : files_) {
+    if (!error.empty()) {
+      std::fclose(f.f);
+      continue;
+    }
+    try {
+      commit_file(f.f, f.tmp, f.path, "--log");
+    } catch (const RunError& e) {
+      error = std::string(e.what()) + " (logs left as .partial)";
+    }
+  }
+  files_.clear();
+  if (!error.empty()) throw RunError(error);
 }
 
 }  // namespace wbc

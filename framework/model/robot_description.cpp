@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <regex>
 
@@ -55,18 +56,53 @@ namespace {
 }
 
 Eigen::Vector3d v3(const mjtNum* p) { return {p[0], p[1], p[2]}; }
+
+// A body's mass and principal moments of inertia as physics allows them: finite, the mass ≥ 0
+// (0 only with no inertia: a massless link), the moments > 0 with a mass and satisfying the
+// triangle inequality (each at most the sum of the other two), the CoM finite.
+template <class Fail>
+void check_inertia(const std::string& body, double mass, const Eigen::Vector3d& I, const Eigen::Vector3d& com, Fail fail) {
+  auto num = [](double v) { return std::to_string(v); };
+  if (!std::isfinite(mass) || mass < 0) fail("body '" + body + "': mass " + num(mass) + " (must be finite and >= 0)");
+  if (!I.allFinite() || !com.allFinite()) fail("body '" + body + "': non-finite inertia or centre of mass");
+  if (mass == 0) {
+    if (I.cwiseAbs().maxCoeff() > 0) fail("body '" + body + "': inertia without mass");
+    return;
+  }
+  if (I.minCoeff() <= 0) fail("body '" + body + "': principal inertia " + num(I.minCoeff()) + " (must be > 0)");
+  const double tol = 1e-12 * I.sum();
+  for (int a = 0; a < 3; ++a)
+    if (I[a] > I[(a + 1) % 3] + I[(a + 2) % 3] + tol)
+      fail("body '" + body + "': principal inertia " + num(I[a]) + " exceeds the sum of the other two (" +
+           num(I[(a + 1) % 3]) + " + " + num(I[(a + 2) % 3]) + "): no physical body has it");
+}
 Eigen::Quaterniond q4(const mjtNum* p) { return Eigen::Quaterniond(p[0], p[1], p[2], p[3]); }
 
 }  // namespace
 
+// MuJoCo's warnings while it compiles a robot file, caught instead of printed: a NaN in the file is
+// only a warning to MuJoCo (it reads the value as 0), a defect to us.
+thread_local std::string* t_load_warnings = nullptr;
+extern "C" void collect_load_warning(const char* msg) {
+  if (t_load_warnings) *t_load_warnings += std::string(msg) + "\n";
+  else std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+}
+
 RobotDescription load_robot_description(const std::string& path) {
   char err[1024] = {0};
+  std::string warnings;
+  t_load_warnings = &warnings;
+  void (*previous)(const char*) = mju_user_warning;
+  mju_user_warning = collect_load_warning;
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(path.c_str(), nullptr, err, sizeof err),
                                                  mj_deleteModel);
+  mju_user_warning = previous;
+  t_load_warnings = nullptr;
   if (!m) throw_mujoco_error(path, err);
   auto fail = [&](const std::string& what) -> void {
     throw ConfigError("robot file '" + path + "': " + what);
   };
+  if (warnings.find("NaN") != std::string::npos) fail("contains a NaN (MuJoCo: " + warnings.substr(0, warnings.find('\n')) + ")");
 
   RobotDescription r;
   r.file = path;
@@ -86,6 +122,7 @@ RobotDescription load_robot_description(const std::string& path) {
     d.com = v3(m->body_ipos + 3 * b);
     Eigen::Matrix3d rot = q4(m->body_iquat + 4 * b).toRotationMatrix();
     d.inertia = rot * v3(m->body_inertia + 3 * b).asDiagonal() * rot.transpose();
+    if (b > 0) check_inertia(d.name, d.mass, v3(m->body_inertia + 3 * b), v3(m->body_ipos + 3 * b), fail);
     r.total_mass += d.mass;
     if (m->body_jntnum[b] > 1) fail("body '" + d.name + "' has more than one joint");
     if (m->body_jntnum[b] == 1) {

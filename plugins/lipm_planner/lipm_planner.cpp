@@ -32,8 +32,8 @@ void LipmPlanner::declare(Interface& io) {
       .doc("toe-up pitch of the swing foot over the descent (back to flat at touchdown): an early contact meets the heel first");
   io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");
   io.param("preview_time", preview_time_, 1.6).unit("s").range(0.1, 5).doc("preview horizon");
-  io.param("qe", qe_, 1.0).min(1e-12).doc("preview control: weight of the ZMP error");
-  io.param("r", r_, 1e-6).min(1e-15).doc("preview control: weight of the CoM jerk");
+  io.param("qe", qe_, 1.0).range(1e-12, 1e12).doc("preview control: weight of the ZMP error");
+  io.param("r", r_, 1e-6).range(1e-15, 1e12).doc("preview control: weight of the CoM jerk");
   io.param("descent_speed", descent_speed_, 0.3).unit("m/s").range(0.01, 2)
       .doc("late contact: the sole's descent below a footstep it has not found");
   io.param("max_wait", max_wait_, 0.4).unit("s").range(0, 5).doc("late contact: the longest the plan waits");
@@ -68,6 +68,13 @@ void LipmPlanner::configure() {
     sole_z += frame_position(model_, *data_, model_.frame(model_.description.sites[f.sole_site].name)).z() / 2;
   zc_ = com_height_ > 0 ? com_height_ : data_->com.z() - sole_z;
   gains_ = compute_preview_gains(dt_, zc_, -model_.gravity.z(), preview_time_, qe_, r_);
+  // What configure computes must be finite (a NaN gain is a NaN CoM reference from the first tick).
+  bool finite = std::isfinite(gains_.Gi) && std::isfinite(gains_.Gtail) && gains_.Gx.allFinite() && std::isfinite(zc_);
+  for (double g : gains_.Gp) finite = finite && std::isfinite(g);
+  if (!finite)
+    throw ParamError(qe_ >= r_ ? "qe" : "r", "the preview gains are not finite with qe = " + Summary::number(qe_) +
+                                                 ", r = " + Summary::number(r_) + ", preview_time = " +
+                                                 Summary::number(preview_time_) + " s");
 }
 
 // The height of the sole's lowest corner (after forward_kinematics): where a tilted foot touches.

@@ -57,12 +57,19 @@ void QpSolver::update(const Tick&) {
   }
   if (record_file_) {
     write_qp_record(record_file_, p, s);
+    if (std::ferror(record_file_)) throw RunError("qp.record " + record_ + ": cannot write: " + std::strerror(errno));
     ++recorded_;
   }
 }
 
 void QpSolver::stop() {
-  if (record_file_) std::fflush(record_file_);
+  if (!record_file_) return;
+  std::FILE* f = record_file_;
+  record_file_ = nullptr;
+  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+  const std::string why = ok ? "" : std::strerror(errno);
+  if (std::fclose(f) != 0 || !ok)
+    throw RunError("qp.record " + record_ + ": cannot write: " + (ok ? std::strerror(errno) : why.c_str()));
 }
 
 void QpSolver::summarize(Summary& s) const {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "wbc/xml_error.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc {
@@ -92,11 +93,12 @@ Scene load_scene(const std::string& path) {
         doc.ErrorID() == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
       throw ConfigError("scene file '" + path + "' not found");
     throw ConfigError(SourceLoc{path, std::max(1, doc.ErrorLineNum()), ""},
-                      std::string("malformed XML: ") + doc.ErrorName());
+                      describe_xml_error(doc.ErrorName(), doc.ErrorStr()));
   }
   Scene s;
   s.file = path;
   const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root) throw ConfigError(SourceLoc{path, 1, ""}, "no root element (expected <scene>)");
   if (std::string(root->Name()) != "scene")
     throw ConfigError(SourceLoc{path, root->GetLineNum(), ""}, "root element must be <scene>");
   for (auto* a = root->FirstAttribute(); a; a = a->Next()) {

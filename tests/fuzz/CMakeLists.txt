@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(tinyxml2 REQUIRED)
 set(fw ${WBC_SOURCE_DIR}/framework)
 add_executable(graph_loader_fuzzer graph_loader_fuzzer.cpp
-  ${fw}/component/parameter.cpp ${fw}/component/interface.cpp ${fw}/component/summary.cpp
+  ${fw}/component/parameter.cpp ${fw}/component/interface.cpp ${fw}/component/summary.cpp ${fw}/component/xml_error.cpp
   ${fw}/loader/plugin_loader.cpp ${fw}/graph/graph_file.cpp ${fw}/graph/graph_builder.cpp)
 target_include_directories(graph_loader_fuzzer PRIVATE ${fw}/include ${fw} ${WBC_SOURCE_DIR}/tests)
 target_compile_definitions(graph_loader_fuzzer PRIVATE

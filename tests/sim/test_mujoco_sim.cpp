@@ -239,6 +239,41 @@ TEST(MujocoSimHost, SceneErrors) {
   r = host_run("--set sim.scene=configs/scenes/nope.xml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("scene file 'configs/scenes/nope.xml' not found"));
+  // No root element (it crashed the host) and malformed XML: one line, file:line, in words.
+  r = host_run("--set sim.scene=" + kFixtures + "/scenes/no_root.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--set sim.scene=" + kFixtures + "/scenes/no_root.xml: parameter 'sim.scene': " + kFixtures +
+                       "/scenes/no_root.xml:1: no root element (expected <scene>)\n");
+  r = host_run("--set sim.scene=" + kFixtures + "/scenes/malformed.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("/scenes/malformed.xml:2: malformed XML: parsing element"));
+  EXPECT_EQ(r.err.find("XML_ERROR"), std::string::npos) << r.err;
+}
+
+TEST(MujocoSimHost, RobotsWithImpossibleInertiaAreRefused) {
+  // The shipped robot with one value made impossible: MuJoCo reads a NaN as 0 with a warning,
+  // takes an infinite mass; the description refuses both (finite, non-negative masses, positive
+  // inertia with a mass, the triangle inequality).
+  const std::string robot = read_file(kConfigs + "/robots/humanoid28.xml");
+  const std::string pelvis = R"(<geom name="pelvis" type="box" size="0.06 0.12 0.06" mass="8"/>)";
+  ASSERT_NE(robot.find(pelvis), std::string::npos);
+  auto dir = temp_dir("robot_inertia");
+  struct Case {
+    std::string replacement, message;
+  };
+  for (const Case& c : {Case{R"(<geom name="pelvis" type="box" size="0.06 0.12 0.06" mass="nan"/>)", "contains a NaN"},
+                        Case{R"(<geom name="pelvis" type="box" size="0.06 0.12 0.06" mass="inf"/>)",
+                             "body 'pelvis': mass inf (must be finite and >= 0)"}}) {
+    std::string text = robot;
+    text.replace(text.find(pelvis), pelvis.size(), c.replacement);
+    const auto file = dir / "robot.xml";
+    write_file(file, text);
+    RunResult r = host_run("--set sim.robot=" + file.string());
+    EXPECT_EQ(r.exit_code, 2) << c.message;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("robot file '" + file.string() + "': " + c.message));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MujocoSimHost, RobotErrors) {

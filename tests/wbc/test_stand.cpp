@@ -16,6 +16,7 @@
 #include "goldfarb_idnani.hpp"
 
 #include "support/counting_new.hpp"
+#include "support/small_tmpfs.hpp"
 #include "support/walk_log.hpp"
 
 using namespace wbc;
@@ -138,6 +139,16 @@ TEST(Stand, RecordWritesEveryQp) {
   ASSERT_EQ(s.solve(qps[0].problem, x, false), QpStatus::Optimal);
   EXPECT_EQ(x, qps[0].solution.x);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Stand, RecordOnAFullDiskIsExitOneNamingTheFile) {
+  SmallTmpfs fs_;
+  if (!fs_.mount("qp_record", 256)) GTEST_SKIP() << "needs root to mount a tmpfs";
+  const std::string file = (fs_.dir / "qp.txt").string();
+  HostRun h = run_stand("record_full", "--duration 0.5 --set qp.record=" + file);
+  EXPECT_EQ(h.r.exit_code, 1);
+  EXPECT_THAT(h.r.err, HasSubstr("qp.record " + file + ": cannot write: No space left on device"));
+  EXPECT_THAT(h.summary, HasSubstr("\"error\": \"component 'qp'"));
 }
 
 TEST(Walk, NoAllocationWhileWalking) {

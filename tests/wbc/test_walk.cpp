@@ -422,6 +422,21 @@ TEST(Planner, HeelStrikePitchIsC2AndFlatAtBothEnds) {
 }
 
 // tools/uneven_course.py and the Monte Carlo of tools/sweep.py over its courses.
+TEST(Planner, PreviewWeightsBeyondTheirWorkingRangeAreRefused) {
+  // 1e300 gave NaN gains, a NaN CoM reference from the first tick and a QP failing every tick,
+  // reported as an ordinary fall (issue #14). The ranges are where the Riccati solution is finite.
+  for (const char* set : {"planner.qe=1e300", "planner.r=1e300"}) {
+    RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_qp_only.xml --quiet --set " + set);
+    EXPECT_EQ(r.exit_code, 2) << set;
+    EXPECT_THAT(r.err, HasSubstr("is out of range [")) << set;
+  }
+  for (const char* set : {"--set planner.qe=1e12 --set planner.r=1e-15", "--set planner.qe=1e-12 --set planner.r=1e12"}) {
+    Walk w = walk(std::string("weights") + set[18], std::string(set) + " --duration 0.2");
+    ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+    EXPECT_THAT(w.summary, HasSubstr("\"failures\": 0,")) << set;
+  }
+}
+
 TEST(Planner, GroundSeekContinuesFromTheMeasuredFootAndStopsAtTheFloor) {
   SwingTrajectory s;
   const double T = 0.56, heel = 4.0 * M_PI / 180, vd = 0.3;
