@@ -3,6 +3,8 @@
 #include <tinyxml2.h>
 
 #include <Eigen/Geometry>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -26,7 +28,20 @@ std::string fmt3(const Eigen::Vector3d& v) { return fmt(v.x()) + " " + fmt(v.y()
 
 }  // namespace
 
+namespace {
+// MuJoCo's default handlers write MUJOCO_LOG.TXT into the working directory, and its error handler
+// waits for a key press: one line on stderr instead (an error is fatal to MuJoCo: exit 1).
+extern "C" void mujoco_warning(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+extern "C" void mujoco_error(const char* msg) {
+  std::fprintf(stderr, "wbc_host: MuJoCo error: %s\n", msg);
+  std::fflush(stderr);
+  std::_Exit(1);
+}
+}  // namespace
+
 void MujocoBackend::load(const RobotDescription& robot, const Scene& scene, const SimSettings& s) {
+  mju_user_warning = mujoco_warning;
+  mju_user_error = mujoco_error;
   // The robot's MJCF plus the world: ground plane and boxes. World geoms are contype 1 /
   // conaffinity 2 so they touch the robot (contype 2 / conaffinity 1) and not each other.
   tinyxml2::XMLDocument doc;
@@ -126,12 +141,24 @@ void MujocoBackend::prepare_step() {
 
 void MujocoBackend::step(const double* tau, const Eigen::Vector3d& base_force) {
   const bool split = m_->opt.integrator != mjINT_RK4;
+  const double t = d_->time;
   if (split && !prepared_) mj_step1(m_, d_);
   prepared_ = false;
   for (int j = 0; j < nj_; ++j) d_->ctrl[actuator_of_joint_[j]] = tau[j];
   mju_copy3(d_->xfrc_applied + 6 * base_body_, base_force.data());
   if (split) mj_step2(m_, d_);
   else mj_step(m_, d_);
+  // MuJoCo meets a non-finite or huge acceleration, position or velocity by resetting the state to
+  // the model's and going on, with a warning: the run would continue from the initial pose. That
+  // is a simulator instability, and the end of the run.
+  for (const int w : {mjWARN_BADQACC, mjWARN_BADQPOS, mjWARN_BADQVEL})
+    if (d_->warning[w].number > 0) {
+      char when[32];
+      std::snprintf(when, sizeof when, "%.4g", t);
+      throw RunError(std::string("MuJoCo: the simulation became unstable at t = ") + when + " s (" +
+                     (w == mjWARN_BADQACC ? "acceleration" : w == mjWARN_BADQPOS ? "position" : "velocity") +
+                     " not finite or huge at DOF " + std::to_string(d_->warning[w].lastinfo) + ")");
+    }
 }
 
 void MujocoBackend::read(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,

@@ -153,6 +153,14 @@ void Simulator::update(const Tick& tick) {
       // A sensor sampled at the control rate sees the mean over its sample period (its
       // anti-aliasing), which is also what the velocity change over the tick integrates.
       backend_->read(q_, v_, ft_sub_, contact_sub_);
+      // A diverged integration: a non-finite state, or a base faster than any robot moves (Bullet
+      // clamps a blow-up at ~1,000 m/s rather than going non-finite).
+      if (!q_.allFinite() || !v_.allFinite())
+        throw RunError("simulator (" + backend_name_ + "): the state is not finite at t = " + Summary::number(t + timestep_) +
+                       " s: the physics diverged");
+      if (v_.head<3>().norm() > kDivergedSpeed)
+        throw RunError("simulator (" + backend_name_ + "): the base moves at " + Summary::number(v_.head<3>().norm()) +
+                       " m/s at t = " + Summary::number(t + timestep_) + " s: the physics diverged");
       backend_->read_ground_wrench(ground_sub_);
       if (k == 0) ft_mean_ = ground_mean_ = {};
       const double w = 1.0 / substeps_;

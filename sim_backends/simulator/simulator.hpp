@@ -40,6 +40,7 @@ class Simulator : public Component {
   Output<RobotState> state_;
   // parameters
   std::string backend_name_, robot_file_, scene_file_;
+  static constexpr double kDivergedSpeed = 100;  // m/s of the base: beyond it the physics has diverged
   std::map<std::string, std::string> scene_overrides_;
   double timestep_ = 0.0005, friction_ = 1.0;
   std::vector<double> push_force_;

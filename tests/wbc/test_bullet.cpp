@@ -97,3 +97,16 @@ TEST(Crossval, ReportAndFigureForStanding) {
   EXPECT_THAT(r.err, HasSubstr("--set sim.backend: the tool runs both backends itself"));
   std::filesystem::remove_all(out);
 }
+
+TEST(Bullet, ADivergedSimulationEndsTheRun) {
+  // A 10¹² N push: Bullet clamps the blown-up velocities (~1,000 m/s) instead of going
+  // non-finite; the simulator calls a base faster than 100 m/s diverged physics: exit 1, the time.
+  RunResult r = run_command("cd " + kRoot + " && " + kHost +
+                            " configs/graphs/pd_hold.xml --quiet --duration 0.5 --set sim.backend=bullet "
+                            "--set sim.stop_on_fall=false --set sim.push.force=1e12,0,0 --set sim.push.start=0.2 "
+                            "--set sim.push.duration=0.01");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("simulator (bullet): the base moves at "));
+  EXPECT_THAT(r.err, HasSubstr(" m/s at t = 0.200"));
+  EXPECT_THAT(r.err, HasSubstr("the physics diverged"));
+}
