@@ -161,6 +161,13 @@ DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>
   impl_->spin_mode = s.wait == Wait::Spin;
   fdds::DomainParticipantQos pq = fdds::PARTICIPANT_QOS_DEFAULT;
   pq.name(side == Side::Simulator ? "wbc_simulator" : side == Side::Controller ? "wbc_controller" : "wbc_tool");
+  // Discovery retried often: a participant announces itself 10 times 50 ms apart, then every 0.5 s
+  // (Fast DDS: 5 times 100 ms, then every 3 s). An announcement lost under load (a second wbc_simctl
+  // seen by only one of two peers for 10 s, on a loaded 2-core machine) is repaired in 0.5 s, not 3.
+  auto& disc = pq.wire_protocol().builtin.discovery_config;
+  disc.initial_announcements.count = 10;
+  disc.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 50'000'000);
+  disc.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(0, 500'000'000);
   pq.transport().use_builtin_transports = false;
   if (s.transport == Transport::SharedMemory)
     pq.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
