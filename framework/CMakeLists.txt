@@ -42,6 +42,6 @@ add_library(wbc_model SHARED model/robot_description.cpp model/model.cpp)
 target_include_directories(wbc_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(wbc_model PUBLIC wbc_framework Eigen3::Eigen PRIVATE mujoco::mujoco)
+target_link_libraries(wbc_model PUBLIC wbc_framework Eigen3::Eigen PRIVATE mujoco::mujoco tinyxml2::tinyxml2)
 set_target_properties(wbc_model PROPERTIES EXPORT_NAME model)
 install(TARGETS wbc_model EXPORT wbcTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

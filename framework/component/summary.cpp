@@ -13,9 +13,30 @@ std::string Summary::number(double v) {
   return std::string(buf, r.ptr);
 }
 
+// The length of the valid UTF-8 sequence at s[i] (1-4), or 0 when the bytes there are not one.
+static size_t utf8_length(const std::string& s, size_t i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  if (n == 2 && c < 0xC2) return 0;  // overlong
+  return n;
+}
+
 std::string Summary::quote(const std::string& s) {
+  // JSON is UTF-8: a byte that is not part of valid UTF-8 (a Latin-1 path, say) is written as the
+  // JSON escape of the code point U+00XX of that byte, so the summary stays valid JSON.
   std::string o = "\"";
-  for (unsigned char c : s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const size_t n = utf8_length(s, i);
+    if (n > 1) {
+      o.append(s, i, n);
+      i += n;
+      continue;
+    }
+    ++i;
     switch (c) {
       case '"': o += "\\\""; break;
       case '\\': o += "\\\\"; break;
@@ -23,7 +44,7 @@ std::string Summary::quote(const std::string& s) {
       case '\t': o += "\\t"; break;
       case '\r': o += "\\r"; break;
       default:
-        if (c < 0x20) {
+        if (c < 0x20 || n == 0) {
           char b[8];
           std::snprintf(b, sizeof b, "\\u%04x", c);
           o += b;

@@ -59,18 +59,32 @@ class Reader {
     }
     const XMLElement* root = doc.RootElement();
     if (!root) throw ConfigError({name, 1, ""}, "malformed XML: no root element");
+    if (const XMLElement* second = root->NextSiblingElement())
+      throw ConfigError({name, second->GetLineNum(), ""},
+                        "a second root element <" + std::string(second->Name()) + "> (a graph file holds one <graph>)");
     read_graph(*root, name, base_dir);
   }
 
   void read_file(const std::string& path, const SourceLoc* from) {
     std::error_code ec;
     fs::path p = fs::absolute(path, ec).lexically_normal();
-    if (!fs::is_regular_file(p, ec)) {
-      if (from) throw ConfigError(*from, "included graph '" + path + "' not found");
-      throw ConfigError("graph file '" + path + "' not found");
+    const fs::file_status st = fs::status(p, ec);
+    if (!fs::is_regular_file(st)) {
+      // The real cause: missing, a directory, a FIFO or device, a loop of symbolic links.
+      const std::string why = ec == std::errc::too_many_symbolic_link_levels ? "is a loop of symbolic links"
+                              : fs::is_directory(st)                        ? "is a directory"
+                              : fs::exists(st)                              ? "is not a regular file"
+                              : fs::is_symlink(fs::symlink_status(p, ec))   ? "is a dangling symbolic link"
+                                                                            : "not found";
+      if (from) throw ConfigError(*from, "included graph '" + path + "' " + why);
+      throw ConfigError("graph file '" + path + "' " + why);
     }
-    if (std::find(stack_.begin(), stack_.end(), p.string()) != stack_.end())
-      throw ConfigError(*from, "include cycle: '" + path + "' includes itself");
+    if (auto it = std::find(stack_.begin(), stack_.end(), p.string()); it != stack_.end()) {
+      std::string chain;
+      for (; it != stack_.end(); ++it) chain += fs::path(*it).filename().string() + " -> ";
+      throw ConfigError(*from, "include cycle: " + chain + p.filename().string() +
+                                   (stack_.back() == p.string() ? " (includes itself)" : ""));
+    }
     FILE* f = std::fopen(p.c_str(), "rb");
     if (!f) throw ConfigError("cannot read graph file '" + path + "'");
     std::string text;

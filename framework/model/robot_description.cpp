@@ -1,13 +1,16 @@
 #include "wbc/model/robot_description.hpp"
 
 #include <mujoco/mujoco.h>
+#include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <regex>
 
 #include "wbc/error.hpp"
+#include "wbc/xml_error.hpp"
 
 namespace wbc {
 
@@ -89,6 +92,15 @@ extern "C" void collect_load_warning(const char* msg) {
 }
 
 RobotDescription load_robot_description(const std::string& path) {
+  {
+    // The XML itself first: MuJoCo reports a truncated or malformed file as "XML parse error 15:"
+    // with no line.
+    tinyxml2::XMLDocument doc;
+    const tinyxml2::XMLError rc = doc.LoadFile(path.c_str());
+    if (rc != tinyxml2::XML_SUCCESS && rc != tinyxml2::XML_ERROR_FILE_NOT_FOUND &&
+        rc != tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
+      throw ConfigError(SourceLoc{path, std::max(1, doc.ErrorLineNum()), ""}, describe_xml_error(doc.ErrorName(), doc.ErrorStr()));
+  }
   char err[1024] = {0};
   std::string warnings;
   t_load_warnings = &warnings;

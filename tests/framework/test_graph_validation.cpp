@@ -1,4 +1,6 @@
 // Every graph validation error: its message and the line it names.
+#include <sys/stat.h>
+
 #include "support/test_util.hpp"
 
 using namespace wbc;
@@ -273,7 +275,43 @@ TEST_F(IncludeTest, MissingIncludeAndCycle) {
               HasSubstr("top.xml:2: included graph '"));
   write_file(dir_ / "loop.xml", "<graph>\n  <include file=\"top.xml\"/>\n</graph>\n");
   EXPECT_THAT(error("<graph>\n\n  <include file=\"loop.xml\"/>\n</graph>\n"),
-              HasSubstr("loop.xml:2: include cycle"));
+              HasSubstr("loop.xml:2: include cycle: top.xml -> loop.xml -> top.xml"));
+  // The whole chain of a longer cycle, and a file that includes itself said so.
+  write_file(dir_ / "b.xml", "<graph>\n  <include file=\"c.xml\"/>\n</graph>\n");
+  write_file(dir_ / "c.xml", "<graph>\n  <include file=\"top.xml\"/>\n</graph>\n");
+  EXPECT_THAT(error("<graph>\n  <include file=\"b.xml\"/>\n</graph>\n"),
+              HasSubstr("c.xml:2: include cycle: top.xml -> b.xml -> c.xml -> top.xml"));
+  EXPECT_THAT(error("<graph>\n  <include file=\"top.xml\"/>\n</graph>\n"),
+              HasSubstr("top.xml:2: include cycle: top.xml -> top.xml (includes itself)"));
+}
+
+TEST_F(IncludeTest, AFileThatIsNoGraphFileSaysWhy) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir_ / "adir.xml");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.xml").c_str(), 0644), 0);
+  fs::create_symlink(dir_ / "loop2.xml", dir_ / "loop1.xml");
+  fs::create_symlink(dir_ / "loop1.xml", dir_ / "loop2.xml");
+  fs::create_symlink(dir_ / "gone.xml", dir_ / "dangling.xml");
+  for (const auto& [file, why] : std::vector<std::pair<std::string, std::string>>{
+           {"adir.xml", "is a directory"},
+           {"fifo.xml", "is not a regular file"},
+           {"loop1.xml", "is a loop of symbolic links"},
+           {"dangling.xml", "is a dangling symbolic link"},
+           {"nope.xml", "not found"}}) {
+    EXPECT_THAT(error("<graph>\n  <include file=\"" + file + "\"/>\n</graph>\n"),
+                HasSubstr("top.xml:2: included graph '" + (dir_ / file).string() + "' " + why));
+    try {
+      load_graph_file((dir_ / file).string());
+      ADD_FAILURE() << file;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), "graph file '" + (dir_ / file).string() + "' " + why);
+    }
+  }
+}
+
+TEST_F(IncludeTest, OneRootElementPerFile) {
+  EXPECT_THAT(error("<graph/>\n<graph/>\n"),
+              HasSubstr("top.xml:2: a second root element <graph> (a graph file holds one <graph>)"));
 }
 
 TEST_F(IncludeTest, SetOnIncludedUnknownParameter) {

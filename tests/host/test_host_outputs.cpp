@@ -114,3 +114,22 @@ TEST(HostOutputs, AnEarlierRunsLogsAreRemovedOthersKept) {
   EXPECT_EQ(names, (std::set<std::string>{".wbc_host.lock", "wbc_log_files.txt", "src.out.csv", "notes.txt", "other.csv"}));
   fs::remove_all(dir);
 }
+
+TEST(HostOutputs, ASummaryIsValidJsonWhateverBytesAPathHolds) {
+  // A Latin-1 byte (0xE9) in the graph's path: the summary quotes it as U+00E9, valid UTF-8 JSON.
+  auto dir = temp_dir("host_latin1");
+  const fs::path graph = dir / std::string("caf\xe9.xml");
+  fs::copy_file(kExample, graph);
+  RunResult r = run_command(kHost + " '" + graph.string() + "' --quiet --duration 0.01 --summary " + (dir / "s.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string s = read_file(dir / "s.json");
+  EXPECT_THAT(s, HasSubstr("caf\\u00e9.xml\""));
+  EXPECT_EQ(s.find('\xe9'), std::string::npos);
+  // What is valid UTF-8 stays as it is.
+  const fs::path utf8 = dir / "caf\xc3\xa9.xml";
+  fs::copy_file(kExample, utf8);
+  r = run_command(kHost + " '" + utf8.string() + "' --quiet --duration 0.01 --summary " + (dir / "s2.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(read_file(dir / "s2.json"), HasSubstr("caf\xc3\xa9.xml\""));
+  fs::remove_all(dir);
+}

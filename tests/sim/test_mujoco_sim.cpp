@@ -287,6 +287,17 @@ TEST(MujocoSimHost, RobotErrors) {
   r = host_run("--set sim.robot=" + kFixtures + "/robots/no_foot.xml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("missing foot body 'right_foot'"));
+  // A truncated file: the line where the XML ends, in words (MuJoCo says "XML parse error 15:").
+  auto dir = temp_dir("robot_truncated");
+  const std::string robot = read_file(kConfigs + "/robots/humanoid28.xml");
+  write_file(dir / "cut.xml", robot.substr(0, robot.size() / 2));
+  r = host_run("--set sim.robot=" + (dir / "cut.xml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr((dir / "cut.xml").string() + ":"));
+  EXPECT_THAT(r.err, HasSubstr(": malformed XML: "));
+  EXPECT_EQ(r.err.find("parse error 15"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MujocoSimHost, SummaryKeys) {
