@@ -134,22 +134,41 @@ std::vector<std::string> input_files(const GraphSpec& spec, const Graph& graph, 
   return in;
 }
 
+// A run stopped by SIGINT / SIGTERM before its loop started: the summary says so, exit 0 as for an
+// interrupted loop.
+int interrupted_at_startup(const HostOptions& o, const char* during) {
+  Summary s;
+  s.set("graph", o.graph);
+  s.set("sim_time_s", 0.0);
+  s.set("ticks", 0LL);
+  s.set("stop_reason", "interrupted");
+  s.set_json("error", "null");
+  s.set("interrupted_during", during);
+  if (!o.summary_file.empty()) write_file_atomically(o.summary_file, s.to_json(), "--summary");
+  if (!o.quiet) std::fprintf(stderr, "[wbc_host] interrupted during %s\n", during);
+  return 0;
+}
+
 int run(const HostOptions& o) {
   const auto t_launch = std::chrono::steady_clock::now();
+  // From the start: a signal sets the flag (the loop and every long wait stop on it) instead of
+  // killing the process without a summary.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   GraphSpec spec = load_graph_file(o.graph);
   for (const auto& s : o.sets) apply_override(spec, s);
   TypeRegistry reg;
   PluginLoader loader(reg);
   load_plugins(loader, o, &spec);
   Graph graph = build_graph(spec, reg, loader.searched_text());
-  configure_graph(graph);
+  for (auto& inst : graph.instances) set_component_interrupt(*inst->component, &g_interrupt);
+  if (g_interrupt.load()) return interrupted_at_startup(o, "loading");
   std::optional<double> duration = o.duration_s ? o.duration_s : graph.duration_s;
   const std::uint64_t max_ticks = duration ? ticks_of(*duration, graph.rate_hz) : 0;  // 0: until a stop
   if (o.duration_s && max_ticks == 0)
     throw ConfigError(SourceLoc{"", 0, "--duration " + Summary::number(*o.duration_s)},
                       "shorter than one tick at " + Summary::number(graph.rate_hz) + " Hz (" +
                           Summary::number(1.0 / graph.rate_hz) + " s)");
-
   // Outputs checked, the log directory taken, before anything runs.
   const std::vector<std::string> inputs = input_files(spec, graph, o);
   if (!o.summary_file.empty()) check_output_target("--summary " + o.summary_file, o.summary_file, false, inputs);
@@ -163,13 +182,19 @@ int run(const HostOptions& o) {
     log_dir->replace_earlier_run(PortLogger::file_names(graph.logged));
   }
 
+  try {
+    configure_graph(graph);
+  } catch (const std::exception&) {
+    if (g_interrupt.load()) return interrupted_at_startup(o, "configure");  // a wait given up on the signal
+    throw;
+  }
+  if (g_interrupt.load()) return interrupted_at_startup(o, "configure");
+
   std::unique_ptr<PortLogger> logger;
   ExecutorOptions eo;
   eo.realtime = o.realtime;
   eo.interrupt = &g_interrupt;
   Executor exec(graph, eo);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
 
   std::atomic<bool> running{true};
   std::thread progress;

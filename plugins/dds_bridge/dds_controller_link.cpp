@@ -33,6 +33,7 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
       link_->spinning(joined_ && !paused_);  // dds.wait=spin: only while the lockstep runs
     }
     if (paused_) deadline = steady_clock::now() + timeout;
+    if (interrupted()) return Got::Interrupted;  // checked every millisecond at most
     const auto left = deadline - steady_clock::now();
     if (left <= nanoseconds(0)) return Got::Nothing;
     // Wake on a state at once; look at the control topic at least every millisecond.
@@ -68,14 +69,16 @@ void DdsControllerLink::configure() {
   switch (receive(params_.wait())) {
     case Got::State: break;
     case Got::Ended: throw RunError("the simulator's run ended before this controller joined");
+    case Got::Interrupted: throw RunError("interrupted while waiting for the simulator");
     case Got::Nothing:
       throw RunError("no simulator state within dds.wait_s = " + Summary::number(params_.wait_s) + " s (domain " +
                      std::to_string(params_.domain) + ", transport " + params_.transport + ")");
   }
   // The simulator's command reader may match our writer after its state reached us; a command
   // written before that match could be missed by it, so wait for the match.
-  if (!link_->wait_for_peers(1, params_.wait()))
-    throw RunError("the simulator's command reader did not match within dds.wait_s");
+  if (!link_->wait_for_peers(1, params_.wait(), [this] { return interrupted(); }))
+    throw RunError(interrupted() ? "interrupted while waiting for the simulator"
+                                 : "the simulator's command reader did not match within dds.wait_s");
   nj_ = incoming_.nj;
   last_step_ = incoming_.step;
   *state_ = incoming_;
@@ -105,6 +108,8 @@ void DdsControllerLink::update(const Tick& tick) {
       case Got::Ended:
         sim_ended_ = true;
         tick.request_stop("simulator ended");
+        return;
+      case Got::Interrupted:  // the executor ends the run ("interrupted") before the next tick
         return;
       case Got::Nothing:
         sim_lost_ = true;

@@ -33,7 +33,7 @@ class DdsControllerLink : public Component {
   void summarize(Summary& s) const override;
 
  private:
-  enum class Got { State, Ended, Nothing };
+  enum class Got { State, Ended, Nothing, Interrupted };
   Got receive(std::chrono::nanoseconds timeout);
 
   Output<RobotState> state_;

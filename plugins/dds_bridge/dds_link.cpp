@@ -262,10 +262,10 @@ int DdsLink::matched_peers() const {
   return 0;
 }
 
-bool DdsLink::wait_for_peers(int n, std::chrono::nanoseconds timeout) const {
+bool DdsLink::wait_for_peers(int n, std::chrono::nanoseconds timeout, const std::function<bool()>& give_up) const {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (matched_peers() < n) {
-    if (std::chrono::steady_clock::now() > until) return false;
+    if (std::chrono::steady_clock::now() > until || (give_up && give_up())) return false;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   return true;

@@ -6,6 +6,7 @@
 // arrives, or, with Wait::Spin while spinning(true), polls for it yielding the CPU.
 
 #include <chrono>
+#include <functional>
 #include <memory>
 
 #include "dds_settings.hpp"
@@ -53,7 +54,8 @@ class DdsLink {
   int matched_peers() const;
   // Waits until at least `n` are matched (true) or `timeout` passes (false). Best-effort samples
   // written before are lost to a reader that is not matched yet: the first write waits for it.
-  bool wait_for_peers(int n, std::chrono::nanoseconds timeout) const;
+  // give_up, polled every 200 µs, ends the wait early (false), e.g. on an interrupt.
+  bool wait_for_peers(int n, std::chrono::nanoseconds timeout, const std::function<bool()>& give_up = {}) const;
   // Waits until every sample written so far is acknowledged (reliable) or `timeout` passes.
   void flush(std::chrono::nanoseconds timeout);
 

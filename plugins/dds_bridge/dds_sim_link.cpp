@@ -53,6 +53,7 @@ DdsSimLink::Answer DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds t
   for (;;) {
     const auto now = steady_clock::now();
     if (now >= deadline) break;
+    if (interrupted()) return Answer::Interrupted;
     if (now >= next_resend) {
       link_->write(state_msg_);
       ++resent_;
@@ -63,7 +64,8 @@ DdsSimLink::Answer DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds t
         return Answer::ControllerEnded;
       }
     }
-    if (!link_->take(command_msg_, std::min(deadline, next_resend) - now)) continue;
+    // At most 20 ms at a time: an interrupt is noticed within that.
+    if (!link_->take(command_msg_, std::min<nanoseconds>(std::min(deadline, next_resend) - now, milliseconds(20)))) continue;
     switch (from_message(command_msg_, nj, received_)) {
       case SampleCheck::WrongJointCount: ++wrong_size_; continue;
       case SampleCheck::NotFinite: ++not_finite_; continue;
@@ -120,7 +122,8 @@ void DdsSimLink::update(const Tick& tick) {
   poll_control(s.time);
   // Write the first state once a controller's reader has matched, so that it cannot miss it
   // (no reader within dds.wait_s: the wait for its answer below fails with the message).
-  if (peer_ == Peer::Waiting) link_->wait_for_peers(1, params_.wait());
+  if (peer_ == Peer::Waiting) link_->wait_for_peers(1, params_.wait(), [this] { return interrupted(); });
+  if (interrupted()) return;  // the executor ends the run ("interrupted") before the next tick
   to_message(s, state_msg_);
   link_->write(state_msg_);
   tick.about_to_wait();  // the simulator prepares its next step while the controller computes
@@ -138,6 +141,7 @@ void DdsSimLink::update(const Tick& tick) {
         }
         return;
       }
+      if (a == Answer::Interrupted) return;
       if (a == Answer::ControllerEnded) {
         std::fprintf(stderr, "[dds] the controller ended (its summary came instead of its final command)\n");
         set_peer(Peer::Ended);

@@ -34,7 +34,7 @@ class DdsSimLink : public Component {
 
  private:
   enum class Peer { Waiting, Joined, Lost, Ended };
-  enum class Answer { Command, ControllerEnded, Nothing };
+  enum class Answer { Command, ControllerEnded, Nothing, Interrupted };
   Answer receive(std::uint64_t step, int nj, std::chrono::nanoseconds timeout);
   void take_controller_summary(const msg::ControllerStatus& st);
   void set_peer(Peer p);

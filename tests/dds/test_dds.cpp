@@ -756,3 +756,25 @@ TEST(Distributed, SpinningAndPinnedSameTrajectory) {
     EXPECT_GE(on_io, 3) << "Fast DDS's receive and event threads";
   }
 }
+
+TEST(DistributedFaults, SigintWhileWaitingForThePeerStopsPromptlyWithASummary) {
+  // Either process alone, waiting for the other (dds.wait_s 30 s): SIGINT ends it at once, exit 0,
+  // its summary written with stop_reason "interrupted" (it used to wait out the 30 s, then exit
+  // without a summary).
+  for (bool controller : {true, false}) {
+    Pair p{temp_dir(controller ? "dds_sigint_ctrl" : "dds_sigint_sim")};
+    auto& proc = controller ? p.ctrl : p.sim;
+    proc = controller ? start_ctrl(p.dir, 70, "--quiet") : start_sim(p.dir, 71, "--quiet");
+    std::this_thread::sleep_for(1500ms);  // past start-up, into the wait
+    ASSERT_TRUE(proc->running()) << (controller ? p.ctrl_log() : p.sim_log());
+    const auto sent = std::chrono::steady_clock::now();
+    proc->kill(SIGINT);
+    EXPECT_EQ(proc->wait(5s), 0) << (controller ? p.ctrl_log() : p.sim_log());
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    std::printf("%s: stopped %.3f s after SIGINT\n", controller ? "controller" : "simulator", took);
+    EXPECT_LT(took, 0.5);  // 0.1 s expected (every wait looks at the flag at least every 20 ms); room for load
+    const std::string s = controller ? p.ctrl_summary() : p.sim_summary();
+    EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"interrupted\""));
+    EXPECT_THAT(s, HasSubstr("\"error\": null"));
+  }
+}

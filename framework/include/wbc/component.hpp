@@ -3,6 +3,7 @@
 // configure -> start -> update per tick -> stop. Only update() runs in the real-time loop: it must
 // not allocate, block or do I/O. Exceptions from any callback are reported with the instance name.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
@@ -78,12 +79,19 @@ class Component {
  protected:
   // Seconds between two updates of this component (graph rate / its rate); set before configure.
   double period() const { return period_; }
+  // True once the run has been asked to stop (SIGINT / SIGTERM to the host). A component that
+  // waits long — for a peer in configure() or start(), for a first message — checks it at least
+  // every 20 ms and gives up: the host then ends the run promptly and writes its summary.
+  bool interrupted() const { return interrupt_ && interrupt_->load(std::memory_order_relaxed); }
 
  private:
   friend void set_component_period(Component&, double);
+  friend void set_component_interrupt(Component&, const std::atomic<bool>*);
   double period_ = 0.0;
+  const std::atomic<bool>* interrupt_ = nullptr;
 };
 
 inline void set_component_period(Component& c, double seconds) { c.period_ = seconds; }
+inline void set_component_interrupt(Component& c, const std::atomic<bool>* flag) { c.interrupt_ = flag; }
 
 }  // namespace wbc
