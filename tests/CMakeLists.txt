@@ -97,8 +97,10 @@ add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_plugin_simulator wbc_simbac
 # A GoogleTest executable that runs the real host and plugins from the source tree. LABEL is one
 # word (a list does not survive gtest_discover_tests' PROPERTIES); ctest -L takes a regular
 # expression, so closed_loop_dds is selected by both -L closed_loop and -L dds.
+# LOCK: tests sharing it run one at a time (RESOURCE_LOCK), e.g. real-time process pairs whose DDS
+# discovery and deadlines suffer when two such pairs share the 2 cores.
 function(wbc_host_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;LOCK" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE wbc_host_core ${T_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main)
@@ -108,7 +110,11 @@ function(wbc_host_test name)
     WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
     WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>")
   add_dependencies(${name} wbc_runtime)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL})
+  if(T_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL} RESOURCE_LOCK ${T_LOCK})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL})
+  endif()
 endfunction()
 
 wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed_loop)
@@ -124,7 +130,7 @@ target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_
 add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_contact_estimator)
 gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 
-wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds)
+wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds LOCK dds_process_pairs)
 wbc_host_test(bullet_tests SOURCES wbc/test_bullet.cpp LIBRARIES wbc_model LABEL closed_loop_bullet)
 wbc_host_test(paper_table_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop)
 wbc_host_test(paper_table_bullet_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop_bullet)

@@ -1,5 +1,6 @@
 #include "executor/executor.hpp"
 
+#include <algorithm>
 #include <thread>
 
 namespace wbc {
@@ -67,7 +68,9 @@ bool Executor::step() {
   if (options_.realtime) {
     auto due = wall_start_ + std::chrono::nanoseconds(
                                  static_cast<std::int64_t>(1e9 * static_cast<double>(tick_) / rate_hz_));
-    std::this_thread::sleep_until(due);
+    // In slices of at most 20 ms: at a low rate a signal is not held up until the next tick.
+    while (Clock::now() < due && !(options_.interrupt && options_.interrupt->load(std::memory_order_relaxed)))
+      std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(20)));
   }
   if (options_.interrupt && options_.interrupt->load(std::memory_order_relaxed) && !stop_reason_)
     stop_reason_ = "interrupted";

@@ -63,8 +63,14 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
   }
 }
 
+std::chrono::nanoseconds DdsControllerLink::join_left() const {
+  return std::max(nanoseconds(0), duration_cast<nanoseconds>(join_deadline_ - steady_clock::now()));
+}
+
 void DdsControllerLink::configure() {
   link_ = params_.open(Side::Controller);
+  // dds.wait_s is the budget of the whole join: the first state and the match of our writer.
+  join_deadline_ = steady_clock::now() + params_.wait();
   // The first state: every controller component configures and starts on it.
   switch (receive(params_.wait())) {
     case Got::State: break;
@@ -76,9 +82,10 @@ void DdsControllerLink::configure() {
   }
   // The simulator's command reader may match our writer after its state reached us; a command
   // written before that match could be missed by it, so wait for the match.
-  if (!link_->wait_for_peers(1, params_.wait(), [this] { return interrupted(); }))
+  if (!link_->wait_for_peers(1, join_left(), [this] { return interrupted(); }))
     throw RunError(interrupted() ? "interrupted while waiting for the simulator"
-                                 : "the simulator's command reader did not match within dds.wait_s");
+                                 : "the simulator's command reader did not match within dds.wait_s = " +
+                                       Summary::number(params_.wait_s) + " s");
   nj_ = incoming_.nj;
   last_step_ = incoming_.step;
   *state_ = incoming_;
@@ -98,7 +105,7 @@ void DdsControllerLink::update(const Tick& tick) {
     status_msg_.tick_us(duration<double, std::micro>(steady_clock::now() - received_at_).count());
     link_->write(status_msg_);
     // Until the first exchange has gone round, the peer may still be matching: the join wait.
-    switch (receive(joined_ ? params_.timeout() : params_.wait())) {
+    switch (receive(joined_ ? params_.timeout() : join_left())) {
       case Got::State:
         if (!joined_) link_->spinning(!paused_);
         joined_ = true;

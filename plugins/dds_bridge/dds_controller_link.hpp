@@ -35,6 +35,9 @@ class DdsControllerLink : public Component {
  private:
   enum class Got { State, Ended, Nothing, Interrupted };
   Got receive(std::chrono::nanoseconds timeout);
+  // dds.wait_s is one budget for joining: the first state, the reader's match, the first exchange.
+  std::chrono::nanoseconds join_left() const;
+  std::chrono::steady_clock::time_point join_deadline_{};
 
   Output<RobotState> state_;
   Input<JointCommand> command_;

@@ -122,7 +122,9 @@ void DdsSimLink::update(const Tick& tick) {
   poll_control(s.time);
   // Write the first state once a controller's reader has matched, so that it cannot miss it
   // (no reader within dds.wait_s: the wait for its answer below fails with the message).
+  // dds.wait_s is the budget of the whole join: a reader's match, then the first answer.
   if (peer_ == Peer::Waiting) link_->wait_for_peers(1, params_.wait(), [this] { return interrupted(); });
+  const auto join_left = std::max(nanoseconds(0), params_.wait() - duration_cast<nanoseconds>(steady_clock::now() - tick_start));
   if (interrupted()) return;  // the executor ends the run ("interrupted") before the next tick
   to_message(s, state_msg_);
   link_->write(state_msg_);
@@ -130,7 +132,7 @@ void DdsSimLink::update(const Tick& tick) {
   switch (peer_) {
     case Peer::Waiting:
     case Peer::Joined: {
-      const Answer a = receive(s.step, s.nj, peer_ == Peer::Waiting ? params_.wait() : params_.timeout());
+      const Answer a = receive(s.step, s.nj, peer_ == Peer::Waiting ? join_left : params_.timeout());
       if (peer_ == Peer::Waiting) join_wait_s_ = duration<double>(steady_clock::now() - tick_start).count();
       if (a == Answer::Command) {
         set_peer(Peer::Joined);

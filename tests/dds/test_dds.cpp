@@ -778,3 +778,19 @@ TEST(DistributedFaults, SigintWhileWaitingForThePeerStopsPromptlyWithASummary) {
     EXPECT_THAT(s, HasSubstr("\"error\": null"));
   }
 }
+
+TEST(DistributedFaults, WaitSIsTheBudgetOfTheWholeJoin) {
+  // dds.wait_s = 1 gave up after 2.2 s: each of the join's waits (a reader's match, the first
+  // answer) had the whole budget. Now it is one budget, and the message names it.
+  for (bool controller : {true, false}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/" +
+                              (controller ? "dist_controller.xml" : "dist_sim.xml") +
+                              " --quiet --set dds.wait_s=1 --set dds.domain=" + (controller ? "72" : "73"));
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("within dds.wait_s = 1 s")) << r.err;
+    std::printf("%s alone, dds.wait_s = 1: gave up after %.2f s\n", controller ? "controller" : "simulator", took);
+    EXPECT_LT(took, 1.8);  // 1 s and the process's start and end
+  }
+}

@@ -1,10 +1,12 @@
 // What wbc_host writes, as a hostile user and a full disk see it (README "Reliability"): outputs
 // checked before anything runs (exit 2), the summary and the logs complete or flagged, never cut
 // next to exit 0; a log directory owned by one run at a time, an earlier run's logs removed.
+#include "support/process.hpp"
 #include "support/small_tmpfs.hpp"
 #include "support/test_util.hpp"
 
 #include <set>
+#include <thread>
 
 using namespace wbc::test;
 using ::testing::HasSubstr;
@@ -131,5 +133,24 @@ TEST(HostOutputs, ASummaryIsValidJsonWhateverBytesAPathHolds) {
   r = run_command(kHost + " '" + utf8.string() + "' --quiet --duration 0.01 --summary " + (dir / "s2.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(read_file(dir / "s2.json"), HasSubstr("caf\xc3\xa9.xml\""));
+  fs::remove_all(dir);
+}
+
+TEST(HostOutputs, ALowRateRealTimeRunStopsAtOnceOnSigint) {
+  // 2 Hz in real time: the loop sleeps 0.5 s between ticks; SIGINT ends it within 20 ms of the
+  // signal, not at the next tick, with the summary written.
+  auto dir = temp_dir("host_sigint_lowrate");
+  const fs::path g = dir / "slow.xml";
+  write_file(g, "<graph rate=\"2\" duration=\"60\"><component name=\"src\" type=\"SignalSource\"/></graph>");
+  Process host(kHost + " " + g.string() + " --quiet --realtime --summary " + (dir / "s.json").string(), dir / "out.txt",
+               dir.string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1250));  // between two ticks
+  const auto sent = std::chrono::steady_clock::now();
+  host.kill(SIGINT);
+  EXPECT_EQ(host.wait(std::chrono::seconds(5)), 0);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  std::printf("stopped %.3f s after SIGINT\n", took);
+  EXPECT_LT(took, 0.25);  // the next tick was 0.25 s away
+  EXPECT_THAT(read_file(dir / "s.json"), HasSubstr("\"stop_reason\": \"interrupted\""));
   fs::remove_all(dir);
 }
