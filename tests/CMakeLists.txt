@@ -55,13 +55,16 @@ add_test(NAME sdk.install_build_run
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/test_sdk.cmake)
 set_tests_properties(sdk.install_build_run PROPERTIES LABELS "sdk;slow" TIMEOUT 600)
 
-# Graph-loader fuzzing (clang, libFuzzer, ASan + UBSan), 60 s. Not in the default run:
+# Input fuzzing (clang, libFuzzer, ASan + UBSan), 60 s each: graph files, --set overrides, scene
+# files. Not in the default run:
 #   ctest -C Fuzz -L fuzz
-add_test(NAME fuzz.graph_loader CONFIGURATIONS Fuzz
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-          -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/fuzz_work -DSECONDS=60
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
-set_tests_properties(fuzz.graph_loader PROPERTIES LABELS "fuzz" TIMEOUT 900)
+foreach(fuzzer graph_loader set_override scene_loader)
+  add_test(NAME fuzz.${fuzzer} CONFIGURATIONS Fuzz
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DFUZZER=${fuzzer}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/fuzz_work -DSECONDS=60
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+  set_tests_properties(fuzz.${fuzzer} PROPERTIES LABELS "fuzz" TIMEOUT 900 RESOURCE_LOCK fuzz_build)
+endforeach()
 
 add_executable(idl_tests idl/test_idl_types.cpp)
 target_link_libraries(idl_tests PRIVATE wbc_idl GTest::gtest GTest::gtest_main)

@@ -1,17 +1,27 @@
-# Standalone clang build of the graph loader with libFuzzer, ASan and UBSan (see run_fuzz.cmake).
+# Standalone clang builds of the input readers with libFuzzer, ASan and UBSan (see run_fuzz.cmake):
+# graph files, --set overrides, scene files.
 cmake_minimum_required(VERSION 3.22)
-project(wbc_graph_fuzz LANGUAGES CXX)
+project(wbc_input_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(tinyxml2 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 set(fw ${WBC_SOURCE_DIR}/framework)
-add_executable(graph_loader_fuzzer graph_loader_fuzzer.cpp
+set(graph_sources
   ${fw}/component/parameter.cpp ${fw}/component/interface.cpp ${fw}/component/summary.cpp ${fw}/component/xml_error.cpp
   ${fw}/loader/plugin_loader.cpp ${fw}/graph/graph_file.cpp ${fw}/graph/graph_builder.cpp)
-target_include_directories(graph_loader_fuzzer PRIVATE ${fw}/include ${fw} ${WBC_SOURCE_DIR}/tests)
-target_compile_definitions(graph_loader_fuzzer PRIVATE
-  WBC_FUZZ_BASE_DIR="${WBC_SOURCE_DIR}/tests/fixtures/graphs")
 set(san -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
-target_compile_options(graph_loader_fuzzer PRIVATE ${san})
-target_link_options(graph_loader_fuzzer PRIVATE ${san})
-target_link_libraries(graph_loader_fuzzer PRIVATE tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+foreach(fuzzer graph_loader set_override)
+  add_executable(${fuzzer}_fuzzer ${fuzzer}_fuzzer.cpp ${graph_sources})
+  target_include_directories(${fuzzer}_fuzzer PRIVATE ${fw}/include ${fw} ${WBC_SOURCE_DIR}/tests)
+  target_compile_definitions(${fuzzer}_fuzzer PRIVATE WBC_FUZZ_BASE_DIR="${WBC_SOURCE_DIR}/tests/fixtures/graphs")
+  target_link_libraries(${fuzzer}_fuzzer PRIVATE tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+endforeach()
+add_executable(scene_loader_fuzzer scene_loader_fuzzer.cpp ${WBC_SOURCE_DIR}/sim_backends/scene/scene.cpp
+  ${fw}/component/xml_error.cpp)
+target_include_directories(scene_loader_fuzzer PRIVATE ${fw}/include)
+target_link_libraries(scene_loader_fuzzer PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen)
+foreach(fuzzer graph_loader set_override scene_loader)
+  target_compile_options(${fuzzer}_fuzzer PRIVATE ${san})
+  target_link_options(${fuzzer}_fuzzer PRIVATE ${san})
+endforeach()

@@ -4,15 +4,10 @@
 #include <cstdint>
 #include <string>
 
-#include "graph/graph.hpp"
-#include "support/test_components.hpp"
+#include "fuzz_registry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static wbc::TypeRegistry registry = [] {
-    wbc::TypeRegistry r;
-    wbc::test::register_test_types(r);
-    return r;
-  }();
+  const wbc::TypeRegistry& registry = fuzz_registry();
   try {
     wbc::GraphSpec spec = wbc::load_graph_text(
         std::string(reinterpret_cast<const char*>(data), size), "fuzz.xml", WBC_FUZZ_BASE_DIR);

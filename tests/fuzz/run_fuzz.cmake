@@ -1,5 +1,6 @@
-# Builds the graph-loader fuzzer with clang and runs it for SECONDS on a corpus seeded with every
-# shipped and fixture graph. Fails on any crash or sanitizer report.
+# Builds the input fuzzers with clang and runs FUZZER (graph_loader, set_override, scene_loader;
+# default graph_loader) for SECONDS on a corpus seeded from the shipped configs and the fixtures.
+# Fails on any crash or sanitizer report.
 find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(build ${WORK_DIR}/build)
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/fuzz -B ${build}
@@ -11,14 +12,28 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${build} -j2 RESULT_VARIABLE rc
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the fuzzer failed")
 endif()
-set(corpus ${WORK_DIR}/corpus)
+if(NOT FUZZER)
+  set(FUZZER graph_loader)
+endif()
+set(corpus ${WORK_DIR}/corpus_${FUZZER})
 file(MAKE_DIRECTORY ${corpus})
-file(GLOB seeds ${SOURCE_DIR}/configs/graphs/*.xml ${SOURCE_DIR}/tests/fixtures/graphs/*.xml)
-file(COPY ${seeds} DESTINATION ${corpus})
-execute_process(COMMAND ${build}/graph_loader_fuzzer -max_total_time=${SECONDS} -timeout=10
-    -rss_limit_mb=2048 -dict=${SOURCE_DIR}/tests/fuzz/graph.dict -artifact_prefix=${WORK_DIR}/
+if(FUZZER STREQUAL "graph_loader")
+  file(GLOB seeds ${SOURCE_DIR}/configs/graphs/*.xml ${SOURCE_DIR}/tests/fixtures/graphs/*.xml)
+  file(COPY ${seeds} DESTINATION ${corpus})
+elseif(FUZZER STREQUAL "scene_loader")
+  file(GLOB seeds ${SOURCE_DIR}/configs/scenes/*.xml ${SOURCE_DIR}/tests/fixtures/scenes/*.xml)
+  file(COPY ${seeds} DESTINATION ${corpus})
+else()  # overrides as a user types them
+  set(i 0)
+  foreach(seed "c.scale=2" "a.offset=-1e308" "k.in=1" "c.rate=0" "a.offset=1,2" "x.y=z" "c.scale=nan" "c.=")
+    file(WRITE ${corpus}/seed_${i} "${seed}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+endif()
+execute_process(COMMAND ${build}/${FUZZER}_fuzzer -max_total_time=${SECONDS} -timeout=10
+    -rss_limit_mb=2048 -dict=${SOURCE_DIR}/tests/fuzz/graph.dict -artifact_prefix=${WORK_DIR}/${FUZZER}-
     ${corpus}
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the fuzzer found a failure (exit ${rc}); reproducer in ${WORK_DIR}")
+  message(FATAL_ERROR "the ${FUZZER} fuzzer found a failure (exit ${rc}); reproducer in ${WORK_DIR}")
 endif()
