@@ -72,7 +72,7 @@ void DdsControllerLink::configure() {
   // dds.wait_s is the budget of the whole join: the first state and the match of our writer.
   join_deadline_ = steady_clock::now() + params_.wait();
   // The first state: every controller component configures and starts on it.
-  switch (receive(params_.wait())) {
+  switch (receive(join_left())) {
     case Got::State: break;
     case Got::Ended: throw RunError("the simulator's run ended before this controller joined");
     case Got::Interrupted: throw RunError("interrupted while waiting for the simulator");

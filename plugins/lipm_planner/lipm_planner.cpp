@@ -64,8 +64,7 @@ void LipmPlanner::configure() {
   // The preview gains need the CoM height: from the parameter, or from the standing keyframe.
   forward_kinematics(model_, *data_, model_.description.q_stand);
   double sole_z = 0;
-  for (const auto& f : model_.description.feet)
-    sole_z += frame_position(model_, *data_, model_.frame(model_.description.sites[f.sole_site].name)).z() / 2;
+  for (int k = 0; k < 2; ++k) sole_z += sole_position(k).z() / 2;
   zc_ = com_height_ > 0 ? com_height_ : data_->com.z() - sole_z;
   gains_ = compute_preview_gains(dt_, zc_, -model_.gravity.z(), preview_time_, qe_, r_);
   // What configure computes must be finite (a NaN gain is a NaN CoM reference from the first tick).
@@ -84,10 +83,7 @@ double LipmPlanner::lowest_sole_point(int foot) const {
   return z;
 }
 
-Eigen::Vector3d LipmPlanner::sole_position(const RobotState& s, int foot) {
-  const auto& d = model_.description;
-  return frame_position(model_, *data_, model_.frame(d.sites[d.feet[foot].sole_site].name));
-}
+Eigen::Vector3d LipmPlanner::sole_position(int foot) const { return frame_position(model_, *data_, sole_[foot]); }
 
 void LipmPlanner::make_plan(const RobotState& s) {
   state_to_configuration(model_.description, s, q_, nullptr);
@@ -95,9 +91,8 @@ void LipmPlanner::make_plan(const RobotState& s) {
   com0_ = data_->com;
   base0_ = Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]);
   for (int k = 0; k < 2; ++k) {
-    foot_pos_[k] = sole_position(s, k);
-    const auto& d = model_.description;
-    const Eigen::Matrix3d R = frame_rotation(model_, *data_, model_.frame(d.sites[d.feet[k].sole_site].name));
+    foot_pos_[k] = sole_position(k);
+    const Eigen::Matrix3d R = frame_rotation(model_, *data_, sole_[k]);
     foot_quat_[k] = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(R(1, 0), R(0, 0)), Eigen::Vector3d::UnitZ()));
   }
   ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
@@ -221,7 +216,7 @@ void LipmPlanner::update(const Tick& tick) {
       forward_kinematics(model_, *data_, q_);
       // The CoM follows the sole centre's depth (the heel touches first, ~7 mm lower); the summary
       // reports the lowest point, where the ground is.
-      landed_depth_[f] = std::max(0.0, targets_[waiting_step_].z() - sole_position(s, f).z());
+      landed_depth_[f] = std::max(0.0, targets_[waiting_step_].z() - sole_position(f).z());
       deepest_found_ = std::max(deepest_found_, targets_[waiting_step_].z() - lowest_sole_point(f));
       waiting_step_ = -1;
     }
@@ -303,7 +298,7 @@ void LipmPlanner::update(const Tick& tick) {
     if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
-      swing_traj_.plan(sole_position(s, f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0);
+      swing_traj_.plan(sole_position(f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0);
       swing_step_ = step;
     }
     sup.in_support[f] = false;

@@ -53,7 +53,7 @@ class LipmPlanner : public Component {
   void make_plan(const RobotState& s);
   Eigen::Vector2d zmp_at(long tick) const;
   void preview_step(long tick);
-  Eigen::Vector3d sole_position(const RobotState& s, int foot);
+  Eigen::Vector3d sole_position(int foot) const;  // after forward_kinematics
 
   Input<RobotState> state_;
   Input<ContactWrenches> contact_;
