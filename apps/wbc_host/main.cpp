@@ -140,6 +140,8 @@ int interrupted_at_startup(const HostOptions& o, const char* during) {
   Summary s;
   s.set("graph", o.graph);
   s.set("sim_time_s", 0.0);
+  s.set("wall_time_s", 0.0);
+  s.set("realtime_factor", 0.0);
   s.set("ticks", 0LL);
   s.set("stop_reason", "interrupted");
   s.set_json("error", "null");
