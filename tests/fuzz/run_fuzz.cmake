@@ -1,5 +1,5 @@
-# Builds the input fuzzers with clang and runs FUZZER (graph_loader, set_override, scene_loader;
-# default graph_loader) for SECONDS on a corpus seeded from the shipped configs and the fixtures.
+# Builds the input fuzzers with clang and runs FUZZER (graph_loader, set_override, scene_loader,
+# robot_file; default graph_loader) for SECONDS on a corpus seeded from the shipped configs and the fixtures.
 # Fails on any crash or sanitizer report.
 find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(build ${WORK_DIR}/build)
@@ -23,6 +23,9 @@ if(FUZZER STREQUAL "graph_loader")
 elseif(FUZZER STREQUAL "scene_loader")
   file(GLOB seeds ${SOURCE_DIR}/configs/scenes/*.xml ${SOURCE_DIR}/tests/fixtures/scenes/*.xml)
   file(COPY ${seeds} DESTINATION ${corpus})
+elseif(FUZZER STREQUAL "robot_file")
+  file(GLOB seeds ${SOURCE_DIR}/configs/robots/*.xml ${SOURCE_DIR}/tests/fixtures/robots/*.xml)
+  file(COPY ${seeds} DESTINATION ${corpus})
 else()  # overrides as a user types them
   set(i 0)
   foreach(seed "c.scale=2" "a.offset=-1e308" "k.in=1" "c.rate=0" "a.offset=1,2" "x.y=z" "c.scale=nan" "c.=")
@@ -30,8 +33,12 @@ else()  # overrides as a user types them
     math(EXPR i "${i} + 1")
   endforeach()
 endif()
+set(dict ${SOURCE_DIR}/tests/fuzz/graph.dict)
+if(FUZZER STREQUAL "robot_file")
+  set(dict ${SOURCE_DIR}/tests/fuzz/robot.dict)
+endif()
 execute_process(COMMAND ${build}/${FUZZER}_fuzzer -max_total_time=${SECONDS} -timeout=10
-    -rss_limit_mb=2048 -dict=${SOURCE_DIR}/tests/fuzz/graph.dict -artifact_prefix=${WORK_DIR}/${FUZZER}-
+    -rss_limit_mb=2048 -dict=${dict} -artifact_prefix=${WORK_DIR}/${FUZZER}-
     ${corpus}
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
