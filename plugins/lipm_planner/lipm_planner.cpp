@@ -28,6 +28,8 @@ void LipmPlanner::declare(Interface& io) {
   io.param("lift_height", lift_, 0.12).unit("m").range(0, 0.4).doc("swing-foot apex above the higher end");
   io.param("touchdown_velocity", touchdown_velocity_, -0.1).unit("m/s").range(-2, 0)
       .doc("planned vertical sole velocity at touchdown");
+  io.param("landing_height", landing_height_, 0.0).unit("m").range(0, 0.4)
+      .doc("the swing foot is over its footstep this high above it and comes down vertically from there");
   io.param("heel_pitch", heel_pitch_, 4.0).unit("deg").range(0, 20)
       .doc("toe-up pitch of the swing foot over the descent (back to flat at touchdown): an early contact meets the heel first");
   io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");
@@ -298,7 +300,8 @@ void LipmPlanner::update(const Tick& tick) {
     if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
-      swing_traj_.plan(sole_position(f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0);
+      swing_traj_.plan(sole_position(f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0,
+                       landing_height_);
       swing_step_ = step;
     }
     sup.in_support[f] = false;

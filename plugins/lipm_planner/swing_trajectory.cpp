@@ -29,7 +29,7 @@ void Quintic::eval(double t, double& p, double& v, double& a) const {
 }
 
 void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, double T, double lift,
-                           double vtd, double heel_pitch) {
+                           double vtd, double heel_pitch, double landing_height) {
   T_ = T;
   heel_ = heel_pitch;
   pitch_up_ = Quintic::make(0, 0, 0, heel_pitch, 0, 0, (kPitchTop - kPitchStart) * T);
@@ -52,13 +52,27 @@ void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, d
     }
     t_xy_ = hi;
   }
-  x_ = Quintic::make(s.x(), 0, 0, e.x(), 0, 0, T - t_xy_);
-  y_ = Quintic::make(s.y(), 0, 0, e.y(), 0, 0, T - t_xy_);
+  // The sole arrives over its footstep while still landing_height above it and comes down
+  // vertically from there: ground met up to that much above the footstep is met by a foot that
+  // no longer moves across (it would slide on it, braked by friction alone).
+  t_land_ = T;
+  const double land = std::min(landing_height, top - e.z());
+  if (land > 0) {
+    double lo = 0, hi = T / 2, p, v, a;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      z_down_.eval(mid, p, v, a);
+      (p > e.z() + land ? lo : hi) = mid;
+    }
+    t_land_ = std::max(T / 2 + lo, t_xy_ + 0.5 * (T - t_xy_));
+  }
+  x_ = Quintic::make(s.x(), 0, 0, e.x(), 0, 0, t_land_ - t_xy_);
+  y_ = Quintic::make(s.y(), 0, 0, e.y(), 0, 0, t_land_ - t_xy_);
 }
 
 void SwingTrajectory::eval(double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) const {
   t = std::clamp(t, 0.0, T_);
-  const double txy = std::max(t - t_xy_, 0.0);
+  const double txy = std::clamp(t, t_xy_, t_land_) - t_xy_;
   x_.eval(txy, p.x(), v.x(), a.x());
   y_.eval(txy, p.y(), v.y(), a.y());
   if (t < T_ / 2) z_up_.eval(t, p.z(), v.z(), a.z());

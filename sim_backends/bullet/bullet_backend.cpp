@@ -190,6 +190,11 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     col->setCollisionShape(compound.get());
     col->setFriction(1.0);  // Bullet multiplies the two frictions: the world's is sim.friction
     col->setRestitution(0);
+    // Friction anchors: a contact point within the friction cone keeps its place from one step to
+    // the next, as static (Coulomb) friction does. Without them Bullet's velocity-level friction
+    // lets a loaded stance foot creep (4 mm over a flat walk's step, 12 mm after a box landing,
+    // where MuJoCo's foot stays within 2 mm).
+    col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     // Compliant contact like the robot file's solref (5 ms, critically damped): the stiffness and
     // damping of a spring that gives a tenth of the robot's mass that time constant.
     const double m = 0.125 * r.total_mass, tc = kContactTimeConstant;

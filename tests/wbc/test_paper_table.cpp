@@ -86,6 +86,10 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
 #ifndef WBC_TEST_BULLET
     // Bullet's heel rebounds for 3 ms on the 5 cm box (README "The paper's table").
     EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << h;
+#else
+    // Slip within the target (5 mm) in Bullet, which its friction anchors hold; MuJoCo's foot
+    // slides 7-8 mm on the 4-5 cm box (README "The paper's table").
+    EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.005) << h;
 #endif
     std::printf("%s %.0f cm box: peak %.2f x weight, %g contact losses, slip %.1f mm\n", kBackend.c_str(), h * 100,
                 summary_number(g.summary, "landing_peak_over_weight_max"),
@@ -104,6 +108,8 @@ TEST(PAPER_TABLE, TwentyFlatStepsLandAtLessThanOnePointOneOneWeights) {
     EXPECT_EQ(summary_number(g.summary, "steps_completed"), 20) << graph;
     EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), 1.11) << graph;
     EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << graph;
+    // A loaded stance foot does not creep (Bullet without friction anchors: 4-5 mm).
+    EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.003) << graph;
   }
 }
 

@@ -474,6 +474,46 @@ TEST(Planner, GroundSeekContinuesFromTheMeasuredFootAndStopsAtTheFloor) {
   EXPECT_NEAR(w, 0, 1e-12);
 }
 
+TEST(Planner, ALandingHeightBringsTheFootOverItsFootstepBeforeItComesDown) {
+  // planner.landing_height: x, y arrive while the sole is still that high above the footstep;
+  // from there it comes down vertically, still C2.
+  SwingTrajectory s;
+  const double T = 0.56, land = 0.03, hd = 1e-6;
+  const Eigen::Vector3d a(0.1, 0.09, 0.02), b(0.8, -0.05, 0.0);
+  s.plan(a, b, T, 0.12, -0.1, 0, land);
+  Eigen::Vector3d p, v, acc, pm, vm, am, pp, vp, ap;
+  double over_at = -1, worst_v = 0, worst_a = 0;
+  for (double t = hd; t <= T - hd; t += 1e-3) {
+    s.eval(t, p, v, acc);
+    s.eval(t - hd, pm, vm, am);
+    s.eval(t + hd, pp, vp, ap);
+    worst_v = std::max(worst_v, ((pp - pm) / (2 * hd) - v).norm());
+    worst_a = std::max(worst_a, ((vp - vm) / (2 * hd) - acc).norm());
+    if (t > T / 2 && p.z() <= b.z() + land) {
+      if (over_at < 0) over_at = t;
+      EXPECT_LT((p.head<2>() - b.head<2>()).norm(), 1e-9) << t;
+      EXPECT_LT(v.head<2>().norm(), 1e-9) << t;
+    }
+  }
+  EXPECT_GT(over_at, T / 2);
+  EXPECT_LT(over_at, T - 0.02);
+  EXPECT_LT(worst_v, 1e-5);
+  EXPECT_LT(worst_a, 1e-3);
+  s.eval(T, p, v, acc);
+  EXPECT_LT((p - b).norm(), 1e-12);
+  EXPECT_NEAR(v.z(), -0.1, 1e-12);
+  // Without it (the default) x, y move until the touchdown; with one above the apex they still
+  // take at least half the swing.
+  s.plan(a, b, T, 0.12, -0.1);
+  s.eval(T - 0.02, p, v, acc);
+  EXPECT_GT(v.head<2>().norm(), 1e-3);
+  s.plan(a, b, T, 0.12, -0.1, 0, 1.0);
+  s.eval(0.5 * T - 0.01, p, v, acc);
+  EXPECT_GT(v.head<2>().norm(), 1e-3);
+  s.eval(0.5 * T + 0.01, p, v, acc);
+  EXPECT_LT(v.head<2>().norm(), 1e-9);
+}
+
 TEST(Planner, AFootSteppingUpRisesBeforeItMovesAcross) {
   // Lift-off 4 cm below the footstep (out of a pit): x and y wait until the sole is
   // kStepClearance above the footstep's height.
