@@ -84,7 +84,7 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
     EXPECT_TRUE(succeeded(g)) << h;
     EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), kPeakLimit) << h;
 #ifndef WBC_TEST_BULLET
-    // Bullet's heel rebounds for 3 ms on the 5 cm box (README "The paper's table").
+    // Bullet's heel rebounds for 3 ms on the 4 and 5 cm boxes (README "The paper's table").
     EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << h;
 #else
     // Slip within the target (5 mm) in Bullet, which its friction anchors hold; MuJoCo's foot
