@@ -28,3 +28,7 @@ target_link_libraries(bench_sim PRIVATE wbc_model wbc_scene benchmark::benchmark
 target_compile_definitions(bench_sim PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WBC_BENCH_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 add_dependencies(bench_sim wbc_simbackend_mujoco wbc_simbackend_bullet)
+
+add_executable(bench_render render_bench.cpp)
+target_link_libraries(bench_render PRIVATE wbc_render_core benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE WBC_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

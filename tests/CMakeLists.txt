@@ -93,7 +93,7 @@ gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 
 # Everything wbc_host may load at run time; the tests that start the host depend on all of it.
 add_custom_target(wbc_runtime)
-add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
+add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_render wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
   wbc_plugin_joint_pd wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner
   wbc_plugin_impedance_compensator wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics)
 
@@ -111,7 +111,8 @@ function(wbc_host_test name)
     WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
     WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
-    WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>")
+    WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>"
+    WBC_TEST_RENDER="$<TARGET_FILE:wbc_render>")
   add_dependencies(${name} wbc_runtime)
   if(T_LOCK)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL} RESOURCE_LOCK ${T_LOCK})
@@ -136,5 +137,6 @@ gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds LOCK dds_process_pairs)
 wbc_host_test(bullet_tests SOURCES wbc/test_bullet.cpp LIBRARIES wbc_model LABEL closed_loop_bullet)
 wbc_host_test(paper_table_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop)
+wbc_host_test(render_tests SOURCES render/test_render.cpp LABEL render)
 wbc_host_test(paper_table_bullet_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop_bullet)
 target_compile_definitions(paper_table_bullet_tests PRIVATE WBC_TEST_BULLET)

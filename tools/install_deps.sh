@@ -12,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   python3-matplotlib
   iproute2
+  ffmpeg libegl-dev libegl-mesa0 libgl1-mesa-dri nlohmann-json3-dev
 )
 missing=()
 for p in "${packages[@]}"; do

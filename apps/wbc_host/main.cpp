@@ -21,6 +21,9 @@
 
 namespace {
 
+// The run's summary in its --log directory.
+constexpr const char* kLogSummary = "summary.json";
+
 std::atomic<bool> g_interrupt{false};
 extern "C" void on_signal(int) { g_interrupt.store(true); }
 
@@ -177,11 +180,12 @@ int run(const HostOptions& o) {
   std::unique_ptr<LogDir> log_dir;
   if (!o.log_dir.empty()) {
     check_output_target("--log " + o.log_dir, o.log_dir, true, inputs);
+    std::vector<std::string> names = PortLogger::file_names(graph.logged);
+    names.push_back(kLogSummary);
     if (std::filesystem::is_directory(o.log_dir))  // its files: none may be an input, a directory, ...
-      for (const auto& name : PortLogger::file_names(graph.logged))
-        check_output_target("--log " + o.log_dir, o.log_dir + "/" + name, false, inputs);
+      for (const auto& name : names) check_output_target("--log " + o.log_dir, o.log_dir + "/" + name, false, inputs);
     log_dir = std::make_unique<LogDir>(o.log_dir);
-    log_dir->replace_earlier_run(PortLogger::file_names(graph.logged));
+    log_dir->replace_earlier_run(names);
   }
 
   try {
@@ -291,14 +295,22 @@ int run(const HostOptions& o) {
         if (error.empty()) error = "component '" + inst->name + "' failed in finish: " + e.what();
       }
     }
-    if (!o.summary_file.empty()) {
+    // The summary, and a copy in the log directory (its world is what wbc_render replays the logs
+    // in); each written whole or not at all.
+    std::string write_error;
+    for (const auto& [file, what] : {std::pair{o.summary_file, "--summary"},
+                                     std::pair{o.log_dir.empty() ? std::string() : o.log_dir + "/" + kLogSummary, "--log"}}) {
+      if (file.empty()) continue;
       try {
-        write_file_atomically(o.summary_file, s.to_json(), "--summary");
+        write_file_atomically(file, s.to_json(), what);
       } catch (const RunError& e) {
-        std::fprintf(stderr, "wbc_host: %s\n", e.what());
-        if (!error.empty()) std::fprintf(stderr, "wbc_host: %s\n", error.c_str());
-        return 1;
+        if (write_error.empty()) write_error = e.what();
       }
+    }
+    if (!write_error.empty()) {
+      std::fprintf(stderr, "wbc_host: %s\n", write_error.c_str());
+      if (!error.empty()) std::fprintf(stderr, "wbc_host: %s\n", error.c_str());
+      return 1;
     }
   }
   if (!error.empty()) {

@@ -208,6 +208,21 @@ void Simulator::summarize(Summary& s) const {
   s.set("base_final_pos", std::vector<double>{state_->base_pos[0], state_->base_pos[1], state_->base_pos[2]});
   s.set("sim_substeps", substeps_);
   s.set("rejected_commands", rejected_commands_);
+  // The world as simulated (the scene after its sim.scene.* overrides), so that a log directory
+  // can be replayed by itself (wbc_render).
+  std::string w = "{\"robot\": " + Summary::quote(std::filesystem::absolute(robot_.file).string()) +
+                  ", \"timestep\": " + Summary::number(timestep_) + ", \"friction\": " + Summary::number(friction_) +
+                  ", \"ground_z\": " + Summary::number(scene_.ground_z) + ", \"boxes\": [";
+  for (size_t i = 0; i < scene_.boxes.size(); ++i) {
+    const SceneBox& b = scene_.boxes[i];
+    w += (i ? ", " : "") + std::string("{\"name\": ") + Summary::quote(b.name);
+    const std::pair<const char*, double> attrs[] = {{"x", b.x}, {"y", b.y}, {"height", b.height}, {"size_x", b.size_x},
+                                                    {"size_y", b.size_y}, {"tilt_x_deg", b.tilt_x_deg},
+                                                    {"tilt_y_deg", b.tilt_y_deg}};
+    for (const auto& [key, v] : attrs) w += std::string(", \"") + key + "\": " + Summary::number(v);
+    w += "}";
+  }
+  s.set_json("world", w + "]}");
 }
 
 }  // namespace wbc::sim

@@ -297,6 +297,11 @@ TEST(Distributed, SameTrajectoryAsInProcessBitForBit) {
   EXPECT_EQ(s.find("\"control_tick_us\""), s.rfind("\"control_tick_us\""));
   EXPECT_EQ(summary_number(s, "ticks"), summary_number(in.summary, "ticks"));
   EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"side\": \"controller\""));
+  // The simulator process's log carries its world: wbc_render replays it as an in-process log.
+  RunResult still = run_command(std::string(WBC_TEST_RENDER) + " " + (p.dir / "log").string() + " --still t=2.2 -o " +
+                                (p.dir / "still.png").string());
+  EXPECT_EQ(still.exit_code, 0) << still.err;
+  EXPECT_GT(std::filesystem::file_size(p.dir / "still.png"), 10000u);
   // The simulator waited for the controller to start and configure, less than its wall time.
   EXPECT_GT(summary_number(s, "join_wait_s"), 0.0);
   EXPECT_LT(summary_number(s, "join_wait_s"), summary_number(s, "wall_time_s"));

@@ -113,7 +113,14 @@ TEST(HostOutputs, AnEarlierRunsLogsAreRemovedOthersKept) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(log)) names.insert(e.path().filename().string());
-  EXPECT_EQ(names, (std::set<std::string>{".wbc_host.lock", "wbc_log_files.txt", "src.out.csv", "notes.txt", "other.csv"}));
+  EXPECT_EQ(names, (std::set<std::string>{".wbc_host.lock", "wbc_log_files.txt", "src.out.csv", "summary.json",
+                                          "notes.txt", "other.csv"}));
+  // The log directory carries the run's summary, the same as --summary writes.
+  const fs::path s = dir / "s.json";
+  ASSERT_EQ(run_command(kHost + " " + g.string() + " --quiet --log " + log.string() + " --summary " + s.string()).exit_code, 0);
+  const std::string a = read_file(s), b = read_file(log / "summary.json");
+  EXPECT_THAT(b, HasSubstr("\"graph\": "));
+  EXPECT_EQ(a, b);
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,205 @@
+// wbc_render on real logs of the real host: videos ffprobe confirms, frames that show the robot, a
+// still against a reference image, both backends, two logs side by side, and bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/test_util.hpp"
+
+namespace {
+
+using namespace wbc::test;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+const std::string kRender = WBC_TEST_RENDER;
+
+// A 1.2 s walk over the 4 cm box, logged, per backend (made once).
+const fs::path& walk_log(const std::string& backend) {
+  static std::map<std::string, fs::path> logs;
+  auto it = logs.find(backend);
+  if (it != logs.end()) return it->second;
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "render_" + backend,
+                         "--set sim.backend=" + backend + " --set sim.scene=configs/scenes/step_obstacle.xml --duration 1.2",
+                         true);
+  EXPECT_EQ(g.r.exit_code, 0) << g.r.err;
+  return logs[backend] = g.log;
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  double lum(int x, int y) const {
+    const unsigned char* p = &rgb[(static_cast<size_t>(y) * width + x) * 3];
+    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+  }
+};
+
+// Decoded with ffmpeg (what wrote it), its size from ffprobe.
+Image read_png(const fs::path& png) {
+  Image im;
+  RunResult p = run_command("ffprobe -v error -show_entries stream=width,height -of csv=p=0 " + png.string());
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  std::sscanf(p.out.c_str(), "%d,%d", &im.width, &im.height);
+  const fs::path raw = temp_dir("render_raw") / "image.rgb";  // never beside the image (a fixture)
+  RunResult d = run_command("ffmpeg -v error -y -i " + png.string() + " -f rawvideo -pix_fmt rgb24 " + raw.string());
+  EXPECT_EQ(d.exit_code, 0) << d.err;
+  const std::string bytes = read_file(raw);
+  im.rgb.assign(bytes.begin(), bytes.end());
+  EXPECT_EQ(im.rgb.size(), static_cast<size_t>(im.width) * im.height * 3);
+  return im;
+}
+
+// Fraction of the pixels of columns [x0, x1) brighter than the background (the robot is light
+// grey; sky, ground and overlays' text boxes are darker).
+double bright_fraction(const Image& im, int x0, int x1, int y0, int y1) {
+  int n = 0, bright = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++n) bright += im.lum(x, y) > 110;
+  return n ? static_cast<double>(bright) / n : 0;
+}
+
+RunResult render(const std::string& args) { return run_command(kRender + " " + args); }
+
+TEST(Render, AVideoHasTheFramesSizeAndDurationAsked) {
+  const fs::path dir = temp_dir("render_video");
+  const fs::path mp4 = dir / "walk.mp4";
+  RunResult r = render(walk_log("mujoco").string() + " -o " + mp4.string() + " --from 0.1 --to 1.1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  RunResult p = run_command("ffprobe -v error -count_frames -show_entries stream=codec_name,width,height,nb_read_frames,avg_frame_rate "
+                            "-of csv=p=0 " + mp4.string());
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_THAT(p.out, HasSubstr("h264,640,480,30/1,31"));  // 1 s at 30 frames per simulated second, both ends
+  // Slow motion: a quarter of the time per video second, four times the frames.
+  RunResult s = render(walk_log("mujoco").string() + " -o " + mp4.string() + " --from 0.5 --to 0.7 --speed 0.25 --size 320x240");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  p = run_command("ffprobe -v error -count_frames -show_entries stream=width,height,nb_read_frames -of csv=p=0 " + mp4.string());
+  EXPECT_THAT(p.out, HasSubstr("320,240,25"));
+  // Slow motion within a window only: 0.1-0.5 s and 0.7-1.1 s at 30 frames per second (12 + 13),
+  // 0.5-0.7 s at four times that (24).
+  s = render(walk_log("mujoco").string() + " -o " + mp4.string() + " --from 0.1 --to 1.1 --slow 0.5:0.7");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  p = run_command("ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 " + mp4.string());
+  EXPECT_EQ(std::atoi(p.out.c_str()), 49);
+  EXPECT_FALSE(fs::exists(mp4.string() + ".partial"));
+}
+
+TEST(Render, AStillShowsTheRobotInTheMiddle) {
+  const fs::path png = temp_dir("render_still") / "still.png";
+  RunResult r = render(walk_log("mujoco").string() + " --still t=0.5 -o " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image im = read_png(png);
+  ASSERT_EQ(im.width, 640);
+  ASSERT_EQ(im.height, 480);
+  // The camera follows the pelvis: the robot fills the middle columns, the sides are background.
+  const double middle = bright_fraction(im, 280, 360, 40, 400), side = bright_fraction(im, 0, 120, 40, 400);
+  std::printf("bright pixels: middle %.3f, side %.3f\n", middle, side);
+  EXPECT_GT(middle, 0.05);
+  EXPECT_LT(side, 0.01);
+}
+
+TEST(Render, AStillOfAFixedStateMatchesTheReference) {
+  // t = 0 is the standing keyframe, whatever the controller: a fixed state. The reference was
+  // rendered by this program (tests/fixtures/render/stand_320x240.png); llvmpipe renders the
+  // same image to within rounding.
+  const fs::path png = temp_dir("render_ref") / "stand.png";
+  RunResult r = render(walk_log("mujoco").string() + " --still t=0 --size 320x240 --view three-quarter -o " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image a = read_png(png), b = read_png(kRoot + "/tests/fixtures/render/stand_320x240.png");
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  double sum = 0;
+  size_t far = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) {
+    const int d = std::abs(int(a.rgb[i]) - int(b.rgb[i]));
+    sum += d;
+    far += d > 40;
+  }
+  const double mean = sum / a.rgb.size();
+  std::printf("mean absolute difference %.3f, %zu values off by more than 40\n", mean, far);
+  EXPECT_LT(mean, 1.0);
+  EXPECT_LT(far, a.rgb.size() / 200);
+}
+
+TEST(Render, ABulletLogAndTwoLogsSideBySide) {
+  const fs::path dir = temp_dir("render_bullet");
+  RunResult r = render(walk_log("bullet").string() + " --still t=1.0 -o " + (dir / "bullet.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image b = read_png(dir / "bullet.png");
+  EXPECT_GT(bright_fraction(b, 280, 360, 40, 400), 0.05);
+  r = render(walk_log("mujoco").string() + " --compare " + walk_log("bullet").string() + " --still t=1.0 -o " +
+             (dir / "both.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image both = read_png(dir / "both.png");
+  ASSERT_EQ(both.width, 1280);
+  EXPECT_GT(bright_fraction(both, 280, 360, 40, 400), 0.05);        // MuJoCo on the left
+  EXPECT_GT(bright_fraction(both, 640 + 280, 640 + 360, 40, 400), 0.05);  // Bullet on the right
+  EXPECT_LT(bright_fraction(both, 640 - 60, 640 + 60, 40, 400), 0.01);   // background between them
+}
+
+TEST(Render, BadInputIsOneLineAndNoFile) {
+  const fs::path dir = temp_dir("render_bad");
+  const fs::path good = walk_log("mujoco");
+  auto one_line = [](const RunResult& r) { return std::count(r.err.begin(), r.err.end(), '\n') == 1; };
+  // A log with a column missing.
+  fs::copy(good, dir / "cut");
+  {
+    std::string csv = read_file(dir / "cut/sim.state.csv");
+    const auto at = csv.find(",q7,");
+    ASSERT_NE(at, std::string::npos);
+    csv.replace(at, 4, ",qx,");
+    std::ofstream(dir / "cut/sim.state.csv") << csv;
+  }
+  RunResult r = render((dir / "cut").string() + " -o " + (dir / "a.mp4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("sim.state.csv: no column 'q7'"));
+  EXPECT_TRUE(one_line(r)) << r.err;
+  // A log of another robot (more joints than the robot the summary names).
+  fs::copy(good, dir / "other");
+  {
+    std::string csv = read_file(dir / "other/sim.state.csv");
+    std::istringstream in(csv);
+    std::string line, out;
+    for (bool header = true; std::getline(in, line); header = false) out += line + (header ? ",q22\n" : ",0\n");
+    std::ofstream(dir / "other/sim.state.csv") << out;
+  }
+  r = render((dir / "other").string() + " -o " + (dir / "b.mp4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("a log of another robot"));
+  // A log without a simulator (a distributed controller's): no world in its summary.
+  fs::create_directories(dir / "ctrl");
+  std::ofstream(dir / "ctrl/summary.json") << "{\"graph\": \"x.xml\"}\n";
+  r = render((dir / "ctrl").string() + " -o " + (dir / "c.mp4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("not a simulator's log"));
+  // No log directory; options out of range.
+  r = render((dir / "none").string() + " -o " + (dir / "d.mp4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("is not a directory"));
+  r = render(good.string() + " -o " + (dir / "e.mp4").string() + " --size 641x480");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--size"));
+  r = render(good.string() + " --still t=99 -o " + (dir / "f.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("the log ends at"));
+  // No OpenGL (no EGL vendor): one line, exit 1.
+  r = run_command("__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + kRender + " " + good.string() +
+                  " --still t=0.1 -o " + (dir / "g.png").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("no OpenGL"));
+  EXPECT_TRUE(one_line(r)) << r.err;
+  for (const char* f : {"a.mp4", "b.mp4", "c.mp4", "d.mp4", "e.mp4", "f.png", "g.png"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
+}
+
+}  // namespace
