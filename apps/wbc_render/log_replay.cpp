@@ -108,8 +108,12 @@ LogReplay read_log(const std::string& dir) {
     } catch (const ConfigError& e) {
       throw UsageError(summary_file + ": its robot: " + e.what());
     }
+    if (s.contains("footsteps"))
+      for (const auto& f : s.at("footsteps"))
+        r.footsteps.push_back({f.at("foot").get<std::string>() == "left" ? 0 : 1, f.at("x").get<double>(),
+                               f.at("y").get<double>(), f.at("z").get<double>()});
   } catch (const nlohmann::json::exception& e) {
-    throw UsageError(summary_file + ": \"world\": " + e.what());
+    throw UsageError(summary_file + ": \"world\" or \"footsteps\": " + e.what());
   }
 
   const std::string state_file = dir + "/sim.state.csv";

@@ -24,6 +24,11 @@ struct LogReplay {
   std::vector<std::array<bool, 2>> contact;
   bool has_plan = false;                        // planner.com_ref.csv was logged
   std::vector<std::array<double, 4>> plan;      // com_x, com_y, zmp_x, zmp_y per row (same ticks)
+  struct Footstep {
+    int foot = 0;  // 0 left, 1 right
+    double x = 0, y = 0, z = 0;
+  };
+  std::vector<Footstep> footsteps;              // the plan's, from the summary (when a planner ran)
   bool has_support = false;                     // planner.support.csv was logged
   std::vector<std::array<bool, 2>> support;     // the plan's support feet per row
 

@@ -37,6 +37,17 @@ LogView::LogView(const LogReplay& log, const RenderOptions& o) : log_(log), o_(o
   for (int k = 0; k < 2; ++k)
     sole_site_[k] = mj_name2id(m_, mjOBJ_SITE, log.robot.sites[log.robot.feet[k].sole_site].name.c_str());
   weight_ = log.robot.total_mass * -log.robot.gravity.z();
+  for (int k = 0; k < 2; ++k) {  // the sole's half size from its contact points (foot frame)
+    const auto& c = log.robot.feet[k].contacts;
+    for (int a = 0; a < 2 && !c.empty(); ++a) {
+      double lo = c[0][a], hi = c[0][a];
+      for (const auto& p : c) {
+        lo = std::min(lo, p[a]);
+        hi = std::max(hi, p[a]);
+      }
+      if (hi > lo) sole_half_[k][a] = 0.5 * (hi - lo);
+    }
+  }
   flip_.resize(static_cast<size_t>(o.width) * o.height * 3);
 }
 
@@ -93,6 +104,14 @@ void LogView::add_overlays(int row) {
     }
   }
   if (fz_sum > 1) marker(scn_, zx / fz_sum, zy / fz_sum, floor_z, 0.018, kZmp);
+  // The plan's footprints: the sole's outline at each footstep, translucent (left blue, right red).
+  static constexpr float kLeft[4] = {0.2f, 0.4f, 1.0f, 0.35f}, kRight[4] = {1.0f, 0.25f, 0.2f, 0.35f};
+  for (const auto& f : log_.footsteps)
+    if (mjvGeom* b = new_geom(scn_)) {
+      const mjtNum size[3] = {sole_half_[f.foot][0], sole_half_[f.foot][1], 0.001}, pos[3] = {f.x, f.y, f.z + 0.002};
+      mjv_initGeom(b, mjGEOM_BOX, size, pos, nullptr, f.foot == 0 ? kLeft : kRight);
+      b->category = mjCAT_DECOR;
+    }
   const mjtNum* com = d_->subtree_com + 3;  // the base's subtree: the whole robot
   marker(scn_, com[0], com[1], floor_z, 0.02, kCom);
   if (log_.has_plan) {

@@ -36,6 +36,7 @@ class LogView {
   mjrContext con_;
   int sole_site_[2] = {-1, -1};
   double weight_ = 1;
+  double sole_half_[2][2] = {{0.1, 0.05}, {0.1, 0.05}};  // m, x and y
   std::vector<unsigned char> flip_;
 };
 

@@ -110,6 +110,24 @@ TEST(Render, AStillShowsTheRobotInTheMiddle) {
   EXPECT_LT(side, 0.01);
 }
 
+TEST(Render, OverlaysShowThePlansFootprints) {
+  // The plan's left footprints are translucent blue on the grey ground; without overlays the frame
+  // has no blue at all.
+  auto blue_pixels = [](const Image& im) {
+    int n = 0;
+    for (size_t i = 0; i + 2 < im.rgb.size(); i += 3) n += im.rgb[i + 2] > im.rgb[i] + 30 && im.rgb[i + 2] > im.rgb[i + 1] + 20;
+    return n;
+  };
+  const fs::path dir = temp_dir("render_footprints");
+  ASSERT_EQ(render(walk_log("mujoco").string() + " --still t=0 --view three-quarter -o " + (dir / "a.png").string()).exit_code, 0);
+  ASSERT_EQ(render(walk_log("mujoco").string() + " --still t=0 --view three-quarter --no-overlays -o " +
+                   (dir / "b.png").string()).exit_code, 0);
+  const int with = blue_pixels(read_png(dir / "a.png")), without = blue_pixels(read_png(dir / "b.png"));
+  std::printf("blue pixels: %d with overlays, %d without\n", with, without);
+  EXPECT_GT(with, 300);
+  EXPECT_EQ(without, 0);
+}
+
 TEST(Render, AStillOfAFixedStateMatchesTheReference) {
   // t = 0 is the standing keyframe, whatever the controller: a fixed state. The reference was
   // rendered by this program (tests/fixtures/render/stand_320x240.png); llvmpipe renders the
