@@ -265,8 +265,11 @@ TEST(ContactWrench, NoisyBiasedSensorSeesNoContactBeforeARealOne) {
 TEST(Landings, EveryTouchdownIsMeasured) {
   Walk w = obstacle("landings", "walk_impedance.xml", 0.04);
   ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  const size_t begin = w.summary.find("\"landings\": ["), end = w.summary.find(']', begin);
+  ASSERT_NE(begin, std::string::npos);
+  const std::string landings = w.summary.substr(begin, end - begin);
   size_t n = 0;
-  for (size_t p = 0; (p = w.summary.find("{\"foot\": ", p)) != std::string::npos; ++p) ++n;
+  for (size_t p = 0; (p = landings.find("{\"foot\": ", p)) != std::string::npos; ++p) ++n;
   EXPECT_EQ(n, 6u);  // six steps
   for (const char* key : {"\"planned_time_s\": ", "\"contact_time_s\": ", "\"peak_fz_over_weight\": ",
                           "\"contact_losses\": ", "\"slip_m\": "})
