@@ -70,6 +70,7 @@ add_subdirectory(framework)
 add_subdirectory(idl)
 add_subdirectory(plugins)
 add_subdirectory(sim_backends)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(WBC_BUILD_BENCH)

@@ -13,6 +13,7 @@ packages=(
   python3-matplotlib
   iproute2
   ffmpeg libegl-dev libegl-mesa0 libgl1-mesa-dri nlohmann-json3-dev
+  libglfw3-dev xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,7 +9,7 @@ namespace wbc {
 
 const char* host_usage() {
   return "usage: wbc_host GRAPH.xml [--set NAME.PARAM=VALUE]... [--duration SECONDS]\n"
-         "                [--summary FILE.json] [--log DIR] [--realtime] [--quiet]\n"
+         "                [--summary FILE.json] [--log DIR] [--realtime] [--quiet] [--viewer]\n"
          "                [--plugin-path DIR_OR_FILE]...\n"
          "       wbc_host --list [--plugin-path ...]      component types of all plugins\n"
          "       wbc_host --describe TYPE                 a type's ports and parameters\n"
@@ -21,6 +21,8 @@ const char* host_usage() {
          "  --log DIR               write DIR/<instance>.<port>.csv, a row per tick\n"
          "  --realtime              pace the loop to the wall clock (default: as fast as possible)\n"
          "  --quiet                 no progress on stderr\n"
+         "  --viewer                a live window on the simulator (space: pause, .: one tick,\n"
+         "                          s: x0.25, r: real time, f: fast, Esc: close and end the run)\n"
          "  --plugin-path PATH      also load plugins from PATH (default: <exe>/../lib)\n"
          "exit status: 0 run completed (a fall is a result), 1 failure while running,\n"
          "             2 invalid graph, parameter or command line\n";
@@ -80,10 +82,11 @@ HostOptions parse_host_options(int argc, char** argv) {
     else if (a == "--plugin-path") o.plugin_paths.push_back(take_name());
     else if (a == "--realtime") o.realtime = true;
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--viewer") o.viewer = true;
     else if (a.rfind("-", 0) == 0) fail(a, "unknown option (see --help)");
     else if (o.graph.empty()) o.graph = a;
     else fail(a, "unexpected argument: only one graph file is allowed");
-    if (has_inline && (a == "--realtime" || a == "--quiet" || a == "--list" || a == "--help"))
+    if (has_inline && (a == "--realtime" || a == "--quiet" || a == "--viewer" || a == "--list" || a == "--help"))
       fail(a, "takes no value");
   }
   if (o.mode == HostOptions::Mode::Run && o.graph.empty())

@@ -18,6 +18,7 @@ struct HostOptions {
   std::string log_dir;
   bool realtime = false;
   bool quiet = false;
+  bool viewer = false;  // add a Viewer on the simulator's state
 };
 
 // Throws ConfigError naming the option.

@@ -120,6 +120,30 @@ void add_timing(Summary& s, const std::string& key, const TimingHistogram& h) {
 
 // The files this run reads: the graph files (top level and includes), the plugins it loads, and
 // every file a string parameter names (robots, scenes, ...). No output may be one of them.
+// --viewer: a Viewer instance on the simulator's state, in the simulator's world (its robot, scene
+// and scene overrides).
+void add_viewer(GraphSpec& spec) {
+  const ComponentSpec* sim = nullptr;
+  for (const auto& c : spec.components)
+    if (c.type == "Simulator") sim = &c;
+  if (!sim)
+    throw ConfigError(SourceLoc{"", 0, "--viewer"}, "the graph has no Simulator to show (in a distributed run, give "
+                                                    "--viewer to the simulator's process)");
+  ComponentSpec v;
+  v.name = "viewer";
+  v.type = "Viewer";
+  v.loc = SourceLoc{"", 0, "--viewer"};
+  for (const auto& [name, value] : sim->params)
+    if (name == "robot" || name == "scene" || name.rfind("scene.", 0) == 0) v.params[name] = value;
+  const std::string from = sim->name;
+  spec.components.push_back(std::move(v));
+  ConnectionSpec c;
+  c.from = PortRef{from, "state"};
+  c.to = PortRef{"viewer", "state"};
+  c.loc = SourceLoc{"", 0, "--viewer"};
+  spec.connections.push_back(c);
+}
+
 std::vector<std::string> input_files(const GraphSpec& spec, const Graph& graph, const HostOptions& o) {
   std::vector<std::string> in;
   auto add = [&](const std::string& p) {
@@ -161,7 +185,13 @@ int run(const HostOptions& o) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   GraphSpec spec = load_graph_file(o.graph);
-  for (const auto& s : o.sets) apply_override(spec, s);
+  // --viewer: added after the simulator's overrides (it copies its world), before its own.
+  const auto is_viewer_set = [&](const std::string& set) { return o.viewer && set.rfind("viewer.", 0) == 0; };
+  for (const auto& s : o.sets)
+    if (!is_viewer_set(s)) apply_override(spec, s);
+  if (o.viewer) add_viewer(spec);
+  for (const auto& s : o.sets)
+    if (is_viewer_set(s)) apply_override(spec, s);
   TypeRegistry reg;
   PluginLoader loader(reg);
   load_plugins(loader, o, &spec);

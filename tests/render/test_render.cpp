@@ -220,4 +220,35 @@ TEST(Render, BadInputIsOneLineAndNoFile) {
   for (const char* f : {"a.mp4", "b.mp4", "c.mp4", "d.mp4", "e.mp4", "f.png", "g.png"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
 }
 
+TEST(Viewer, ShowsTheRunLiveUnderXvfb) {
+  // wbc_host --viewer in a virtual X server: after 2 s of a 3 s real-time run, a screenshot of the
+  // screen shows the robot in the window; the run ends as usual, its summary counts the frames.
+  const fs::path dir = temp_dir("viewer_xvfb");
+  const fs::path shot = dir / "shot.png", summary = dir / "s.json";
+  RunResult r = run_command("cd " + kRoot + " && xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + kHost +
+                            " configs/graphs/walk_impedance.xml --viewer --quiet --duration 3 --summary " + summary.string() +
+                            " & sleep 2; ffmpeg -v error -f x11grab -video_size 1024x768 -i \"$DISPLAY\" -frames:v 1 -y " +
+                            shot.string() + "; wait'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string s = read_file(summary);
+  EXPECT_THAT(s, HasSubstr("\"stop_reason\": null"));  // the duration ended it
+  EXPECT_GT(summary_number(s, "viewer_frames"), 30);      // ~28 a second
+  EXPECT_NEAR(summary_number(s, "realtime_factor"), 1.0, 0.05);  // paced to real time by default
+  const Image im = read_png(shot);
+  ASSERT_EQ(im.width, 1024);
+  EXPECT_GT(bright_fraction(im, 440, 520, 150, 600), 0.05);  // the robot, in the middle of the window
+  EXPECT_LT(bright_fraction(im, 0, 120, 200, 600), 0.01);
+}
+
+TEST(Viewer, WithoutADisplayIsOneLineAndNothingRuns) {
+  RunResult r = run_command("cd " + kRoot + " && env -u DISPLAY " + kHost + " configs/graphs/walk_impedance.xml --viewer --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("--viewer: no display"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // A graph without a simulator (a distributed controller's) has nothing to show.
+  r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/dist_controller.xml --viewer --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--viewer: the graph has no Simulator"));
+}
+
 }  // namespace

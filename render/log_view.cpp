@@ -120,7 +120,7 @@ void LogView::add_overlays(int row) {
   }
 }
 
-void LogView::draw(double t, unsigned char* rgb) {
+void LogView::render(double t, const mjrRect& viewport) {
   const int row = log_.row_at(t);
   mju_copy(d_->qpos, log_.qpos[row].data(), m_->nq);
   mju_zero(d_->qvel, m_->nv);
@@ -130,8 +130,6 @@ void LogView::draw(double t, unsigned char* rgb) {
   cam_.lookat[2] = log_.robot.q_stand[2];
   mjv_updateScene(m_, d_, &opt_, &pert_, &cam_, mjCAT_ALL, &scn_);
   if (o_.overlays) add_overlays(row);
-  const mjrRect viewport = {0, 0, o_.width, o_.height};
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);  // this view's framebuffer (another view may have bound its own)
   mjr_render(viewport, &scn_, &con_);
   if (o_.overlays) {
     char time_text[64], speed_text[32] = "";
@@ -147,6 +145,17 @@ void LogView::draw(double t, unsigned char* rgb) {
     }
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, run.c_str(), feet.c_str(), &con_);
   }
+}
+
+void LogView::draw_window(double t, int width, int height) {
+  mjr_setBuffer(mjFB_WINDOW, &con_);
+  render(t, mjrRect{0, 0, width, height});
+}
+
+void LogView::draw(double t, unsigned char* rgb) {
+  const mjrRect viewport = {0, 0, o_.width, o_.height};
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);  // this view's framebuffer (another view may have bound its own)
+  render(t, viewport);
   mjr_readPixels(flip_.data(), nullptr, viewport, &con_);
   const size_t stride = static_cast<size_t>(o_.width) * 3;
   for (int y = 0; y < o_.height; ++y)

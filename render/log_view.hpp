@@ -1,7 +1,8 @@
 #pragma once
 // One log drawn by MuJoCo's renderer: its world compiled (robot + boxes), the state of a given
 // time set from the log, a camera tracking the pelvis, the overlays added to the scene, the pixels
-// read back (RGB, top row first). Needs a current OpenGL context (EglContext).
+// read back (RGB, top row first) or left in a window. Needs a current OpenGL context (EglContext,
+// or a window's). A live viewer keeps a one-row log and rewrites its row before each draw.
 
 #include <mujoco/mujoco.h>
 
@@ -22,8 +23,11 @@ class LogView {
 
   // Draws the log at simulated time t into rgb (width × height × 3).
   void draw(double t, unsigned char* rgb);
+  // Draws it into the current context's window framebuffer (a live viewer; the caller swaps).
+  void draw_window(double t, int width, int height);
 
  private:
+  void render(double t, const mjrRect& viewport);
   void add_overlays(int row);
   const LogReplay& log_;
   RenderOptions o_;

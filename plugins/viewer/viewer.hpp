@@ -1,0 +1,51 @@
+#pragma once
+// A live window on a run (wbc_host --viewer): the simulator's state drawn as wbc_render draws a
+// log (MuJoCo's renderer, the same overlays), in a GLFW window on its own thread. update() only
+// copies the state (no allocation, no GL) — and, on the user's keys, paces the run: real time,
+// a quarter of it, as fast as it goes, paused, a tick at a time.
+//   space: pause / resume   . : one tick (paused)   s: x0.25   r: real time   f: fast   Esc: close
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "wbc/component.hpp"
+#include "wbc/types/robot_state.hpp"
+
+namespace wbc::plugins {
+
+class Viewer : public Component {
+ public:
+  Viewer();
+  ~Viewer() override;
+  void declare(Interface& io) override;
+  void configure() override;  // opens the window: a one-line ParamError without a display
+  void update(const Tick& tick) override;
+  void stop() override;
+  void summarize(Summary& s) const override;
+
+ private:
+  void render_loop();
+  Input<RobotState> state_;
+  std::string robot_file_, scene_file_;
+  std::map<std::string, std::string> scene_overrides_;
+  int width_ = 960, height_ = 720;
+  double pace_ = 1.0, fps_ = 30;
+
+  std::thread thread_;
+  std::chrono::steady_clock::time_point wall0_{};
+  double sim0_ = -1, last_pace_ = -1;
+
+ public:
+  struct Shared;  // the latest state and the keys' effects, between the loop and the window
+
+ private:
+  std::unique_ptr<Shared> shared_;
+};
+
+}  // namespace wbc::plugins
