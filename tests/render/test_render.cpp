@@ -82,6 +82,8 @@ TEST(Render, AVideoHasTheFramesSizeAndDurationAsked) {
                             "-of csv=p=0 " + mp4.string());
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_THAT(p.out, HasSubstr("h264,640,480,30/1,31"));  // 1 s at 30 frames per simulated second, both ends
+  RunResult d = run_command("ffprobe -v error -show_entries format=duration -of csv=p=0 " + mp4.string());
+  EXPECT_NEAR(std::atof(d.out.c_str()), 31.0 / 30, 0.01);
   // Slow motion: a quarter of the time per video second, four times the frames.
   RunResult s = render(walk_log("mujoco").string() + " -o " + mp4.string() + " --from 0.5 --to 0.7 --speed 0.25 --size 320x240");
   ASSERT_EQ(s.exit_code, 0) << s.err;
