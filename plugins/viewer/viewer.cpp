@@ -9,7 +9,6 @@
 
 #include "log_replay.hpp"
 #include "log_view.hpp"
-#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 #include "wbc/model/robot_description.hpp"
 #include "wbc/sim/scene.hpp"
@@ -77,17 +76,7 @@ void Viewer::configure() {
   render::LogReplay& live = shared_->live;
   live.graph = "live";
   live.robot = load_robot_parameter(robot_file_);
-  const std::string scene_path = find_data_file(scene_file_);
-  if (scene_path.empty()) throw ParamError("scene", "scene file '" + scene_file_ + "' not found");
-  try {
-    live.scene = load_scene(scene_path);
-  } catch (const ConfigError& e) {
-    throw ParamError("scene", e.what());
-  }
-  for (const auto& [name, value] : scene_overrides_) {
-    const std::string err = set_box_attribute(live.scene, name, value);
-    if (!err.empty()) throw ParamError("scene." + name, err);
-  }
+  live.scene = load_scene_parameter(scene_file_, scene_overrides_);
   live.time = {0.0};
   live.qpos = {live.robot.q_stand};
   live.ground = {{}};

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "wbc/xml_error.hpp"
+#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
+#include "wbc/parameter.hpp"
+#include "wbc/xml_error.hpp"
 
 namespace wbc {
 
@@ -127,6 +129,23 @@ Scene load_scene(const std::string& path) {
     s.boxes.push_back(b);
   }
   return s;
+}
+
+Scene load_scene_parameter(const std::string& file, const std::map<std::string, std::string>& overrides) {
+  const std::string path = find_data_file(file);
+  if (path.empty())
+    throw ParamError("scene", "scene file '" + file + "' not found (looked in " + data_search_text(file) + ")");
+  Scene scene;
+  try {
+    scene = load_scene(path);
+  } catch (const ConfigError& e) {
+    throw ParamError("scene", e.what());
+  }
+  for (const auto& [name, value] : overrides) {
+    const std::string err = set_box_attribute(scene, name, value);
+    if (!err.empty()) throw ParamError("scene." + name, err);
+  }
+  return scene;
 }
 
 }  // namespace wbc

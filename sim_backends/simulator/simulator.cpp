@@ -69,19 +69,7 @@ void Simulator::configure() {
                                      " s does not divide the component period " +
                                      Summary::number(period()) + " s");
   robot_ = load_robot_parameter(robot_file_);
-  std::string scene_path = find_data_file(scene_file_);
-  if (scene_path.empty())
-    throw ParamError("scene", "scene file '" + scene_file_ + "' not found (looked in " +
-                                  data_search_text(scene_file_) + ")");
-  try {
-    scene_ = load_scene(scene_path);
-  } catch (const ConfigError& e) {
-    throw ParamError("scene", e.what());
-  }
-  for (const auto& [name, value] : scene_overrides_) {
-    std::string err = set_box_attribute(scene_, name, value);
-    if (!err.empty()) throw ParamError("scene." + name, err);
-  }
+  scene_ = load_scene_parameter(scene_file_, scene_overrides_);
   nj_ = static_cast<int>(robot_.joints.size());
   if (nj_ > kMaxJoints) throw ParamError("robot", "more than " + std::to_string(kMaxJoints) + " joints");
 

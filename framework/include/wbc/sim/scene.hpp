@@ -4,6 +4,7 @@
 // platform boxes whose tops are at 0 makes a pit: a landing lower than planned.
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,10 @@ Scene load_scene(const std::string& path);
 // Applies "BOX.attr" = value, or "ground_z" = value (the sim.scene.* parameters). Returns an error
 // message, or an empty string.
 std::string set_box_attribute(Scene& scene, const std::string& box_attr, const std::string& value);
+
+// For components with `scene` and `scene.*` parameters (the Simulator, the Viewer): finds the file
+// (wbc/data_path.hpp), loads it and applies the overrides; failures become a ParamError on that
+// parameter.
+Scene load_scene_parameter(const std::string& file, const std::map<std::string, std::string>& overrides);
 
 }  // namespace wbc
