@@ -129,19 +129,27 @@ void add_viewer(GraphSpec& spec) {
   if (!sim)
     throw ConfigError(SourceLoc{"", 0, "--viewer"}, "the graph has no Simulator to show (in a distributed run, give "
                                                     "--viewer to the simulator's process)");
+  const ComponentSpec* planner = nullptr;
+  for (const auto& c : spec.components)
+    if (c.type == "LipmPlanner") planner = &c;
   ComponentSpec v;
   v.name = "viewer";
   v.type = "Viewer";
   v.loc = SourceLoc{"", 0, "--viewer"};
   for (const auto& [name, value] : sim->params)
     if (name == "robot" || name == "scene" || name.rfind("scene.", 0) == 0) v.params[name] = value;
-  const std::string from = sim->name;
+  const std::string from = sim->name, plan = planner ? planner->name : "";
   spec.components.push_back(std::move(v));
   ConnectionSpec c;
   c.from = PortRef{from, "state"};
   c.to = PortRef{"viewer", "state"};
   c.loc = SourceLoc{"", 0, "--viewer"};
   spec.connections.push_back(c);
+  if (!plan.empty()) {  // the plan's footprints
+    c.from = PortRef{plan, "footsteps"};
+    c.to = PortRef{"viewer", "footsteps"};
+    spec.connections.push_back(c);
+  }
 }
 
 std::vector<std::string> input_files(const GraphSpec& spec, const Graph& graph, const HostOptions& o) {

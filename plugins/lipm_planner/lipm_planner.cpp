@@ -17,6 +17,7 @@ void LipmPlanner::declare(Interface& io) {
   io.output("com_ref", com_ref_).doc("CoM position, velocity, acceleration and ZMP reference");
   io.output("support", support_).doc("support phase, feet in support, step index");
   io.output("swing_ref", swing_).doc("swing-foot sole reference");
+  io.output("footsteps", footsteps_out_).doc("the plan's footsteps (for displays), set at configure");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
   io.param("steps", steps_, 6).range(1, 1000).doc("number of footsteps");
   io.param("stride", stride_, 0.35).unit("m").range(-0.6, 0.6).doc("advance of each footstep along x");
@@ -107,6 +108,9 @@ void LipmPlanner::make_plan(const RobotState& s) {
     targets_[k] = Eigen::Vector3d(steps_ == 1 ? x0 + stride_ : x, pos[f].y(), ground_z_);
     pos[f] = targets_[k];
   }
+  footsteps_out_->steps.resize(steps_);
+  for (int k = 0; k < steps_; ++k)
+    footsteps_out_->steps[k] = {step_foot_[k], {targets_[k].x(), targets_[k].y(), targets_[k].z()}};
   // ZMP reference per tick: ramps in double support, the support foot in single support.
   auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
   // Transitions follow a smoothstep (zero rate at both ends): the ZMP reference is C1, so the

@@ -60,6 +60,7 @@ class LipmPlanner : public Component {
   Output<CentroidalReference> com_ref_;
   Output<Support> support_;
   Output<SwingFootReference> swing_;
+  Output<FootstepPlan> footsteps_out_;
 
   // parameters
   std::string robot_file_, first_foot_;

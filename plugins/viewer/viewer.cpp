@@ -26,6 +26,8 @@ struct Viewer::Shared {
   std::string error;           // why the window did not open
   bool paused = false, step = false, closed = false, quit = false;
   double pace = 1.0;           // simulated per wall second; 0: as fast as it goes
+  std::vector<render::LogReplay::Footstep> footsteps;  // from start(), for the window to take
+  bool new_footsteps = false;
   std::atomic<long> frames{0};
   render::LogReplay live;      // a one-row log: what the window draws
 };
@@ -60,6 +62,7 @@ Viewer::~Viewer() { stop(); }
 void Viewer::declare(Interface& io) {
   io.doc("A live window on the run (wbc_host --viewer): pause, single-step, slow motion");
   io.input("state", state_).doc("the simulator's state");
+  io.input("footsteps", footsteps_).optional().doc("the plan's footsteps: footprints (wbc_host --viewer wires the planner's)");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF (the simulator's)");
   io.param("scene", scene_file_, "configs/scenes/flat.xml").doc("scene file (the simulator's)");
   io.param_family("scene.", scene_overrides_).doc("the simulator's scene overrides");
@@ -147,6 +150,10 @@ void Viewer::render_loop() {
           break;
         }
         st = s.latest;
+        if (s.new_footsteps) {
+          s.live.footsteps = s.footsteps;
+          s.new_footsteps = false;
+        }
         s.live.backend = s.paused ? "paused" : s.pace == 0 ? "fast" : s.pace == 1 ? "real time" : "x0.25";
       }
       Eigen::VectorXd& q = s.live.qpos[0];
@@ -173,6 +180,14 @@ void Viewer::render_loop() {
   }
   glfwDestroyWindow(window);
   glfwTerminate();
+}
+
+void Viewer::start() {
+  if (!footsteps_.connected()) return;
+  std::lock_guard<std::mutex> lock(shared_->m);
+  shared_->footsteps.clear();
+  for (const auto& f : footsteps_->steps) shared_->footsteps.push_back({f.foot, f.pos[0], f.pos[1], f.pos[2]});
+  shared_->new_footsteps = true;
 }
 
 void Viewer::update(const Tick& tick) {

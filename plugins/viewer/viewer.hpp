@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "wbc/component.hpp"
+#include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
 
 namespace wbc::plugins {
@@ -25,6 +26,7 @@ class Viewer : public Component {
   ~Viewer() override;
   void declare(Interface& io) override;
   void configure() override;  // opens the window: a one-line ParamError without a display
+  void start() override;      // takes the plan's footsteps, when connected
   void update(const Tick& tick) override;
   void stop() override;
   void summarize(Summary& s) const override;
@@ -32,6 +34,7 @@ class Viewer : public Component {
  private:
   void render_loop();
   Input<RobotState> state_;
+  Input<FootstepPlan> footsteps_;
   std::string robot_file_, scene_file_;
   std::map<std::string, std::string> scene_overrides_;
   int width_ = 960, height_ = 720;

@@ -240,6 +240,9 @@ TEST(Viewer, ShowsTheRunLiveUnderXvfb) {
   ASSERT_EQ(im.width, 1024);
   EXPECT_GT(bright_fraction(im, 440, 520, 150, 600), 0.05);  // the robot, in the middle of the window
   EXPECT_LT(bright_fraction(im, 0, 120, 200, 600), 0.01);
+  int blue = 0;  // the plan's left footprints (wbc_host wires the planner's footsteps to the viewer)
+  for (size_t i = 0; i + 2 < im.rgb.size(); i += 3) blue += im.rgb[i + 2] > im.rgb[i] + 30 && im.rgb[i + 2] > im.rgb[i + 1] + 20;
+  EXPECT_GT(blue, 300);
 }
 
 TEST(Viewer, WithoutADisplayIsOneLineAndNothingRuns) {

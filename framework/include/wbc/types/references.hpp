@@ -56,6 +56,16 @@ struct TaskSetStatus {
   std::array<std::array<double, 3>, 2> foot_pos{}, foot_vel{}, foot_rpy{}, foot_des{}, foot_des_vel{};
 };
 
+// The plan's footsteps, for displays (the live viewer's footprints): set when the plan is made.
+// Not logged (its length is the plan's); the summary's "footsteps" lists the same.
+struct FootstepPlan {
+  struct Step {
+    int foot = 0;                     // 0 left, 1 right
+    std::array<double, 3> pos{};      // sole centre target, world
+  };
+  std::vector<Step> steps;
+};
+
 }  // namespace wbc
 
 template <>
@@ -134,3 +144,5 @@ struct wbc::PortTraits<wbc::TaskSetStatus> {
         for (double v : *a) *o++ = v;
   }
 };
+
+WBC_PORT_TYPE_NAME(wbc::FootstepPlan, "FootstepPlan");
