@@ -145,11 +145,12 @@ void add_viewer(GraphSpec& spec) {
   c.to = PortRef{"viewer", "state"};
   c.loc = SourceLoc{"", 0, "--viewer"};
   spec.connections.push_back(c);
-  if (!plan.empty()) {  // the plan's footprints
-    c.from = PortRef{plan, "footsteps"};
-    c.to = PortRef{"viewer", "footsteps"};
-    spec.connections.push_back(c);
-  }
+  if (!plan.empty())  // the plan's footprints, CoM / ZMP and phase
+    for (const char* port : {"footsteps", "com_ref", "support"}) {
+      c.from = PortRef{plan, port};
+      c.to = PortRef{"viewer", port};
+      spec.connections.push_back(c);
+    }
 }
 
 std::vector<std::string> input_files(const GraphSpec& spec, const Graph& graph, const HostOptions& o) {

@@ -22,6 +22,8 @@ struct Viewer::Shared {
   std::mutex m;
   std::condition_variable cv;
   RobotState latest;           // the newest state, copied by update()
+  CentroidalReference plan;    // and the plan's CoM / ZMP and support, when connected
+  Support support;
   bool opened = false, failed = false;
   std::string error;           // why the window did not open
   bool paused = false, step = false, closed = false, quit = false;
@@ -63,6 +65,8 @@ void Viewer::declare(Interface& io) {
   io.doc("A live window on the run (wbc_host --viewer): pause, single-step, slow motion");
   io.input("state", state_).doc("the simulator's state");
   io.input("footsteps", footsteps_).optional().doc("the plan's footsteps: footprints (wbc_host --viewer wires the planner's)");
+  io.input("com_ref", com_ref_).optional().doc("the planned CoM and ZMP (the planner's)");
+  io.input("support", support_).optional().doc("the plan's support phase (the planner's)");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF (the simulator's)");
   io.param("scene", scene_file_, "configs/scenes/flat.xml").doc("scene file (the simulator's)");
   io.param_family("scene.", scene_overrides_).doc("the simulator's scene overrides");
@@ -84,6 +88,8 @@ void Viewer::configure() {
   live.qpos = {live.robot.q_stand};
   live.ground = {{}};
   live.contact = {{false, false}};
+  live.plan = {{}};
+  live.support = {{true, true}};
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
     throw RunError("--viewer: no display (DISPLAY is not set): over ssh use -X, headless xvfb-run, or wbc_render a --log");
@@ -150,6 +156,8 @@ void Viewer::render_loop() {
           break;
         }
         st = s.latest;
+        s.live.plan[0] = {s.plan.com[0], s.plan.com[1], s.plan.zmp[0], s.plan.zmp[1]};
+        s.live.support[0] = s.support.in_support;
         if (s.new_footsteps) {
           s.live.footsteps = s.footsteps;
           s.new_footsteps = false;
@@ -183,8 +191,10 @@ void Viewer::render_loop() {
 }
 
 void Viewer::start() {
-  if (!footsteps_.connected()) return;
   std::lock_guard<std::mutex> lock(shared_->m);
+  shared_->live.has_plan = com_ref_.connected();
+  shared_->live.has_support = support_.connected();
+  if (!footsteps_.connected()) return;
   shared_->footsteps.clear();
   for (const auto& f : footsteps_->steps) shared_->footsteps.push_back({f.foot, f.pos[0], f.pos[1], f.pos[2]});
   shared_->new_footsteps = true;
@@ -193,7 +203,9 @@ void Viewer::start() {
 void Viewer::update(const Tick& tick) {
   Shared& s = *shared_;
   std::unique_lock<std::mutex> lock(s.m);
-  s.latest = *state_;  // a fixed-size copy
+  s.latest = *state_;  // fixed-size copies
+  if (com_ref_.connected()) s.plan = *com_ref_;
+  if (support_.connected()) s.support = *support_;
   if (s.closed) {
     tick.request_stop("viewer closed");
     return;

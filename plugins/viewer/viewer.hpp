@@ -35,6 +35,8 @@ class Viewer : public Component {
   void render_loop();
   Input<RobotState> state_;
   Input<FootstepPlan> footsteps_;
+  Input<CentroidalReference> com_ref_;
+  Input<Support> support_;
   std::string robot_file_, scene_file_;
   std::map<std::string, std::string> scene_overrides_;
   int width_ = 960, height_ = 720;

@@ -245,6 +245,18 @@ TEST(Viewer, ShowsTheRunLiveUnderXvfb) {
   EXPECT_GT(blue, 300);
 }
 
+TEST(Viewer, ADistributedSimulatorProcessShowsItToo) {
+  // dist_sim.xml alone (no controller joins): its window shows the simulator while the DDS link
+  // waits, until the join gives up.
+  const fs::path summary = temp_dir("viewer_dist") / "s.json";
+  RunResult r = run_command("cd " + kRoot + " && xvfb-run -a " + kHost +
+                            " configs/graphs/dist_sim.xml --viewer --quiet --set dds.wait_s=1.5 --set dds.domain=91 --summary " +
+                            summary.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("no controller answered"));
+  EXPECT_GT(summary_number(read_file(summary), "viewer_frames"), 10);
+}
+
 TEST(Viewer, WithoutADisplayIsOneLineAndNothingRuns) {
   RunResult r = run_command("cd " + kRoot + " && env -u DISPLAY " + kHost + " configs/graphs/walk_impedance.xml --viewer --quiet");
   EXPECT_EQ(r.exit_code, 1);
