@@ -117,7 +117,11 @@ LogReplay read_log(const std::string& dir) {
   }
 
   const std::string state_file = dir + "/sim.state.csv";
-  if (!fs::exists(state_file)) throw UsageError(state_file + ": not found (the graph logs no sim.state)");
+  if (!fs::exists(state_file)) {
+    if (fs::exists(state_file + ".partial"))
+      throw UsageError(state_file + ": only its .partial is there: the run could not finish writing its logs");
+    throw UsageError(state_file + ": not found (the graph logs no sim.state)");
+  }
   const Csv c = read_csv(state_file);
   const int nj = static_cast<int>(r.robot.joints.size());
   if (std::find(c.columns.begin(), c.columns.end(), "q" + std::to_string(nj)) != c.columns.end())

@@ -203,6 +203,12 @@ TEST(Render, BadInputIsOneLineAndNoFile) {
   r = render((dir / "ctrl").string() + " -o " + (dir / "c.mp4").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("not a simulator's log"));
+  // Logs a failed write left unfinished (.partial).
+  fs::copy(good, dir / "partial");
+  fs::rename(dir / "partial/sim.state.csv", dir / "partial/sim.state.csv.partial");
+  r = render((dir / "partial").string() + " -o " + (dir / "h.mp4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("only its .partial is there"));
   // No log directory; options out of range.
   r = render((dir / "none").string() + " -o " + (dir / "d.mp4").string());
   EXPECT_EQ(r.exit_code, 2);
@@ -219,7 +225,7 @@ TEST(Render, BadInputIsOneLineAndNoFile) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("no OpenGL"));
   EXPECT_TRUE(one_line(r)) << r.err;
-  for (const char* f : {"a.mp4", "b.mp4", "c.mp4", "d.mp4", "e.mp4", "f.png", "g.png"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
+  for (const char* f : {"a.mp4", "b.mp4", "c.mp4", "d.mp4", "e.mp4", "f.png", "g.png", "h.mp4"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
 }
 
 TEST(Viewer, ShowsTheRunLiveUnderXvfb) {
