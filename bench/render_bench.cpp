@@ -30,30 +30,31 @@ LogReplay standing() {
   return log;
 }
 
-void BM_DrawFrame640x480(benchmark::State& state) {
+// A headless context and one 640×480 view of the standing robot, drawn once.
+struct StandingView {
   EglContext gl;
-  const LogReplay log = standing();
+  LogReplay log = standing();
   RenderOptions o;
-  LogView view(log, o);
-  std::vector<unsigned char> rgb(static_cast<size_t>(o.width) * o.height * 3);
+  LogView view{log, o};
+  std::vector<unsigned char> rgb = std::vector<unsigned char>(static_cast<size_t>(o.width) * o.height * 3);
+  StandingView() { view.draw(0.0, rgb.data()); }
+};
+
+void BM_DrawFrame640x480(benchmark::State& state) {
+  StandingView v;
   for (auto _ : state) {
-    view.draw(0.0, rgb.data());
-    benchmark::DoNotOptimize(rgb.data());
+    v.view.draw(0.0, v.rgb.data());
+    benchmark::DoNotOptimize(v.rgb.data());
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DrawFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EncodeFrame640x480(benchmark::State& state) {
-  EglContext gl;
-  const LogReplay log = standing();
-  RenderOptions o;
-  LogView view(log, o);
-  std::vector<unsigned char> rgb(static_cast<size_t>(o.width) * o.height * 3);
-  view.draw(0.0, rgb.data());
+  StandingView v;
   const auto file = std::filesystem::temp_directory_path() / "wbc_bench_render.mp4";
-  FfmpegWriter out(file.string(), FfmpegWriter::Format::Mp4, o.width, o.height, 30);
-  for (auto _ : state) out.write(rgb.data());
+  FfmpegWriter out(file.string(), FfmpegWriter::Format::Mp4, v.o.width, v.o.height, 30);
+  for (auto _ : state) out.write(v.rgb.data());
   out.finish();
   std::filesystem::remove(file);
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

@@ -378,12 +378,12 @@ void LipmPlanner::summarize(Summary& s) const {
   const double advance = steps_ == 1 ? stride_ : (steps_ - 1) * stride_;
   s.set("planned_final_base_pos", std::vector<double>{base0_.x() + advance, base0_.y(), base0_.z()});
   s.set("lipm_com_height_m", zc_);
-  // The plan's footsteps (sole centre targets, world), for wbc_render's footprints.
+  // The plan's footsteps (the `footsteps` output), for wbc_render's footprints.
   std::string steps = "[";
-  for (int k = 0; k < steps_; ++k)
-    steps += (k ? ", " : "") + std::string("{\"foot\": \"") + (step_foot_[k] == 0 ? "left" : "right") +
-             "\", \"x\": " + Summary::number(targets_[k].x()) + ", \"y\": " + Summary::number(targets_[k].y()) +
-             ", \"z\": " + Summary::number(targets_[k].z()) + "}";
+  for (const auto& f : footsteps_out_->steps)
+    steps += (steps.size() > 1 ? ", " : "") + std::string("{\"foot\": \"") + (f.foot == 0 ? "left" : "right") +
+             "\", \"x\": " + Summary::number(f.pos[0]) + ", \"y\": " + Summary::number(f.pos[1]) +
+             ", \"z\": " + Summary::number(f.pos[2]) + "}";
   s.set_json("footsteps", steps + "]");
   if (contact_.connected()) {
     s.set("late_contacts", late_contacts_);

@@ -164,10 +164,7 @@ void Viewer::render_loop() {
         }
         s.live.backend = s.paused ? "paused" : s.pace == 0 ? "fast" : s.pace == 1 ? "real time" : "x0.25";
       }
-      Eigen::VectorXd& q = s.live.qpos[0];
-      for (int i = 0; i < 3; ++i) q[i] = st.base_pos[i];
-      for (int i = 0; i < 4; ++i) q[3 + i] = st.base_quat[i];
-      for (size_t j = 0; j < s.live.robot.joints.size(); ++j) q[s.live.robot.joints[j].qadr] = st.q[j];
+      state_to_configuration(s.live.robot, st, s.live.qpos[0], nullptr);
       for (int k = 0; k < 2; ++k)
         for (int i = 0; i < 3; ++i) {
           s.live.ground[0][6 * k + i] = st.ground_wrench[k].force[i];
