@@ -108,12 +108,12 @@ LogReplay read_log(const std::string& dir) {
     } catch (const ConfigError& e) {
       throw UsageError(summary_file + ": its robot: " + e.what());
     }
-    if (s.contains("footsteps"))
-      for (const auto& f : s.at("footsteps"))
+    if (s.contains("planned_footsteps"))
+      for (const auto& f : s.at("planned_footsteps"))
         r.footsteps.push_back({f.at("foot").get<std::string>() == "left" ? 0 : 1, f.at("x").get<double>(),
                                f.at("y").get<double>(), f.at("z").get<double>()});
   } catch (const nlohmann::json::exception& e) {
-    throw UsageError(summary_file + ": \"world\" or \"footsteps\": " + e.what());
+    throw UsageError(summary_file + ": \"world\" or \"planned_footsteps\": " + e.what());
   }
 
   const std::string state_file = dir + "/sim.state.csv";

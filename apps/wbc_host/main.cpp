@@ -146,7 +146,7 @@ void add_viewer(GraphSpec& spec) {
   c.loc = SourceLoc{"", 0, "--viewer"};
   spec.connections.push_back(c);
   if (!plan.empty())  // the plan's footprints, CoM / ZMP and phase
-    for (const char* port : {"footsteps", "com_ref", "support"}) {
+    for (const char* port : {"footstep_plan", "com_ref", "support"}) {
       c.from = PortRef{plan, port};
       c.to = PortRef{"viewer", port};
       spec.connections.push_back(c);

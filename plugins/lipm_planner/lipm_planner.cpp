@@ -17,7 +17,7 @@ void LipmPlanner::declare(Interface& io) {
   io.output("com_ref", com_ref_).doc("CoM position, velocity, acceleration and ZMP reference");
   io.output("support", support_).doc("support phase, feet in support, step index");
   io.output("swing_ref", swing_).doc("swing-foot sole reference");
-  io.output("footsteps", footsteps_out_).doc("the plan's footsteps (for displays), set at configure");
+  io.output("footstep_plan", footsteps_out_).doc("the plan's footsteps (for displays), set at configure");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
   io.param("steps", steps_, 6).range(1, 1000).doc("number of footsteps");
   io.param("stride", stride_, 0.35).unit("m").range(-0.6, 0.6).doc("advance of each footstep along x");
@@ -378,13 +378,13 @@ void LipmPlanner::summarize(Summary& s) const {
   const double advance = steps_ == 1 ? stride_ : (steps_ - 1) * stride_;
   s.set("planned_final_base_pos", std::vector<double>{base0_.x() + advance, base0_.y(), base0_.z()});
   s.set("lipm_com_height_m", zc_);
-  // The plan's footsteps (the `footsteps` output), for wbc_render's footprints.
+  // The plan's footsteps (the footstep_plan output), for wbc_render's footprints.
   std::string steps = "[";
   for (const auto& f : footsteps_out_->steps)
     steps += (steps.size() > 1 ? ", " : "") + std::string("{\"foot\": \"") + (f.foot == 0 ? "left" : "right") +
              "\", \"x\": " + Summary::number(f.pos[0]) + ", \"y\": " + Summary::number(f.pos[1]) +
              ", \"z\": " + Summary::number(f.pos[2]) + "}";
-  s.set_json("footsteps", steps + "]");
+  s.set_json("planned_footsteps", steps + "]");
   if (contact_.connected()) {
     s.set("late_contacts", late_contacts_);
     s.set("late_contact_longest_wait_s", longest_wait_);

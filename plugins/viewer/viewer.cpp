@@ -64,7 +64,7 @@ Viewer::~Viewer() { stop(); }
 void Viewer::declare(Interface& io) {
   io.doc("A live window on the run (wbc_host --viewer): pause, single-step, slow motion");
   io.input("state", state_).doc("the simulator's state");
-  io.input("footsteps", footsteps_).optional().doc("the plan's footsteps: footprints (wbc_host --viewer wires the planner's)");
+  io.input("footstep_plan", footsteps_).optional().doc("the plan's footsteps: footprints (wbc_host --viewer wires the planner's)");
   io.input("com_ref", com_ref_).optional().doc("the planned CoM and ZMP (the planner's)");
   io.input("support", support_).optional().doc("the plan's support phase (the planner's)");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF (the simulator's)");

@@ -57,7 +57,7 @@ struct TaskSetStatus {
 };
 
 // The plan's footsteps, for displays (the live viewer's footprints): set when the plan is made.
-// Not logged (its length is the plan's); the summary's "footsteps" lists the same.
+// Not logged (its length is the plan's); the summary's "planned_footsteps" lists the same.
 struct FootstepPlan {
   struct Step {
     int foot = 0;                     // 0 left, 1 right
