@@ -31,6 +31,8 @@ void LipmPlanner::declare(Interface& io) {
       .doc("planned vertical sole velocity at touchdown");
   io.param("landing_height", landing_height_, 0.0).unit("m").range(0, 0.4)
       .doc("the swing foot is over its footstep this high above it and comes down vertically from there");
+  io.param("apex_phase", apex_phase_, 0.5).range(0.2, 0.8)
+      .doc("fraction of the swing at which the foot is at its apex (earlier: a longer, slower descent)");
   io.param("heel_pitch", heel_pitch_, 4.0).unit("deg").range(0, 20)
       .doc("toe-up pitch of the swing foot over the descent (back to flat at touchdown): an early contact meets the heel first");
   io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");
@@ -305,7 +307,7 @@ void LipmPlanner::update(const Tick& tick) {
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
       swing_traj_.plan(sole_position(f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0,
-                       landing_height_);
+                       landing_height_, apex_phase_);
       swing_step_ = step;
     }
     sup.in_support[f] = false;

@@ -89,7 +89,7 @@ class LipmPlanner : public Component {
   Eigen::Vector3d lipm_x_ = Eigen::Vector3d::Zero(), lipm_y_ = Eigen::Vector3d::Zero();
   double err_x_ = 0, err_y_ = 0;
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero(), base0_ = Eigen::Vector3d::Zero();
-  double heel_pitch_ = 4.0;
+  double heel_pitch_ = 4.0, apex_phase_ = 0.5;
   SwingTrajectory swing_traj_;
   int swing_step_ = -1;                   // step whose swing is planned
   int steps_completed_ = 0;

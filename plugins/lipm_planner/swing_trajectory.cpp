@@ -29,14 +29,15 @@ void Quintic::eval(double t, double& p, double& v, double& a) const {
 }
 
 void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, double T, double lift,
-                           double vtd, double heel_pitch, double landing_height) {
+                           double vtd, double heel_pitch, double landing_height, double apex_phase) {
   T_ = T;
+  t_apex_ = apex_phase * T;
   heel_ = heel_pitch;
   pitch_up_ = Quintic::make(0, 0, 0, heel_pitch, 0, 0, (kPitchTop - kPitchStart) * T);
   pitch_down_ = Quintic::make(heel_pitch, 0, 0, 0, 0, 0, (1 - kPitchTop) * T);
   const double top = std::max(s.z(), e.z()) + lift;
-  z_up_ = Quintic::make(s.z(), 0, 0, top, 0, 0, T / 2);
-  z_down_ = Quintic::make(top, 0, 0, e.z(), vtd, 0, T / 2);
+  z_up_ = Quintic::make(s.z(), 0, 0, top, 0, 0, t_apex_);
+  z_down_ = Quintic::make(top, 0, 0, e.z(), vtd, 0, T - t_apex_);
   // A foot lifting off more than kStepUp below its footstep (out of a pit) first rises clear of
   // the footstep's height, then moves across, so that its toe does not catch the edge it steps
   // over. Below kStepUp the lift leads the advance enough on its own: near lift-off z rises
@@ -44,7 +45,7 @@ void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, d
   // toe clears an edge a centimetre ahead.
   t_xy_ = 0;
   if (s.z() < e.z() - kStepUp && top > e.z() + kStepClearance) {
-    double lo = 0, hi = T / 2, p, v, a;
+    double lo = 0, hi = t_apex_, p, v, a;
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (lo + hi);
       z_up_.eval(mid, p, v, a);
@@ -58,13 +59,13 @@ void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, d
   t_land_ = T;
   const double land = std::min(landing_height, top - e.z());
   if (land > 0) {
-    double lo = 0, hi = T / 2, p, v, a;
+    double lo = 0, hi = T - t_apex_, p, v, a;
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (lo + hi);
       z_down_.eval(mid, p, v, a);
       (p > e.z() + land ? lo : hi) = mid;
     }
-    t_land_ = std::max(T / 2 + lo, t_xy_ + 0.5 * (T - t_xy_));
+    t_land_ = std::max(t_apex_ + lo, t_xy_ + 0.5 * (T - t_xy_));
   }
   x_ = Quintic::make(s.x(), 0, 0, e.x(), 0, 0, t_land_ - t_xy_);
   y_ = Quintic::make(s.y(), 0, 0, e.y(), 0, 0, t_land_ - t_xy_);
@@ -75,8 +76,8 @@ void SwingTrajectory::eval(double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eig
   const double txy = std::clamp(t, t_xy_, t_land_) - t_xy_;
   x_.eval(txy, p.x(), v.x(), a.x());
   y_.eval(txy, p.y(), v.y(), a.y());
-  if (t < T_ / 2) z_up_.eval(t, p.z(), v.z(), a.z());
-  else z_down_.eval(t - T_ / 2, p.z(), v.z(), a.z());
+  if (t < t_apex_) z_up_.eval(t, p.z(), v.z(), a.z());
+  else z_down_.eval(t - t_apex_, p.z(), v.z(), a.z());
 }
 
 void SwingTrajectory::eval_seek(double tau, double z0, double v0, double descent_speed, double floor_z,

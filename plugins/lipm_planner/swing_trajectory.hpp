@@ -3,8 +3,9 @@
 // footstep (starting once the sole is kStepClearance above the footstep's height when it lifts off
 // more than kStepUp below it; arriving when the descending sole is still `landing_height` above
 // the footstep, 0 by default, so that it comes down vertically for the last of it); z by two
-// quintics, up to `lift` above the higher end at mid-swing (zero velocity and acceleration there)
-// and down to the footstep, arriving with `touchdown_velocity` (≤ 0) and zero acceleration.
+// quintics, up to `lift` above the higher end at `apex_phase` of the swing (zero velocity and
+// acceleration there) and down to the footstep, arriving with `touchdown_velocity` (≤ 0) and zero
+// acceleration.
 // Continuous in position, velocity and acceleration.
 // Heel strike: the sole pitches toe-up by `heel_pitch` (rad) about its y axis over the middle of
 // the descent and back to flat at the touchdown (two quintics), so that a foot meeting ground
@@ -24,7 +25,7 @@ struct Quintic {
 class SwingTrajectory {
  public:
   void plan(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double duration, double lift,
-            double touchdown_velocity, double heel_pitch = 0, double landing_height = 0);
+            double touchdown_velocity, double heel_pitch = 0, double landing_height = 0, double apex_phase = 0.5);
   // t in [0, duration] (clamped).
   void eval(double t, Eigen::Vector3d& p, Eigen::Vector3d& v, Eigen::Vector3d& a) const;
   // The toe-up pitch angle (rad, ≥ 0), its rate and acceleration at t.
@@ -44,7 +45,7 @@ class SwingTrajectory {
 
  private:
   Quintic x_, y_, z_up_, z_down_, pitch_up_, pitch_down_;
-  double T_ = 0, heel_ = 0, t_xy_ = 0, t_land_ = 0;  // when x, y start and stop moving
+  double T_ = 0, t_apex_ = 0, heel_ = 0, t_xy_ = 0, t_land_ = 0;  // t_xy_, t_land_: when x, y start and stop moving
   static constexpr double kPitchStart = 0.4, kPitchTop = 0.75;  // fractions of the swing
 };
 

@@ -388,6 +388,60 @@ TEST(Planner, SwingTrajectoryIsC2) {
   EXPECT_LT(worst_jump, 1e-3);  // no acceleration step, also at mid-swing
 }
 
+TEST(Planner, SwingApexPhaseMovesTheApexAndKeepsTheSwingC2) {
+  // planner.apex_phase: the apex (zero vertical velocity, at lift above the higher end) at that
+  // fraction of the swing; the descent over the rest; the ends as before.
+  const double T = 0.56;
+  const Eigen::Vector3d a(0.1, 0.09, 0.0), b(0.8, 0.09, 0.03);
+  for (double phase : {0.3, 0.4, 0.6}) {
+    SwingTrajectory s;
+    s.plan(a, b, T, 0.12, -0.1, 0, 0.02, phase);
+    Eigen::Vector3d p, v, acc;
+    s.eval(phase * T, p, v, acc);
+    EXPECT_NEAR(p.z(), 0.15, 1e-12) << phase;
+    EXPECT_NEAR(v.z(), 0, 1e-12) << phase;
+    double top = 0, t_top = 0;
+    for (double t = 0; t <= T; t += 1e-4) {
+      s.eval(t, p, v, acc);
+      if (p.z() > top) top = p.z(), t_top = t;
+    }
+    EXPECT_NEAR(t_top, phase * T, 2e-4) << phase;
+    EXPECT_NEAR(top, 0.15, 1e-9) << phase;
+    s.eval(T, p, v, acc);
+    EXPECT_LT((p - b).norm(), 1e-12) << phase;
+    EXPECT_NEAR(v.z(), -0.1, 1e-12) << phase;
+    // x, y reach the footstep while the sole is still landing_height (0.02) above it.
+    for (double t = 0; t <= T; t += 1e-4) {
+      s.eval(t, p, v, acc);
+      if (p.z() < b.z() + 0.02 - 1e-6 && t > phase * T) EXPECT_NEAR(p.x(), b.x(), 1e-9) << phase << " " << t;
+    }
+    const double h = 1e-6;
+    double worst_v = 0, worst_a = 0, worst_jump = 0;
+    for (double t = h; t <= T; t += 1e-3) {
+      Eigen::Vector3d pm, vm, am, pp, vp, ap;
+      s.eval(t - h, pm, vm, am);
+      s.eval(t + h, pp, vp, ap);
+      s.eval(t, p, v, acc);
+      worst_v = std::max(worst_v, ((pp - pm) / (2 * h) - v).norm());
+      worst_a = std::max(worst_a, ((vp - vm) / (2 * h) - acc).norm());
+      s.eval(t - 1e-9, pm, vm, am);
+      s.eval(t + 1e-9, pp, vp, ap);
+      worst_jump = std::max(worst_jump, (ap - am).norm());
+    }
+    EXPECT_LT(worst_v, 1e-5) << phase;
+    EXPECT_LT(worst_a, 1e-3) << phase;
+    EXPECT_LT(worst_jump, 1e-3) << phase;
+    Eigen::Vector3d pm, vm, am, pp, vp, ap;  // no step at the apex, where the two quintics meet
+    s.eval(phase * T - 1e-9, pm, vm, am);
+    s.eval(phase * T + 1e-9, pp, vp, ap);
+    EXPECT_LT((pp - pm).norm() + (vp - vm).norm() + (ap - am).norm(), 1e-5) << phase;
+  }
+  // Out of its range the parameter is refused before anything runs.
+  RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_qp_only.xml --quiet --set planner.apex_phase=0.9");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("apex_phase"));
+}
+
 TEST(Planner, HeelStrikePitchIsC2AndFlatAtBothEnds) {
   SwingTrajectory s;
   const double T = 0.56, heel = 4.0 * M_PI / 180;
