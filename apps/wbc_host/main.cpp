@@ -217,23 +217,25 @@ int run(const HostOptions& o) {
   const std::vector<std::string> inputs = input_files(spec, graph, o);
   if (!o.summary_file.empty()) check_output_target("--summary " + o.summary_file, o.summary_file, false, inputs);
   std::unique_ptr<LogDir> log_dir;
+  std::vector<std::string> names;  // the log directory's files
   if (!o.log_dir.empty()) {
     check_output_target("--log " + o.log_dir, o.log_dir, true, inputs);
-    std::vector<std::string> names = PortLogger::file_names(graph.logged);
+    names = PortLogger::file_names(graph.logged);
     names.push_back(kLogSummary);
     if (std::filesystem::is_directory(o.log_dir))  // its files: none may be an input, a directory, ...
       for (const auto& name : names) check_output_target("--log " + o.log_dir, o.log_dir + "/" + name, false, inputs);
     log_dir = std::make_unique<LogDir>(o.log_dir);
-    log_dir->replace_earlier_run(names);
   }
 
   try {
     configure_graph(graph);
   } catch (const std::exception&) {
+    if (log_dir) log_dir->abandon();  // nothing ran: no log directory, an earlier run's kept
     if (g_interrupt.load()) return interrupted_at_startup(o, "configure");  // a wait given up on the signal
     throw;
   }
   if (g_interrupt.load()) return interrupted_at_startup(o, "configure");
+  if (log_dir) log_dir->replace_earlier_run(names);
 
   std::unique_ptr<PortLogger> logger;
   ExecutorOptions eo;

@@ -22,6 +22,7 @@ constexpr const char* kManifest = "wbc_log_files.txt";
 LogDir::LogDir(const std::string& dir) : dir_(dir) {
   const SourceLoc loc{"", 0, "--log " + dir};
   std::error_code ec;
+  created_ = !std::filesystem::exists(dir, ec);
   std::filesystem::create_directories(dir, ec);
   if (ec) throw ConfigError(loc, "cannot create directory: " + ec.message());
   const std::string lock = dir + "/" + kLock;
@@ -42,6 +43,15 @@ LogDir::LogDir(const std::string& dir) : dir_(dir) {
 
 LogDir::~LogDir() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+void LogDir::abandon() {
+  if (!created_ || fd_ < 0) return;
+  std::error_code ec;
+  std::filesystem::remove(dir_ + "/" + kLock, ec);
+  ::close(fd_);
+  fd_ = -1;
+  std::filesystem::remove(dir_, ec);  // only if empty
 }
 
 void LogDir::replace_earlier_run(const std::vector<std::string>& names) {

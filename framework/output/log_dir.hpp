@@ -20,11 +20,15 @@ class LogDir {
   // Removes the files the manifest names (plain file names in the directory), then writes the new
   // manifest: `names`. Throws RunError on I/O failure.
   void replace_earlier_run(const std::vector<std::string>& names);
+  // The run did not start (its graph failed to configure): a directory this run created is
+  // removed again; an existing one is left as it was (its earlier run untouched).
+  void abandon();
   const std::string& path() const { return dir_; }
 
  private:
   std::string dir_;
   int fd_ = -1;
+  bool created_ = false;  // the directory did not exist before
 };
 
 }  // namespace wbc

@@ -99,6 +99,31 @@ TEST(HostOutputs, ALogDirectoryHoldsOneRunAtATime) {
   fs::remove_all(dir);
 }
 
+TEST(HostOutputs, AGraphThatFailsToConfigureLeavesNoLogDirectoryAndKeepsAnEarlierRun) {
+  // Nothing ran: a directory this run would have created is not left behind (holding only a lock
+  // and a manifest of files never written), and an earlier run's logs there are kept.
+  auto dir = temp_dir("host_log_configure_error");
+  const fs::path log = dir / "log";
+  const std::string bad = " --set sim.scene=" + (dir / "none.xml").string();
+  const std::string graph = kConfigs + "/graphs/stand.xml --quiet --duration 0.01";
+  RunResult r = run_command(kHost + " " + graph + bad + " --log " + log.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("not found"));
+  EXPECT_FALSE(fs::exists(log));
+  ASSERT_EQ(run_command(kHost + " " + graph + " --log " + log.string()).exit_code, 0);
+  std::set<std::string> before;
+  for (const auto& e : fs::directory_iterator(log)) before.insert(e.path().filename().string());
+  ASSERT_TRUE(before.count("sim.state.csv"));
+  const std::string state = read_file(log / "sim.state.csv");
+  r = run_command(kHost + " " + graph + bad + " --log " + log.string());
+  EXPECT_EQ(r.exit_code, 2);
+  std::set<std::string> after;
+  for (const auto& e : fs::directory_iterator(log)) after.insert(e.path().filename().string());
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(read_file(log / "sim.state.csv"), state);
+  fs::remove_all(dir);
+}
+
 TEST(HostOutputs, AnEarlierRunsLogsAreRemovedOthersKept) {
   auto dir = temp_dir("host_log_stale");
   const fs::path log = dir / "log";
