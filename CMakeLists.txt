@@ -68,6 +68,7 @@ include(WbcPlugin)
 
 add_subdirectory(framework)
 add_subdirectory(idl)
+add_subdirectory(footsteps)
 add_subdirectory(plugins)
 add_subdirectory(sim_backends)
 add_subdirectory(render)

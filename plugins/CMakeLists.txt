@@ -17,7 +17,7 @@ target_include_directories(wbc_lipm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lipm_plan
 target_link_libraries(wbc_lipm PUBLIC Eigen3::Eigen)
 install(TARGETS wbc_lipm LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 wbc_add_plugin(lipm_planner SOURCES lipm_planner/lipm_planner.cpp lipm_planner/plugin.cpp
-  LIBRARIES wbc_model wbc_lipm)
+  LIBRARIES wbc_model wbc_lipm wbc_footsteps)
 
 wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_filter.cpp
   impedance_compensator/impedance_compensator.cpp impedance_compensator/plugin.cpp LIBRARIES wbc_model)

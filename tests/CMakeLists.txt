@@ -124,6 +124,7 @@ endfunction()
 wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed_loop)
 wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm LABEL closed_loop)
 wbc_host_test(task_set_tests SOURCES wbc/test_task_set.cpp LIBRARIES wbc_model)
+wbc_host_test(footstep_tests SOURCES footsteps/test_footsteps.cpp LIBRARIES wbc_footsteps)
 
 add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_contact_estimator.cpp
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
@@ -140,3 +141,6 @@ wbc_host_test(paper_table_tests SOURCES wbc/test_paper_table.cpp LABEL closed_lo
 wbc_host_test(render_tests SOURCES render/test_render.cpp LABEL render)
 wbc_host_test(paper_table_bullet_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop_bullet)
 target_compile_definitions(paper_table_bullet_tests PRIVATE WBC_TEST_BULLET)
+wbc_host_test(steering_tests SOURCES wbc/test_steering.cpp LABEL closed_loop)
+wbc_host_test(steering_bullet_tests SOURCES wbc/test_steering.cpp LABEL closed_loop_bullet)
+target_compile_definitions(steering_bullet_tests PRIVATE WBC_TEST_BULLET)

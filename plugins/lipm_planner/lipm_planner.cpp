@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#include "footstep_check.hpp"
+#include "footstep_file.hpp"
+#include "straight_line.hpp"
+#include "wbc/data_path.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc::plugins {
@@ -19,6 +23,8 @@ void LipmPlanner::declare(Interface& io) {
   io.output("swing_ref", swing_).doc("swing-foot sole reference");
   io.output("footstep_plan", footsteps_out_).doc("the plan's footsteps (for displays), set at configure");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
+  io.param("footsteps", footsteps_file_, "")
+      .doc("footstep plan file (configs/footsteps/*.xml); empty: straight along x by steps, stride, first_foot");
   io.param("steps", steps_, 6).range(1, 1000).doc("number of footsteps");
   io.param("stride", stride_, 0.35).unit("m").range(-0.6, 0.6).doc("advance of each footstep along x");
   io.param("step_time", step_time_, 0.7).unit("s").range(0.2, 5).doc("duration of one step");
@@ -44,6 +50,11 @@ void LipmPlanner::declare(Interface& io) {
   io.param("max_wait", max_wait_, 0.4).unit("s").range(0, 5).doc("late contact: the longest the plan waits");
   io.param("max_extension", max_extension_, 0.08).unit("m").range(0, 0.3)
       .doc("late contact: how far below the footstep the sole seeks the ground");
+  io.param("max_reach", max_reach_, 0.6).unit("m").range(0.05, 2)
+      .doc("a plan's check: horizontal distance between the feet after a step");
+  io.param("max_turn", max_turn_deg_, 45.0).unit("deg").range(0, 180)
+      .doc("a plan's check: a foot's turn in one step, and the angle between the feet");
+  io.param("max_rise", max_rise_, 0.2).unit("m").range(0, 1).doc("a plan's check: height between the feet");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
       .doc("LIPM height above the soles; 0: from the standing posture");
 }
@@ -62,12 +73,12 @@ void LipmPlanner::configure() {
   }
   dt_ = period();
   first_ = first_foot_ == "left" ? 0 : 1;
-  const double plan_time = initial_ds_ + steps_ * step_time_ + settle_ + preview_time_ + 1.0;
-  zmp_.assign(static_cast<size_t>(std::ceil(plan_time / dt_)) + 2, Eigen::Vector2d::Zero());
-  targets_.assign(steps_, Eigen::Vector3d::Zero());
-  step_foot_.assign(steps_, 0);
-  // The preview gains need the CoM height: from the parameter, or from the standing keyframe.
   forward_kinematics(model_, *data_, model_.description.q_stand);
+  load_plan();
+  const double plan_time = step_start(steps_) + settle_ + preview_time_ + 1.0;
+  zmp_.assign(static_cast<size_t>(std::ceil(plan_time / dt_)) + 2, Eigen::Vector2d::Zero());
+  yaw_before_.assign(steps_ + 1, {0.0, 0.0});
+  // The preview gains need the CoM height: from the parameter, or from the standing keyframe.
   double sole_z = 0;
   for (int k = 0; k < 2; ++k) sole_z += sole_position(k).z() / 2;
   zc_ = com_height_ > 0 ? com_height_ : data_->com.z() - sole_z;
@@ -81,6 +92,81 @@ void LipmPlanner::configure() {
                                                  Summary::number(preview_time_) + " s");
 }
 
+void LipmPlanner::load_plan() {
+  if (footsteps_file_.empty()) {
+    plan_.assign(steps_, Footstep{});
+    for (int k = 0; k < steps_; ++k) {
+      plan_[k].foot = (first_ + k) % 2;
+      plan_[k].step_time = step_time_;
+      plan_[k].double_support_time = ds_time_;
+    }
+  } else {
+    const std::string path = find_data_file(footsteps_file_);
+    if (path.empty())
+      throw ParamError("footsteps", "footstep file '" + footsteps_file_ + "' not found (looked in " +
+                                        data_search_text(footsteps_file_) + ")");
+    FootstepLimits limits;
+    limits.max_reach = max_reach_;
+    limits.max_yaw_change = max_turn_deg_ * M_PI / 180.0;
+    limits.max_height_change = max_rise_;
+    // The sole's footprint: the box around its contact points.
+    const FootDesc& fd = model_.description.feet[0];
+    const Eigen::Vector3d sole = model_.description.sites[fd.sole_site].pos;
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (const Eigen::Vector3d& c : fd.contacts) {
+      lo = lo.cwiseMin((c - sole).head<2>());
+      hi = hi.cwiseMax((c - sole).head<2>());
+    }
+    limits.sole_half_size = 0.5 * (hi - lo);
+    limits.sole_centre = 0.5 * (hi + lo);
+    try {
+      plan_ = load_footstep_file(path, step_time_, ds_time_);
+      // Checked from the feet of the standing keyframe, where the robot starts.
+      Footstep start[2];
+      for (int k = 0; k < 2; ++k) {
+        start[k].pos = sole_position(k);
+        start[k].yaw = sole_yaw(k);
+      }
+      check_footsteps(plan_, start, limits, path);
+    } catch (const ConfigError& e) {
+      throw ParamError("footsteps", e.what());
+    }
+    steps_ = static_cast<int>(plan_.size());
+  }
+  run_first_.assign(1, 0);
+  run_start_.assign(1, 0.0);
+  for (int k = 1; k < steps_; ++k) {
+    if (plan_[k].step_time == plan_[k - 1].step_time) continue;
+    const double start = step_start(k) - initial_ds_;
+    run_first_.push_back(k);
+    run_start_.push_back(start);
+  }
+}
+
+int LipmPlanner::step_at(double t) const {
+  if (t < initial_ds_) return -1;
+  const double u = t - initial_ds_;
+  const size_t i = static_cast<size_t>(std::upper_bound(run_start_.begin(), run_start_.end(), u) - run_start_.begin()) - 1;
+  const int r = run_first_[i];
+  int k = r + static_cast<int>((u - run_start_[i]) / plan_[r].step_time);
+  if (i + 1 < run_first_.size()) k = std::min(k, run_first_[i + 1] - 1);
+  return k;
+}
+
+// Both written as the plan of equal steps wrote them before there were runs (t0 + k·T, t − t0 −
+// k·T, the run's start added last), so that such a plan keeps its bits.
+double LipmPlanner::step_start(int k) const {
+  const size_t i = static_cast<size_t>(std::upper_bound(run_first_.begin(), run_first_.end(), k) - run_first_.begin()) - 1;
+  const int r = run_first_[i];
+  return initial_ds_ + (k - r) * plan_[r].step_time + run_start_[i];
+}
+
+double LipmPlanner::time_in_step(double t, int k) const {
+  const size_t i = static_cast<size_t>(std::upper_bound(run_first_.begin(), run_first_.end(), k) - run_first_.begin()) - 1;
+  const int r = run_first_[i];
+  return t - initial_ds_ - (k - r) * plan_[r].step_time - run_start_[i];
+}
+
 // The height of the sole's lowest corner (after forward_kinematics): where a tilted foot touches.
 double LipmPlanner::lowest_sole_point(int foot) const {
   double z = std::numeric_limits<double>::infinity();
@@ -90,36 +176,46 @@ double LipmPlanner::lowest_sole_point(int foot) const {
 
 Eigen::Vector3d LipmPlanner::sole_position(int foot) const { return frame_position(model_, *data_, sole_[foot]); }
 
+double LipmPlanner::sole_yaw(int foot) const {
+  const Eigen::Matrix3d R = frame_rotation(model_, *data_, sole_[foot]);
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
 void LipmPlanner::make_plan(const RobotState& s) {
   state_to_configuration(model_.description, s, q_, nullptr);
   forward_kinematics(model_, *data_, q_);
   com0_ = data_->com;
   base0_ = Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]);
+  {
+    const auto& q = s.base_quat;  // w, x, y, z
+    heading0_ = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+  }
+  Footstep start[2];
   for (int k = 0; k < 2; ++k) {
     foot_pos_[k] = sole_position(k);
-    const Eigen::Matrix3d R = frame_rotation(model_, *data_, sole_[k]);
-    foot_quat_[k] = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(R(1, 0), R(0, 0)), Eigen::Vector3d::UnitZ()));
+    yaw0_[k] = sole_yaw(k);
+    start[k].pos = foot_pos_[k];
+    start[k].yaw = yaw0_[k];
   }
   ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
-  const double x0 = 0.5 * (foot_pos_[0].x() + foot_pos_[1].x());
-  Eigen::Vector3d pos[2] = {foot_pos_[0], foot_pos_[1]};
+  if (footsteps_file_.empty())
+    plan_ = straight_line_footsteps(start, steps_, stride_, first_, ground_z_, step_time_, ds_time_);
+  // Each foot's yaw from its start, unwrapped step by step (a plan may turn all the way round).
+  yaw_before_[0] = {0.0, 0.0};
   for (int k = 0; k < steps_; ++k) {
-    const int f = (first_ + k) % 2;
-    step_foot_[k] = f;
-    const double x = x0 + (k + 1 < steps_ ? k + 1 : std::max(k, 0)) * stride_;
-    targets_[k] = Eigen::Vector3d(steps_ == 1 ? x0 + stride_ : x, pos[f].y(), ground_z_);
-    pos[f] = targets_[k];
+    const int f = plan_[k].foot;
+    yaw_before_[k + 1] = yaw_before_[k];
+    yaw_before_[k + 1][f] += std::remainder(plan_[k].yaw - (yaw0_[f] + yaw_before_[k][f]), 2 * M_PI);
   }
   footsteps_out_->steps.resize(steps_);
   for (int k = 0; k < steps_; ++k)
-    footsteps_out_->steps[k] = {step_foot_[k], {targets_[k].x(), targets_[k].y(), targets_[k].z()}};
+    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}};
   // ZMP reference per tick: ramps in double support, the support foot in single support.
   auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
   // Transitions follow a smoothstep (zero rate at both ends): the ZMP reference is C1, so the
   // LIPM starts and changes support without jerk spikes.
   auto smooth = [](double a) { return a * a * (3.0 - 2.0 * a); };
   Eigen::Vector2d feet[2] = {xy(foot_pos_[0]), xy(foot_pos_[1])};
-  const double tss = step_time_ - ds_time_;
   for (size_t i = 0; i < zmp_.size(); ++i) {
     const double t = static_cast<double>(i) * dt_;
     Eigen::Vector2d f[2] = {feet[0], feet[1]};
@@ -130,18 +226,18 @@ void LipmPlanner::make_plan(const RobotState& s) {
       const Eigen::Vector2d start(com0_.x(), com0_.y());
       z = start + a * (f[1 - first_] - start);
     } else {
-      const int k = std::min(static_cast<int>((t - initial_ds_) / step_time_), steps_);
-      for (int j = 0; j < k; ++j) f[step_foot_[j]] = xy(targets_[j]);
+      const int k = std::min(step_at(t), steps_);
+      for (int j = 0; j < k; ++j) f[plan_[j].foot] = xy(plan_[j].pos);
       if (k >= steps_) {
         z = 0.5 * (f[0] + f[1]);
       } else {
-        const double ts = t - initial_ds_ - k * step_time_;
-        const Eigen::Vector2d support = f[1 - step_foot_[k]];
+        const double ts = time_in_step(t, k), tss = single_support(k);
+        const Eigen::Vector2d support = f[1 - plan_[k].foot];
         if (ts < tss) {
           z = support;
         } else {
-          const double a = smooth((ts - tss) / ds_time_);
-          const Eigen::Vector2d next = k + 1 < steps_ ? xy(targets_[k]) : 0.5 * (support + xy(targets_[k]));
+          const double a = smooth((ts - tss) / plan_[k].double_support_time);
+          const Eigen::Vector2d next = k + 1 < steps_ ? xy(plan_[k].pos) : 0.5 * (support + xy(plan_[k].pos));
           z = support + a * (next - support);
         }
       }
@@ -155,7 +251,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
   // rest with the move inside its horizon gives a jerk transient).
   const long pre = static_cast<long>(gains_.Gp.size());
   for (long k = -pre; k < 0; ++k) preview_step(k);
-  end_tick_ = std::llround((initial_ds_ + steps_ * step_time_ + settle_) / dt_);
+  end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
 }
 
 Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
@@ -210,13 +306,11 @@ void LipmPlanner::start() {
 
 void LipmPlanner::update(const Tick& tick) {
   const RobotState& s = *state_;
-  const double tss = step_time_ - ds_time_;
-  auto step_at = [&](double t) { return t < initial_ds_ ? -1 : static_cast<int>((t - initial_ds_) / step_time_); };
   const bool sensing = contact_.connected() && contact_->valid;
   // Late contact. A seeking foot that touches (or has waited `max_wait`) ends its wait; the depth
   // where it was found is kept for the CoM height.
   if (sensing && waiting_step_ >= 0) {
-    const int f = step_foot_[waiting_step_];
+    const int f = plan_[waiting_step_].foot;
     const double waited = static_cast<double>(late_ticks_) * dt_;
     if (contact_->foot[f].contact || waited >= max_wait_) {
       longest_wait_ = std::max(longest_wait_, waited);
@@ -224,15 +318,16 @@ void LipmPlanner::update(const Tick& tick) {
       forward_kinematics(model_, *data_, q_);
       // The CoM follows the sole centre's depth (the heel touches first, ~7 mm lower); the summary
       // reports the lowest point, where the ground is.
-      landed_depth_[f] = std::max(0.0, targets_[waiting_step_].z() - sole_position(f).z());
-      deepest_found_ = std::max(deepest_found_, targets_[waiting_step_].z() - lowest_sole_point(f));
+      landed_depth_[f] = std::max(0.0, plan_[waiting_step_].pos.z() - sole_position(f).z());
+      deepest_found_ = std::max(deepest_found_, plan_[waiting_step_].pos.z() - lowest_sole_point(f));
       waiting_step_ = -1;
     }
   }
   // Still seeking `kLateDoubleSupport` before its double support ends: the plan stays there, so
   // that the foot, once found, takes the weight over that much double support.
   auto past_hold = [&](double t) {
-    return t - initial_ds_ - waiting_step_ * step_time_ > step_time_ - std::min(kLateDoubleSupport, ds_time_);
+    const Footstep& w = plan_[waiting_step_];
+    return time_in_step(t, waiting_step_) > w.step_time - std::min(kLateDoubleSupport, w.double_support_time);
   };
   if (waiting_step_ >= 0 && past_hold(tick.time - delay_time_)) {
     ++delay_;
@@ -243,14 +338,15 @@ void LipmPlanner::update(const Tick& tick) {
   const double t = tick.time - delay_time_;
   const int step = step_at(t);
   const bool in_plan = step >= 0 && step < steps_;
-  const double ts = in_plan ? t - initial_ds_ - step * step_time_ : 0.0;
+  const double ts = in_plan ? time_in_step(t, step) : 0.0;
+  const double tss = in_plan ? single_support(step) : 0.0;
   if (sensing) {
     // At the first tick of a step's double support the foot that swung should touch. If it does
     // not, the plan goes on (a foot late by its tracking lag lands as planned) while the foot is
     // watched: once it is kPitDepth below its footstep, or kLateAfter has passed, without contact,
     // the ground is lower than planned and the foot seeks it from where it is.
     if (in_plan && ts >= tss && checked_touchdown_ < step) {
-      const int f = step_foot_[step];
+      const int f = plan_[step].foot;
       checked_touchdown_ = step;
       landed_depth_[f] = 0;
       if (!contact_->foot[f].contact) {
@@ -259,7 +355,7 @@ void LipmPlanner::update(const Tick& tick) {
       }
     }
     if (watch_step_ >= 0) {
-      const int f = step_foot_[watch_step_];
+      const int f = plan_[watch_step_].foot;
       if (contact_->foot[f].contact) {
         watch_step_ = -1;
       } else {
@@ -267,7 +363,7 @@ void LipmPlanner::update(const Tick& tick) {
         forward_velocities(model_, *data_, q_, v_);
         const FrameRef& sole = sole_[f];
         const double z = lowest_sole_point(f), vz = frame_velocity(model_, *data_, sole)[2];
-        if (z < targets_[watch_step_].z() - kPitDepth || static_cast<double>(late_ticks_) * dt_ >= kLateAfter) {
+        if (z < plan_[watch_step_].pos.z() - kPitDepth || static_cast<double>(late_ticks_) * dt_ >= kLateAfter) {
           waiting_step_ = watch_step_;
           watch_step_ = -1;
           seek_z0_ = frame_position(model_, *data_, sole).z();
@@ -301,24 +397,38 @@ void LipmPlanner::update(const Tick& tick) {
   // The CoM height offset's target (position, velocity, acceleration): down by the depth of the
   // lower foot in support (a foot that climbs out of a pit no longer holds the CoM down).
   Eigen::Vector3d com_target(-com_lowering(std::max(landed_depth_[0], landed_depth_[1])), 0, 0);
+  // The heading: the mean of the feet's planned yaws (from their start), the swing foot's turning.
+  const int after = step < 0 ? 0 : std::min(step + 1, steps_);
+  double heading = 0.5 * (yaw_before_[after][0] + yaw_before_[after][1]), heading_rate = 0, heading_acc = 0;
   if (in_plan && (ts < tss || waiting)) {
-    const int f = step_foot_[step];
+    const int f = plan_[step].foot;
+    const double turn = yaw_before_[step + 1][f] - yaw_before_[step][f];
     if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
-      swing_traj_.plan(sole_position(f), targets_[step], tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0,
+      swing_traj_.plan(sole_position(f), plan_[step].pos, tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0,
                        landing_height_, apex_phase_);
+      swing_yaw_ = Quintic::make(0, 0, 0, turn, 0, 0, tss);
       swing_step_ = step;
     }
+    // The swing foot's yaw from its start: from its last footstep's to this one's over the swing.
+    double off = yaw_before_[step + 1][f], yaw_rate = 0, yaw_acc = 0;
+    if (turn != 0 && !waiting) {
+      swing_yaw_.eval(std::min(ts, tss), off, yaw_rate, yaw_acc);
+      off += yaw_before_[step][f];
+    }
+    heading = 0.5 * (off + yaw_before_[step][1 - f]);
+    heading_rate = 0.5 * yaw_rate;
+    heading_acc = 0.5 * yaw_acc;
     sup.in_support[f] = false;
     sup.phase = f == 0 ? SupportPhase::RightSupport : SupportPhase::LeftSupport;
     Eigen::Vector3d p, v, a;
     if (waiting) {
       const double tau = static_cast<double>(seek_ticks_) * dt_;
-      swing_traj_.eval_seek(tau, seek_z0_, seek_v0_, descent_speed_, targets_[step].z() - max_extension_, p, v, a);
+      swing_traj_.eval_seek(tau, seek_z0_, seek_v0_, descent_speed_, plan_[step].pos.z() - max_extension_, p, v, a);
       // The CoM goes down with the seeking sole (after a smooth start), so that the leg meets the
       // ground bent, not stretched.
-      const double depth = targets_[step].z() - p.z(), rate = -v.z(), acc = -a.z();
+      const double depth = plan_[step].pos.z() - p.z(), rate = -v.z(), acc = -a.z();
       const double g1 = com_lowering_slope(depth);
       com_target = {-com_lowering(depth), -g1 * rate, -(g1 * acc + com_lowering_curvature(depth) * rate * rate)};
     } else {
@@ -332,26 +442,50 @@ void LipmPlanner::update(const Tick& tick) {
       sw.vel[i] = v[i];
       sw.acc[i] = a[i];
     }
-    // Toe up about the sole's y axis (a negative pitch) for the heel strike.
-    const Eigen::Quaterniond& qt = foot_quat_[f];
+    // Toe up about the sole's y axis (a negative pitch) for the heel strike, the sole turned to
+    // its yaw; its y axis turns with the yaw rate.
+    const Eigen::Quaterniond qt(Eigen::AngleAxisd(yaw0_[f] + yaw_before_[step + 1][f], Eigen::Vector3d::UnitZ()));
+    const Eigen::Quaterniond qy(Eigen::AngleAxisd(yaw0_[f] + off, Eigen::Vector3d::UnitZ()));
     double th, th_d, th_dd;
     if (waiting) swing_traj_.eval_seek_pitch(static_cast<double>(seek_ticks_) * dt_, th, th_d, th_dd);
     else swing_traj_.eval_pitch(ts, th, th_d, th_dd);
-    const Eigen::Vector3d yaxis = qt * Eigen::Vector3d::UnitY();
-    const Eigen::Quaterniond qf = Eigen::AngleAxisd(-th, yaxis) * qt;
+    const Eigen::Vector3d yaxis = qy * Eigen::Vector3d::UnitY();
+    const Eigen::Quaterniond qf = Eigen::AngleAxisd(-th, yaxis) * qy;
+    const Eigen::Vector3d yaxis_rate = yaw_rate * Eigen::Vector3d::UnitZ().cross(yaxis);
     for (int i = 0; i < 3; ++i) {
       sw.ang_vel[i] = -th_d * yaxis[i];
       sw.ang_acc[i] = -th_dd * yaxis[i];
     }
+    if (turn != 0) {
+      for (int i = 0; i < 3; ++i) sw.ang_acc[i] -= th_d * yaxis_rate[i];
+      sw.ang_vel[2] += yaw_rate;
+      sw.ang_acc[2] += yaw_acc;
+    }
     sw.touchdown_quat = {qt.w(), qt.x(), qt.y(), qt.z()};
     sw.quat = {qf.w(), qf.x(), qf.y(), qf.z()};
   }
+  r.heading = heading;
+  r.heading_rate = heading_rate;
+  r.heading_acc = heading_acc;
   // A step is completed when its foot is on the ground at the end of the following double
   // support.
   for (int j = checked_step_ + 1; j < steps_; ++j) {
-    const long due = std::llround((initial_ds_ + (j + 1) * step_time_) / dt_) - 1;
+    const long due = std::llround(step_start(j + 1) / dt_) - 1;
     if (k < due) break;
-    if (s.foot_contact[step_foot_[j]]) ++steps_completed_;
+    const int f = plan_[j].foot;
+    if (s.foot_contact[f]) {
+      ++steps_completed_;
+      // Where the foot stands against its footstep (ground plane) and its yaw against the plan's.
+      state_to_configuration(model_.description, s, q_, nullptr);
+      forward_kinematics(model_, *data_, q_);
+      const double e_pos = (sole_position(f) - plan_[j].pos).head<2>().norm();
+      const double e_yaw = std::fabs(std::remainder(sole_yaw(f) - plan_[j].yaw, 2 * M_PI)) * 180.0 / M_PI;
+      fs_pos_max_ = std::max(fs_pos_max_, e_pos);
+      fs_yaw_max_ = std::max(fs_yaw_max_, e_yaw);
+      fs_pos_sum_ += e_pos;
+      fs_yaw_sum_ += e_yaw;
+      ++fs_count_;
+    }
     checked_step_ = j;
   }
   phase_text_.store(sup.plan_done                           ? "standing after the plan"
@@ -377,8 +511,25 @@ void LipmPlanner::update(const Tick& tick) {
 void LipmPlanner::summarize(Summary& s) const {
   s.set("steps_planned", steps_);
   s.set("steps_completed", steps_completed_);
-  const double advance = steps_ == 1 ? stride_ : (steps_ - 1) * stride_;
-  s.set("planned_final_base_pos", std::vector<double>{base0_.x() + advance, base0_.y(), base0_.z()});
+  if (!plan_.empty()) {
+    // The plan ends with the CoM over the final feet's mid-point; the base where it stood relative
+    // to the CoM, turned by the plan's heading.
+    Eigen::Vector3d last[2] = {foot_pos_[0], foot_pos_[1]};
+    for (const Footstep& f : plan_) last[f.foot] = f.pos;
+    const Eigen::Vector3d mid0 = 0.5 * (foot_pos_[0] + foot_pos_[1]), mid = 0.5 * (last[0] + last[1]);
+    const double h = 0.5 * (yaw_before_[steps_][0] + yaw_before_[steps_][1]);
+    Eigen::Vector3d off = base0_ - com0_;
+    off.z() = 0;
+    const Eigen::Vector3d p = Eigen::Vector3d(mid.x(), mid.y(), base0_.z() + mid.z() - mid0.z()) +
+                              Eigen::AngleAxisd(h, Eigen::Vector3d::UnitZ()) * off;
+    s.set("planned_final_base_pos", std::vector<double>{p.x(), p.y(), p.z()});
+  }
+  s.set("planned_final_heading_deg", (heading0_ + 0.5 * (yaw_before_[steps_][0] + yaw_before_[steps_][1])) * 180.0 / M_PI);
+  s.set_json("footstep_error",
+             "{\"position_max_m\": " + Summary::number(fs_pos_max_) + ", \"position_mean_m\": " +
+                 Summary::number(fs_count_ ? fs_pos_sum_ / fs_count_ : 0.0) + ", \"yaw_max_deg\": " +
+                 Summary::number(fs_yaw_max_) + ", \"yaw_mean_deg\": " +
+                 Summary::number(fs_count_ ? fs_yaw_sum_ / fs_count_ : 0.0) + ", \"steps\": " + std::to_string(fs_count_) + "}");
   s.set("lipm_com_height_m", zc_);
   // The plan's footsteps (the footstep_plan output), for wbc_render's footprints.
   std::string steps = "[";

@@ -1,13 +1,16 @@
 #pragma once
-// The walking pattern of the paper: footsteps straight along x, the CoM by ZMP preview control on
-// the LIPM, swing-foot trajectories from the foot's actual pose at lift-off, and the support-phase
-// state machine.
+// The walking pattern of the paper: footsteps (a plan file, `footsteps`, or straight along x), the
+// CoM by ZMP preview control on the LIPM, swing-foot trajectories from the foot's actual pose at
+// lift-off, and the support-phase state machine.
 //
 // ZMP transitions are smoothsteps. Timeline: initial double support (`initial_double_support` s) while the ZMP moves from under the
-// CoM to the first support foot; then per step single support (step_time − double_support_time) with the other
-// foot swinging, and double support while the ZMP moves to the foot that landed. Step k places
-// the swing foot at x0 + (k + 1)·stride (the last step closes beside the other foot), keeping its
-// y. After the last step the ZMP goes to the middle of the feet; the run ends `settle_time` later.
+// CoM to the first support foot; then per step single support (its step_time − double_support_time) with the other
+// foot swinging, and double support while the ZMP moves to the foot that landed. Without a plan
+// file step k places the swing foot at x0 + (k + 1)·stride (the last step closes beside the other
+// foot), keeping its y (footsteps/straight_line.hpp). After the last step the ZMP goes to the
+// middle of the feet; the run ends `settle_time` later. A swing foot turns from its last yaw to
+// its footstep's over the swing (a quintic); the heading the planner publishes for the pelvis
+// and torso is the mean of the feet's yaws.
 //
 // Late contact (beyond the paper; on when the `contact` input is connected). A foot without
 // contact at its planned touchdown is first left to the plan (late by its tracking lag, it lands
@@ -21,11 +24,13 @@
 // kComAccMax), so that the leg in the pit meets its floor bent and the other leg bends.
 
 #include <Eigen/Core>
+#include <array>
 #include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "footstep.hpp"
 #include "preview_control.hpp"
 #include "swing_trajectory.hpp"
 #include "wbc/component.hpp"
@@ -54,6 +59,17 @@ class LipmPlanner : public Component {
   Eigen::Vector2d zmp_at(long tick) const;
   void preview_step(long tick);
   Eigen::Vector3d sole_position(int foot) const;  // after forward_kinematics
+  double sole_yaw(int foot) const;                 // after forward_kinematics
+  // The timeline: the step at plan time t (−1 before the first; steps_ and beyond after the
+  // last), when step k starts, and the time t into step k. Steps of equal step_time form runs
+  // (run_start_: from the end of the initial double support): within a run a start is the run's
+  // start plus a multiple of the step time, so that a plan of equal steps has the times of
+  // t0 + k·T exactly.
+  int step_at(double t) const;
+  double step_start(int k) const;
+  double time_in_step(double t, int k) const;
+  double single_support(int k) const { return plan_[k].step_time - plan_[k].double_support_time; }
+  void load_plan();  // configure: the plan file, or the straight line's timing
 
   Input<RobotState> state_;
   Input<ContactWrenches> contact_;
@@ -63,7 +79,8 @@ class LipmPlanner : public Component {
   Output<FootstepPlan> footsteps_out_;
 
   // parameters
-  std::string robot_file_, first_foot_;
+  std::string robot_file_, first_foot_, footsteps_file_;
+  double max_reach_ = 0.6, max_turn_deg_ = 45, max_rise_ = 0.2;
   int steps_ = 6;
   double stride_ = 0.35, step_time_ = 0.7, ds_time_ = 0.14, initial_ds_ = 1.0, settle_ = 2.0;
   double lift_ = 0.12, touchdown_velocity_ = -0.1, landing_height_ = 0, preview_time_ = 1.6, qe_ = 1.0, r_ = 1e-6;
@@ -82,10 +99,16 @@ class LipmPlanner : public Component {
 
   // plan (sized in configure, filled at the first tick)
   std::vector<Eigen::Vector2d> zmp_;      // ZMP reference per tick, plus the preview horizon
-  std::vector<Eigen::Vector3d> targets_;  // sole target of each step
-  std::vector<int> step_foot_;
+  std::vector<Footstep> plan_;            // the footsteps (targets filled at start for the straight line)
+  std::vector<int> run_first_;            // first step of each run of equal step times
+  std::vector<double> run_start_;         // its start, from the end of the initial double support
+  // Each foot's yaw from its yaw at the start (unwrapped: a plan may turn beyond ±180°) before
+  // step k, k = 0..steps_.
+  std::vector<std::array<double, 2>> yaw_before_;
+  Quintic swing_yaw_;                      // the swing foot's yaw offset over the swing
   Eigen::Vector3d foot_pos_[2];           // nominal sole positions (updated at landing)
-  Eigen::Quaterniond foot_quat_[2];
+  double yaw0_[2] = {0, 0};  // the feet's yaws at the start
+  double heading0_ = 0;      // the pelvis's yaw at the start
   Eigen::Vector3d lipm_x_ = Eigen::Vector3d::Zero(), lipm_y_ = Eigen::Vector3d::Zero();
   double err_x_ = 0, err_y_ = 0;
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero(), base0_ = Eigen::Vector3d::Zero();
@@ -115,6 +138,9 @@ class LipmPlanner : public Component {
   static constexpr double kLateDoubleSupport = 0.06;  // s of double support left after a late contact
   long long late_contacts_ = 0;
   double longest_wait_ = 0, deepest_found_ = 0;  // s, m below the footstep (measured)
+  // Each completed footstep's sole against its plan: ground-plane position and yaw errors.
+  double fs_pos_max_ = 0, fs_pos_sum_ = 0, fs_yaw_max_ = 0, fs_yaw_sum_ = 0;
+  int fs_count_ = 0;
   std::atomic<const char*> phase_text_{"not started"};
 };
 

@@ -102,10 +102,10 @@ void TaskSet::add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi,
   p.g.head(nv_).noalias() -= w * Phi.transpose() * b;
 }
 
-Eigen::Vector3d TaskSet::orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd,
-                                         const Eigen::Vector3d& w, double kp, double kd) const {
+Eigen::Vector3d TaskSet::orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd, const Eigen::Vector3d& wd,
+                                         const Eigen::Vector3d& ad, const Eigen::Vector3d& w, double kp, double kd) const {
   const Eigen::AngleAxisd err(Rd * R.transpose());
-  return kp * err.angle() * err.axis() - kd * w;
+  return kp * err.angle() * err.axis() + kd * (wd - w) + ad;
 }
 
 void TaskSet::update(const Tick& tick) {
@@ -218,15 +218,17 @@ void TaskSet::update(const Tick& tick) {
   add_task(d.Ag.bottomRows<3>(), bvec_.tail<3>(),
            double_support && w_angmom_double_ >= 0 ? w_angmom_double_ : w_angmom_);
 
-  // Pelvis and torso orientation: upright with the initial heading.
+  // Pelvis and torso orientation: upright, turned from the initial heading by the planner's.
+  const Eigen::Matrix3d Rh = Eigen::AngleAxisd(ref.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_des_;
+  const Eigen::Vector3d wh(0, 0, ref.heading_rate), ah(0, 0, ref.heading_acc);
   for (int which = 0; which < 2; ++which) {
     const FrameRef& f = which == 0 ? pelvis_ : torso_;
     frame_jacobian(m, d, f, J6_);
     const Vector6d vel = frame_velocity(m, d, f);
     const Vector6d drift = frame_jdot_v(m, d, f);
     const Eigen::Vector3d alpha =
-        which == 0 ? orientation_acc(frame_rotation(m, d, f), R_des_, vel.tail<3>(), pelvis_kp_, pelvis_kd_)
-                   : orientation_acc(frame_rotation(m, d, f), R_des_, vel.tail<3>(), torso_kp_, torso_kd_);
+        which == 0 ? orientation_acc(frame_rotation(m, d, f), Rh, wh, ah, vel.tail<3>(), pelvis_kp_, pelvis_kd_)
+                   : orientation_acc(frame_rotation(m, d, f), Rh, wh, ah, vel.tail<3>(), torso_kp_, torso_kd_);
     bvec_.head<3>() = alpha - drift.tail<3>();
     add_task(J6_.bottomRows<3>(), bvec_.head<3>(), which == 0 ? w_pelvis_ : w_torso_);
   }

@@ -32,8 +32,9 @@ class TaskSet : public Component {
  private:
   void add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi, const Eigen::Ref<const Eigen::VectorXd>& b,
                 double weight);  // on ξ̈ only
-  Eigen::Vector3d orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd,
-                                  const Eigen::Vector3d& w, double kp, double kd) const;
+  // Angular acceleration towards Rd (and its rate wd, acceleration ad) by K_P and K_D.
+  Eigen::Vector3d orientation_acc(const Eigen::Matrix3d& R, const Eigen::Matrix3d& Rd, const Eigen::Vector3d& wd,
+                                  const Eigen::Vector3d& ad, const Eigen::Vector3d& w, double kp, double kd) const;
 
   Input<RobotState> state_;
   Input<CentroidalReference> com_ref_;
@@ -68,7 +69,7 @@ class TaskSet : public Component {
   Eigen::Matrix3Xd edges_world_;
   Eigen::VectorXd bvec_;
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d R_des_ = Eigen::Matrix3d::Identity();  // upright, initial heading
+  Eigen::Matrix3d R_des_ = Eigen::Matrix3d::Identity();  // upright, initial heading (the planner's turns it)
   Eigen::Vector3d angmom_integral_ = Eigen::Vector3d::Zero();
   bool started_ = false, started_hold_ = false;
   Eigen::Vector3d foot_hold_[2];

@@ -16,6 +16,9 @@ struct CentroidalReference {
   bool valid = false;  // false: the task set holds the CoM where it was at start
   std::array<double, 3> com{}, com_vel{}, com_acc{};
   std::array<double, 3> zmp{};  // the planner's ZMP reference (for logs and checks)
+  // The heading the pelvis and torso are to turn to: yaw about z from their heading at the start
+  // (rad), its rate and acceleration (0 for a walk that does not turn).
+  double heading = 0, heading_rate = 0, heading_acc = 0;
 };
 
 enum class SupportPhase : int { Double = 0, LeftSupport = 1, RightSupport = 2 };
@@ -73,12 +76,15 @@ struct wbc::PortTraits<wbc::CentroidalReference> {
   static constexpr const char* name = "CentroidalReference";
   static void columns(const wbc::CentroidalReference&, std::vector<std::string>& c) {
     for (const char* n : {"com_x", "com_y", "com_z", "vel_x", "vel_y", "vel_z", "acc_x", "acc_y",
-                          "acc_z", "zmp_x", "zmp_y", "zmp_z"})
+                          "acc_z", "zmp_x", "zmp_y", "zmp_z", "heading", "heading_rate", "heading_acc"})
       c.push_back(n);
   }
   static void write(const wbc::CentroidalReference& r, double* o) {
     for (const auto* a : {&r.com, &r.com_vel, &r.com_acc, &r.zmp})
       for (double v : *a) *o++ = v;
+    *o++ = r.heading;
+    *o++ = r.heading_rate;
+    *o++ = r.heading_acc;
   }
 };
 

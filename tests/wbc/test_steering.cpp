@@ -1,0 +1,127 @@
+// Walking a footstep plan (planner.footsteps): turning, a square, side steps, backwards, a curve,
+// through the paper's controller unchanged, in MuJoCo (steering_tests) and Bullet
+// (steering_bullet_tests). Issue #16.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "support/test_util.hpp"
+#include "support/walk_log.hpp"
+
+namespace wbc::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kRoot = WBC_TEST_SOURCE_DIR;
+const std::string kHost = WBC_TEST_HOST;
+#ifdef WBC_TEST_BULLET
+const std::string kBackend = "bullet";
+#define STEERING SteeringBullet
+#else
+const std::string kBackend = "mujoco";
+#define STEERING Steering
+#endif
+
+GraphRun walk_plan(const std::string& plan, bool log = false, const std::string& extra = "") {
+  return run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "steer_" + plan + "_" + kBackend,
+                   "--set sim.backend=" + kBackend + " --set planner.footsteps=configs/footsteps/" + plan + ".xml " + extra,
+                   log);
+}
+
+double wrap_deg(double a) { return std::remainder(a, 360.0); }
+
+// Every touchdown within 2 cm and 3° of its footstep (the issue's target), all steps landed.
+void expect_on_plan(const GraphRun& g, const std::string& plan) {
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << plan;
+  EXPECT_EQ(summary_number(g.summary, "steps_completed"), summary_number(g.summary, "steps_planned")) << plan;
+  EXPECT_EQ(summary_number(g.summary, "steps"), summary_number(g.summary, "steps_planned")) << plan;  // footstep_error's
+  EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << plan;
+  EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0) << plan;
+  EXPECT_LE(summary_number(g.summary, "landing_contact_losses_total"), 0) << plan;
+  std::printf("%s %s: footstep error max %.1f mm %.2f°, base %.3f %.3f (planned %.3f %.3f), yaw %.1f° (planned %.1f°)\n",
+              kBackend.c_str(), plan.c_str(), 1000 * summary_number(g.summary, "position_max_m"),
+              summary_number(g.summary, "yaw_max_deg"), summary_number(g.summary, "base_final_pos", 0),
+              summary_number(g.summary, "base_final_pos", 1), summary_number(g.summary, "planned_final_base_pos", 0),
+              summary_number(g.summary, "planned_final_base_pos", 1), summary_number(g.summary, "base_final_yaw_deg"),
+              summary_number(g.summary, "planned_final_heading_deg"));
+}
+
+TEST(STEERING, TurnsInPlaceNinetyDegrees) {
+  GraphRun g = walk_plan("turn90", true);
+  expect_on_plan(g, "turn90");
+  EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), 90, 1e-9);
+  EXPECT_NEAR(summary_number(g.summary, "base_final_yaw_deg"), 90, 3.0);
+  // The pelvis follows the planner's heading all along (com_ref's heading, from the start's).
+  const Columns s = read_csv((g.log / "sim.state.csv").string()), c = read_csv((g.log / "planner.com_ref.csv").string());
+  ASSERT_EQ(s.at("time").size(), c.at("time").size());
+  auto yaw = [&](size_t i) {
+    const double w = s.at("base_qw")[i], x = s.at("base_qx")[i], y = s.at("base_qy")[i], z = s.at("base_qz")[i];
+    return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  };
+  double worst = 0, turned = 0;
+  for (size_t i = 0; i < s.at("time").size(); ++i) {
+    worst = std::max(worst, std::fabs(std::remainder(yaw(i) - yaw(0) - c.at("heading")[i], 2 * M_PI)));
+    turned = std::max(turned, c.at("heading")[i]);
+  }
+  EXPECT_NEAR(turned, M_PI / 2, 1e-12);
+  EXPECT_LT(worst * 180 / M_PI, 1.0);
+  std::printf("%s turn90: pelvis heading error max %.3f°\n", kBackend.c_str(), worst * 180 / M_PI);
+}
+
+TEST(STEERING, WalksAOneMetreSquareBackToItsStart) {
+  GraphRun g = walk_plan("square");
+  expect_on_plan(g, "square");
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i),
+                0.05) << i;
+  EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), 360, 1e-9);
+  EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - 360), 0, 5.0);
+}
+
+TEST(STEERING, SideStepsBackwardsAndACurve) {
+  for (const char* plan : {"side_steps", "backwards", "curve"}) {
+    GraphRun g = walk_plan(plan);
+    expect_on_plan(g, plan);
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i),
+                  0.05) << plan << " " << i;
+    EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") -
+                         summary_number(g.summary, "planned_final_heading_deg")), 0, 5.0) << plan;
+  }
+}
+
+#ifndef WBC_TEST_BULLET
+TEST(STEERING, APlanThatBreaksARuleIsRefusedBeforeAnythingRuns) {
+  const auto dir = temp_dir("bad_plan");
+  const std::string plan = (dir / "plan.xml").string();
+  write_file(plan, "<footsteps>\n  <step foot=\"left\" x=\"0.33\" y=\"0.09\"/>\n  <step foot=\"right\" x=\"0.33\" y=\"0.2\"/>\n</footsteps>\n");
+  const auto summary = dir / "s.json";
+  RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_impedance.xml --quiet --summary " +
+                            summary.string() + " --log " + (dir / "log").string() + " --set planner.footsteps=" + plan);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--set planner.footsteps=" + plan + ": parameter 'planner.footsteps': " + plan +
+                       ":3: step 2 (right): the feet cross: the right foot lands 11 cm to the left of the left foot\n");
+  EXPECT_FALSE(std::filesystem::exists(summary));
+  EXPECT_FALSE(std::filesystem::exists(dir / "log"));
+  r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_impedance.xml --quiet --set planner.footsteps=nope.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("footstep file 'nope.xml' not found (looked in"));
+}
+
+TEST(STEERING, WithoutAPlanFileTheStraightWalkKeepsItsHeading) {
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "steer_straight", "", true);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_EQ(summary_number(g.summary, "planned_final_heading_deg"), 0);
+  EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02);
+  const Columns c = read_csv((g.log / "planner.com_ref.csv").string());
+  for (const char* k : {"heading", "heading_rate", "heading_acc"})
+    EXPECT_EQ(*std::max_element(c.at(k).begin(), c.at(k).end()), 0) << k;
+}
+#endif
+
+}  // namespace
+}  // namespace wbc::test
