@@ -354,11 +354,33 @@ TEST(Planner, LipmZmpFollowsTheFootstepReference) {
   EXPECT_LT(worst, 0.05);  // the largest errors are where the reference jumps between feet
 }
 
+// A swing's largest mismatch between finite differences (step 1e-6 s) and its analytic velocity and
+// acceleration, and its largest acceleration change across ±jump_h, sampled every millisecond.
+struct SwingSmoothness {
+  double velocity = 0, acceleration = 0, jump = 0;
+};
+SwingSmoothness swing_smoothness(const SwingTrajectory& s, double T, double jump_h) {
+  const double h = 1e-6;
+  SwingSmoothness c;
+  for (double t = h; t <= T; t += 1e-3) {
+    Eigen::Vector3d p, v, a, pm, vm, am, pp, vp, ap;
+    s.eval(t - h, pm, vm, am);
+    s.eval(t + h, pp, vp, ap);
+    s.eval(t, p, v, a);
+    c.velocity = std::max(c.velocity, ((pp - pm) / (2 * h) - v).norm());
+    c.acceleration = std::max(c.acceleration, ((vp - vm) / (2 * h) - a).norm());
+    s.eval(t - jump_h, pm, vm, am);
+    s.eval(t + jump_h, pp, vp, ap);
+    c.jump = std::max(c.jump, (ap - am).norm());
+  }
+  return c;
+}
+
 TEST(Planner, SwingTrajectoryIsC2) {
   SwingTrajectory s;
   const Eigen::Vector3d a(0.1, 0.09, 0.0), b(0.8, 0.09, 0.0);
   s.plan(a, b, 0.56, 0.06, -0.1);
-  Eigen::Vector3d p, v, acc, p0, v0, a0;
+  Eigen::Vector3d p, v, acc;
   s.eval(0, p, v, acc);
   EXPECT_LT((p - a).norm(), 1e-12);
   EXPECT_LT(v.norm(), 1e-12);
@@ -371,21 +393,10 @@ TEST(Planner, SwingTrajectoryIsC2) {
   s.eval(0.28, p, v, acc);
   EXPECT_NEAR(p.z(), 0.06, 1e-12);
   // Continuity: finite differences match the analytic derivatives everywhere, across mid-swing.
-  const double h = 1e-6;
-  double worst_v = 0, worst_a = 0, worst_jump = 0;
-  s.eval(0, p0, v0, a0);
-  for (double t = h; t <= 0.56; t += 1e-3) {
-    Eigen::Vector3d pm, vm, am, pp, vp, ap;
-    s.eval(t - h, pm, vm, am);
-    s.eval(t + h, pp, vp, ap);
-    s.eval(t, p, v, acc);
-    worst_v = std::max(worst_v, ((pp - pm) / (2 * h) - v).norm());
-    worst_a = std::max(worst_a, ((vp - vm) / (2 * h) - acc).norm());
-    worst_jump = std::max(worst_jump, (ap - am).norm());
-  }
-  EXPECT_LT(worst_v, 1e-5);
-  EXPECT_LT(worst_a, 1e-3);
-  EXPECT_LT(worst_jump, 1e-3);  // no acceleration step, also at mid-swing
+  const SwingSmoothness c = swing_smoothness(s, 0.56, 1e-6);
+  EXPECT_LT(c.velocity, 1e-5);
+  EXPECT_LT(c.acceleration, 1e-3);
+  EXPECT_LT(c.jump, 1e-3);  // no acceleration step, also at mid-swing
 }
 
 TEST(Planner, SwingApexPhaseMovesTheApexAndKeepsTheSwingC2) {
@@ -415,22 +426,10 @@ TEST(Planner, SwingApexPhaseMovesTheApexAndKeepsTheSwingC2) {
       s.eval(t, p, v, acc);
       if (p.z() < b.z() + 0.02 - 1e-6 && t > phase * T) EXPECT_NEAR(p.x(), b.x(), 1e-9) << phase << " " << t;
     }
-    const double h = 1e-6;
-    double worst_v = 0, worst_a = 0, worst_jump = 0;
-    for (double t = h; t <= T; t += 1e-3) {
-      Eigen::Vector3d pm, vm, am, pp, vp, ap;
-      s.eval(t - h, pm, vm, am);
-      s.eval(t + h, pp, vp, ap);
-      s.eval(t, p, v, acc);
-      worst_v = std::max(worst_v, ((pp - pm) / (2 * h) - v).norm());
-      worst_a = std::max(worst_a, ((vp - vm) / (2 * h) - acc).norm());
-      s.eval(t - 1e-9, pm, vm, am);
-      s.eval(t + 1e-9, pp, vp, ap);
-      worst_jump = std::max(worst_jump, (ap - am).norm());
-    }
-    EXPECT_LT(worst_v, 1e-5) << phase;
-    EXPECT_LT(worst_a, 1e-3) << phase;
-    EXPECT_LT(worst_jump, 1e-3) << phase;
+    const SwingSmoothness c = swing_smoothness(s, T, 1e-9);  // the shorter quintics' jerk is larger
+    EXPECT_LT(c.velocity, 1e-5) << phase;
+    EXPECT_LT(c.acceleration, 1e-3) << phase;
+    EXPECT_LT(c.jump, 1e-3) << phase;
     Eigen::Vector3d pm, vm, am, pp, vp, ap;  // no step at the apex, where the two quintics meet
     s.eval(phase * T - 1e-9, pm, vm, am);
     s.eval(phase * T + 1e-9, pp, vp, ap);
