@@ -94,6 +94,49 @@ TEST(STEERING, SideStepsBackwardsAndACurve) {
   }
 }
 
+TEST(STEERING, AWiderGait) {
+  // The cases: stride 0.45 m at 0.7 s, 0.5 s steps with 0.1 s double support, 0.2 m
+  // backwards (the straight line); side steps of 0.15 m and a walking turn of 20° per step
+  // (plans).
+  for (const char* args : {"--set planner.stride=0.45", "--set planner.step_time=0.5 --set planner.double_support_time=0.1",
+                           "--set planner.stride=-0.2 --set planner.steps=8"}) {
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "gait_" + kBackend,
+                           "--set sim.backend=" + kBackend + " " + args, false);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << args;
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i),
+                  0.05) << args << " " << i;
+    // Not asserted: at 0.45 m the footsteps land up to 2.3 cm off (README "Footstep plans").
+    std::printf("%s %s: footstep error max %.1f mm %.2f°\n", kBackend.c_str(), args,
+                1000 * summary_number(g.summary, "position_max_m"), summary_number(g.summary, "yaw_max_deg"));
+  }
+  // A walking turn: the feet's mid-point advances 0.15 m per step along a heading that turns 20°
+  // per step, 9 steps (180°), then the other foot closes beside the last.
+  const auto dir = temp_dir("turn20_plan_" + kBackend);
+  std::string xml = "<footsteps>\n";
+  double x = 0.03, y = 0, th = 0;
+  for (int k = 0; k <= 10; ++k) {
+    if (k > 0 && k < 10) {
+      th += 20 * M_PI / 180;
+      x += 0.15 * std::cos(th);
+      y += 0.15 * std::sin(th);
+    }
+    const bool left = k % 2 == 0;
+    const double s = left ? 0.09 : -0.09;
+    char line[160];
+    std::snprintf(line, sizeof line, "  <step foot=\"%s\" x=\"%.4f\" y=\"%.4f\" yaw_deg=\"%.1f\"/>\n", left ? "left" : "right",
+                  x - s * std::sin(th), y + s * std::cos(th), th * 180 / M_PI);
+    xml += line;
+  }
+  xml += "</footsteps>\n";
+  write_file(dir / "turn20.xml", xml);
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "turn20_" + kBackend,
+                         "--set sim.backend=" + kBackend + " --set planner.footsteps=" + (dir / "turn20.xml").string(), false);
+  expect_on_plan(g, "turn20");
+  EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - 180), 0, 5.0);
+}
+
 #ifndef WBC_TEST_BULLET
 TEST(STEERING, APlanThatBreaksARuleIsRefusedBeforeAnythingRuns) {
   const auto dir = temp_dir("bad_plan");
