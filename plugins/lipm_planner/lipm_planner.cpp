@@ -207,6 +207,29 @@ void LipmPlanner::make_plan(const RobotState& s) {
     yaw_before_[k + 1] = yaw_before_[k];
     yaw_before_[k + 1][f] += std::remainder(plan_[k].yaw - (yaw0_[f] + yaw_before_[k][f]), 2 * M_PI);
   }
+  // The support height's keys, from the standing feet.
+  height_keys_.clear();
+  height_keys_.push_back({0.0, ground_z_});
+  double zf[2] = {foot_pos_[0].z(), foot_pos_[1].z()};
+  auto key = [&](double t, double z) {
+    if (t < height_keys_.back().t) height_keys_.back().t = t;  // an earlier change cuts the last short
+    height_keys_.push_back({t, z});
+  };
+  step_from_z_.resize(steps_);
+  for (int k = 0; k < steps_; ++k) {
+    const int f = plan_[k].foot;
+    step_from_z_[k] = zf[f];
+    const double from = zf[1 - f], to = plan_[k].pos.z(), now = height_keys_.back().z;
+    const double ss = step_start(k), ds = ss + single_support(k), end = step_start(k + 1);
+    if (to > from + kLevel) {
+      key(ds, now);
+      key(end + (k + 1 < steps_ ? single_support(k + 1) : plan_[k].step_time), to);
+    } else if (to < from - kLevel) {
+      key(ss, now);
+      key(ds, to);
+    }
+    zf[f] = to;
+  }
   footsteps_out_->steps.resize(steps_);
   for (int k = 0; k < steps_; ++k)
     footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}};
@@ -252,6 +275,22 @@ void LipmPlanner::make_plan(const RobotState& s) {
   const long pre = static_cast<long>(gains_.Gp.size());
   for (long k = -pre; k < 0; ++k) preview_step(k);
   end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
+}
+
+void LipmPlanner::support_height(double t, double& z, double& v, double& a) const {
+  const auto it = std::upper_bound(height_keys_.begin(), height_keys_.end(), t,
+                                   [](double x, const HeightKey& h) { return x < h.t; });
+  v = a = 0;
+  if (it == height_keys_.end()) {
+    z = height_keys_.back().z;
+    return;
+  }
+  const HeightKey& k0 = *(it - 1);
+  const HeightKey& k1 = *it;
+  const double T = k1.t - k0.t, d = k1.z - k0.z, s = (t - k0.t) / T;
+  z = k0.z + d * s * s * s * (10 + s * (-15 + 6 * s));
+  v = d * s * s * (30 + s * (-60 + 30 * s)) / T;
+  a = d * s * (60 + s * (-180 + 120 * s)) / (T * T);
 }
 
 Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
@@ -379,9 +418,17 @@ void LipmPlanner::update(const Tick& tick) {
   const Eigen::Vector2d pk = zmp_at(k);
   CentroidalReference& r = *com_ref_;
   r.valid = true;
-  r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + com_off_};
-  r.com_vel = {lipm_x_[1], lipm_y_[1], com_off_vel_};
-  r.com_acc = {lipm_x_[2], lipm_y_[2], com_off_acc_};
+  if (height_keys_.size() > 1) {  // known footstep heights: the CoM keeps its height above them
+    double hz, hv, ha;
+    support_height(t, hz, hv, ha);
+    r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + (hz - ground_z_) + com_off_};
+    r.com_vel = {lipm_x_[1], lipm_y_[1], hv + com_off_vel_};
+    r.com_acc = {lipm_x_[2], lipm_y_[2], ha + com_off_acc_};
+  } else {
+    r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + com_off_};
+    r.com_vel = {lipm_x_[1], lipm_y_[1], com_off_vel_};
+    r.com_acc = {lipm_x_[2], lipm_y_[2], com_off_acc_};
+  }
   r.zmp = {pk.x(), pk.y(), ground_z_};
   preview_step(k);
 
@@ -406,8 +453,15 @@ void LipmPlanner::update(const Tick& tick) {
     if (swing_step_ != step) {  // lift-off: plan from the foot's actual pose
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
+      // A step the plan takes up or down (known terrain) arrives over its footstep while the sole
+      // is still kStepClearance above the higher end: the heel does not catch the edge it steps
+      // down from, a foot meeting its tread early does not slide on it.
+      double landing = landing_height_;
+      const double from = step_from_z_[step], to = plan_[step].pos.z();
+      if (std::fabs(to - from) > SwingTrajectory::kStepUp)
+        landing = std::max(landing, std::max(from, to) - to + SwingTrajectory::kStepClearance);
       swing_traj_.plan(sole_position(f), plan_[step].pos, tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0,
-                       landing_height_, apex_phase_);
+                       landing, apex_phase_);
       swing_yaw_ = Quintic::make(0, 0, 0, turn, 0, 0, tss);
       swing_step_ = step;
     }

@@ -10,7 +10,8 @@
 // foot), keeping its y (footsteps/straight_line.hpp). After the last step the ZMP goes to the
 // middle of the feet; the run ends `settle_time` later. A swing foot turns from its last yaw to
 // its footstep's over the swing (a quintic); the heading the planner publishes for the pelvis
-// and torso is the mean of the feet's yaws.
+// and torso is the mean of the feet's yaws. Footstep heights (known terrain) move the CoM height
+// with the support (height_keys_).
 //
 // Late contact (beyond the paper; on when the `contact` input is connected). A foot without
 // contact at its planned touchdown is first left to the plan (late by its tracking lag, it lands
@@ -106,6 +107,17 @@ class LipmPlanner : public Component {
   // step k, k = 0..steps_.
   std::vector<std::array<double, 2>> yaw_before_;
   Quintic swing_yaw_;                      // the swing foot's yaw offset over the swing
+  // The support height the CoM keeps its height above (known footstep heights): rest-to-rest
+  // quintics between keys (plan time, height). A step up rises after its touchdown, over its
+  // double support and the next single support (the leg that landed higher extends, never
+  // beyond its standing length); a step down is lowered over its swing, reached at touchdown.
+  struct HeightKey {
+    double t, z;
+  };
+  std::vector<HeightKey> height_keys_;
+  std::vector<double> step_from_z_;  // the planned height each step's foot leaves from
+  static constexpr double kLevel = 0.005;  // m: footsteps closer than this in height are level
+  void support_height(double t, double& z, double& v, double& a) const;
   Eigen::Vector3d foot_pos_[2];           // nominal sole positions (updated at landing)
   double yaw0_[2] = {0, 0};  // the feet's yaws at the start
   double heading0_ = 0;      // the pelvis's yaw at the start

@@ -168,7 +168,7 @@ TEST(FootstepCheck, FootprintGapIsTheSeparationOfTheSoles) {
 TEST(FootstepCheck, TheShippedPlansPass) {
   Footstep start[2];
   standing(start);
-  for (const char* name : {"turn90", "square", "side_steps", "backwards", "curve"}) {
+  for (const char* name : {"turn90", "square", "side_steps", "backwards", "curve", "stairs"}) {
     const std::string path = kRoot + "/configs/footsteps/" + name + ".xml";
     const auto plan = load_footstep_file(path, 0.7, 0.14);
     EXPECT_NO_THROW(check_footsteps(plan, start, FootstepLimits{}, path)) << name;

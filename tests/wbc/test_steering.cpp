@@ -137,6 +137,38 @@ TEST(STEERING, AWiderGait) {
   EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - 180), 0, 5.0);
 }
 
+TEST(STEERING, StairsUpAndDownWithAndWithoutTheCompensator) {
+  // configs/scenes/stairs.xml (4 x 12 cm up, a landing, 4 down), known: the plan carries the
+  // treads' heights, the CoM keeps its height above them.
+  for (const char* graph : {"walk_impedance", "walk_qp_only"}) {
+    GraphRun g = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph + ".xml", std::string("stairs_") + graph + kBackend,
+                           "--set sim.backend=" + kBackend +
+                               " --set sim.scene=configs/scenes/stairs.xml --set planner.footsteps=configs/footsteps/stairs.xml",
+                           true);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << graph;
+    EXPECT_EQ(summary_number(g.summary, "steps_completed"), 11) << graph;
+    EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << graph;
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), 2.0) << graph;
+    // Every tread's landing is in the summary's landings.
+    size_t landings = 0;
+    for (size_t p = g.summary.find("\"contact_time_s\": "); p != std::string::npos; p = g.summary.find("\"contact_time_s\": ", p + 1))
+      ++landings;
+    EXPECT_EQ(landings, 11u) << graph;
+    // The CoM reference climbs the 48 cm with the treads and comes down again (from where the
+    // standing soles are: 17 µm into the ground, the contact's give, below the plan's z = 0).
+    const Columns c = read_csv((g.log / "planner.com_ref.csv").string());
+    const auto& z = c.at("com_z");
+    const double top = *std::max_element(z.begin(), z.end());
+    EXPECT_NEAR(top - z.front(), 0.48, 1e-4) << graph;
+    EXPECT_NEAR(z.back() - z.front(), 0.0, 1e-4) << graph;
+    std::printf("%s %s stairs: footstep error max %.1f mm, peak %.2f x weight, %g contact losses, slip %.1f mm\n",
+                kBackend.c_str(), graph, 1000 * summary_number(g.summary, "position_max_m"),
+                summary_number(g.summary, "landing_peak_over_weight_max"),
+                summary_number(g.summary, "landing_contact_losses_total"), 1000 * summary_number(g.summary, "landing_slip_max_m"));
+  }
+}
+
 #ifndef WBC_TEST_BULLET
 TEST(STEERING, APlanThatBreaksARuleIsRefusedBeforeAnythingRuns) {
   const auto dir = temp_dir("bad_plan");
