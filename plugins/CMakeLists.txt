@@ -19,6 +19,9 @@ install(TARGETS wbc_lipm LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 wbc_add_plugin(lipm_planner SOURCES lipm_planner/lipm_planner.cpp lipm_planner/plugin.cpp
   LIBRARIES wbc_model wbc_lipm wbc_footsteps)
 
+wbc_add_plugin(command_timeline SOURCES command_timeline/command_timeline.cpp command_timeline/plugin.cpp
+  LIBRARIES tinyxml2::tinyxml2)
+
 wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_filter.cpp
   impedance_compensator/impedance_compensator.cpp impedance_compensator/plugin.cpp LIBRARIES wbc_model)
 target_include_directories(wbc_plugin_impedance_compensator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/impedance_compensator)
@@ -45,4 +48,4 @@ wbc_add_plugin(dds_bridge SOURCES dds_bridge/link_params.cpp dds_bridge/dds_sim_
 install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint_pd
   wbc_plugin_qp_solver wbc_plugin_task_set wbc_plugin_lipm_planner
   wbc_plugin_impedance_compensator wbc_plugin_dds_bridge
-  wbc_plugin_contact_estimator wbc_plugin_landing_metrics wbc_plugin_viewer LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  wbc_plugin_contact_estimator wbc_plugin_landing_metrics wbc_plugin_viewer wbc_plugin_command_timeline LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

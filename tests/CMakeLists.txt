@@ -95,7 +95,8 @@ gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 add_custom_target(wbc_runtime)
 add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_render wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
   wbc_plugin_joint_pd wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner
-  wbc_plugin_impedance_compensator wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics)
+  wbc_plugin_impedance_compensator wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics
+  wbc_plugin_command_timeline)
 
 # A GoogleTest executable that runs the real host and plugins from the source tree. LABEL is one
 # word (a list does not survive gtest_discover_tests' PROPERTIES); ctest -L takes a regular

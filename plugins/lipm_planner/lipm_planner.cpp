@@ -16,6 +16,8 @@ namespace wbc::plugins {
 void LipmPlanner::declare(Interface& io) {
   io.doc("LIPM preview-control walking pattern: footsteps, CoM, swing feet, support phases");
   io.input("state", state_);
+  io.input("walk_command", command_).optional()
+      .doc("walking command (vx, vy, yaw rate, walk/stop); connected: footsteps made online from it, sampled at each footstep");
   io.input("contact", contact_).optional()
       .doc("the feet's contact (contact estimator); connected: the plan waits for a late touchdown");
   io.output("com_ref", com_ref_).doc("CoM position, velocity, acceleration and ZMP reference");
@@ -55,6 +57,12 @@ void LipmPlanner::declare(Interface& io) {
   io.param("max_turn", max_turn_deg_, 45.0).unit("deg").range(0, 180)
       .doc("a plan's check: a foot's turn in one step, and the angle between the feet");
   io.param("max_rise", max_rise_, 0.2).unit("m").range(0, 1).doc("a plan's check: height between the feet");
+  io.param("max_steps", max_steps_, 400).range(2, 100000).doc("online: the most footsteps of a run");
+  io.param("max_speed", max_speed_, 0.35).unit("m/s").range(0, 2).doc("online: |vx| limit");
+  io.param("max_side_speed", max_side_speed_, 0.15).unit("m/s").range(0, 1).doc("online: |vy| limit");
+  io.param("max_yaw_rate", max_yaw_rate_deg_, 30.0).unit("deg/s").range(0, 180).doc("online: |yaw rate| limit");
+  io.param("max_acceleration", max_acceleration_, 0.5).unit("m/s^2").range(0.01, 10)
+      .doc("online: change of vx, vy from one footstep to the next, over its step time");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
       .doc("LIPM height above the soles; 0: from the standing posture");
 }
@@ -93,7 +101,22 @@ void LipmPlanner::configure() {
 }
 
 void LipmPlanner::load_plan() {
-  if (footsteps_file_.empty()) {
+  online_ = command_.connected();
+  if (online_ && !footsteps_file_.empty())
+    throw ParamError("footsteps", "a footstep file and a connected walk_command exclude each other");
+  if (online_) {
+    // Room for every footstep a run may make; steps_ counts those made so far (at start).
+    steps_ = max_steps_;
+    plan_.assign(steps_, Footstep{});
+    for (int k = 0; k < steps_; ++k) {
+      plan_[k].foot = (first_ + k) % 2;
+      plan_[k].step_time = step_time_;
+      plan_[k].double_support_time = ds_time_;
+    }
+    mid_.assign(steps_ + 1, Eigen::Vector3d::Zero());
+    preview_steps_ = static_cast<int>(std::ceil((preview_time_ + step_time_) / step_time_)) + 1;
+    footsteps_out_->steps.reserve(steps_);
+  } else if (footsteps_file_.empty()) {
     plan_.assign(steps_, Footstep{});
     for (int k = 0; k < steps_; ++k) {
       plan_[k].foot = (first_ + k) % 2;
@@ -198,8 +221,21 @@ void LipmPlanner::make_plan(const RobotState& s) {
     start[k].yaw = yaw0_[k];
   }
   ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
-  if (footsteps_file_.empty())
+  if (online_) {
+    const Eigen::Vector3d mid = 0.5 * (foot_pos_[0] + foot_pos_[1]);
+    const double yaw = yaw0_[1] + 0.5 * std::remainder(yaw0_[0] - yaw0_[1], 2 * M_PI);
+    mid_[0] = Eigen::Vector3d(mid.x(), mid.y(), yaw);
+    half_width_ = 0.5 * std::fabs((foot_pos_[0] - foot_pos_[1]).head<2>().dot(Eigen::Vector2d(-std::sin(yaw), std::cos(yaw))));
+    cmd_.setZero();
+    closed_ = false;
+    sampled_step_ = -1;
+    steps_ = 0;
+    step_from_z_.assign(plan_.size(), ground_z_);
+    sample_command();
+    replan_from(0);
+  } else if (footsteps_file_.empty()) {
     plan_ = straight_line_footsteps(start, steps_, stride_, first_, ground_z_, step_time_, ds_time_);
+  }
   // Each foot's yaw from its start, unwrapped step by step (a plan may turn all the way round).
   yaw_before_[0] = {0.0, 0.0};
   for (int k = 0; k < steps_; ++k) {
@@ -215,7 +251,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
     if (t < height_keys_.back().t) height_keys_.back().t = t;  // an earlier change cuts the last short
     height_keys_.push_back({t, z});
   };
-  step_from_z_.resize(steps_);
+  if (!online_) step_from_z_.resize(steps_);
   for (int k = 0; k < steps_; ++k) {
     const int f = plan_[k].foot;
     step_from_z_[k] = zf[f];
@@ -233,40 +269,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
   footsteps_out_->steps.resize(steps_);
   for (int k = 0; k < steps_; ++k)
     footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}};
-  // ZMP reference per tick: ramps in double support, the support foot in single support.
-  auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
-  // Transitions follow a smoothstep (zero rate at both ends): the ZMP reference is C1, so the
-  // LIPM starts and changes support without jerk spikes.
-  auto smooth = [](double a) { return a * a * (3.0 - 2.0 * a); };
-  Eigen::Vector2d feet[2] = {xy(foot_pos_[0]), xy(foot_pos_[1])};
-  for (size_t i = 0; i < zmp_.size(); ++i) {
-    const double t = static_cast<double>(i) * dt_;
-    Eigen::Vector2d f[2] = {feet[0], feet[1]};
-    Eigen::Vector2d z;
-    if (t < initial_ds_) {
-      // From under the CoM (where the ZMP of the standing robot is) to the first support foot.
-      const double a = smooth(t / initial_ds_);
-      const Eigen::Vector2d start(com0_.x(), com0_.y());
-      z = start + a * (f[1 - first_] - start);
-    } else {
-      const int k = std::min(step_at(t), steps_);
-      for (int j = 0; j < k; ++j) f[plan_[j].foot] = xy(plan_[j].pos);
-      if (k >= steps_) {
-        z = 0.5 * (f[0] + f[1]);
-      } else {
-        const double ts = time_in_step(t, k), tss = single_support(k);
-        const Eigen::Vector2d support = f[1 - plan_[k].foot];
-        if (ts < tss) {
-          z = support;
-        } else {
-          const double a = smooth((ts - tss) / plan_[k].double_support_time);
-          const Eigen::Vector2d next = k + 1 < steps_ ? xy(plan_[k].pos) : 0.5 * (support + xy(plan_[k].pos));
-          z = support + a * (next - support);
-        }
-      }
-    }
-    zmp_[i] = z;
-  }
+  fill_zmp(0);
   lipm_x_ << com0_.x(), 0, 0;
   lipm_y_ << com0_.y(), 0, 0;
   // Pre-roll: run the preview controller through `preview_time` of standing before t = 0, so it
@@ -274,7 +277,92 @@ void LipmPlanner::make_plan(const RobotState& s) {
   // rest with the move inside its horizon gives a jerk transient).
   const long pre = static_cast<long>(gains_.Gp.size());
   for (long k = -pre; k < 0; ++k) preview_step(k);
-  end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
+  end_tick_ = online_ && !closed_ ? std::numeric_limits<long long>::max() : std::llround((step_start(steps_) + settle_) / dt_);
+}
+
+void LipmPlanner::sample_command() {
+  const WalkCommand& c = *command_;
+  const double dv = max_acceleration_ * step_time_, w_max = max_yaw_rate_deg_ * M_PI / 180.0;
+  const Eigen::Vector3d want = c.walk ? Eigen::Vector3d(c.vx, c.vy, c.yaw_rate) : Eigen::Vector3d::Zero();
+  Eigen::Vector3d v(std::clamp(want.x(), -max_speed_, max_speed_), std::clamp(want.y(), -max_side_speed_, max_side_speed_),
+                    std::clamp(want.z(), -w_max, w_max));
+  v.x() = std::clamp(v.x(), cmd_.x() - dv, cmd_.x() + dv);
+  v.y() = std::clamp(v.y(), cmd_.y() - dv, cmd_.y() + dv);
+  if (v != want) ++commands_limited_;
+  cmd_ = v;
+  // A stop comes once the speed is down (within the acceleration limit): the next step closes.
+  walk_ = c.walk || v.head<2>().norm() > 1e-12;
+}
+
+void LipmPlanner::replan_from(int first) {
+  const double T = step_time_, turn_max = max_turn_deg_ * M_PI / 180.0;
+  // The other foot's planned pose before footstep j.
+  auto other = [&](int j, Eigen::Vector2d& p, double& yaw) {
+    const int o = 1 - plan_[j].foot;
+    int i = j - 1;
+    while (i >= 0 && plan_[i].foot != o) --i;
+    p = i >= 0 ? Eigen::Vector2d(plan_[i].pos.head<2>()) : Eigen::Vector2d(foot_pos_[o].head<2>());
+    yaw = yaw0_[o] + yaw_before_[j][o];
+  };
+  // Footstep j beside the ideal mid-point after it, mid_[j + 1] (standing half-width to its side,
+  // its yaw); a foot that would close on the other (toes converging, or nearer than the standing
+  // width: the trailing foot of a side step or a turn) is put parallel at the standing width
+  // instead. The ideal path keeps integrating; the feet follow it within a step's share.
+  auto place = [&](int j, const Eigen::Vector3d& n) {
+    Footstep& s = plan_[j];
+    const double sgn = s.foot == 0 ? 1.0 : -1.0;
+    Eigen::Vector2d po;
+    double yo;
+    other(j, po, yo);
+    double yaw = n.z();
+    if (sgn * std::remainder(yaw - yo, 2 * M_PI) < 0) yaw = yo;
+    yaw = yo + std::clamp(std::remainder(yaw - yo, 2 * M_PI), -turn_max, turn_max);
+    const Eigen::Vector2d lateral(-std::sin(n.z()), std::cos(n.z())), ahead(std::cos(n.z()), std::sin(n.z()));
+    Eigen::Vector2d p = n.head<2>() + sgn * half_width_ * lateral;
+    if (sgn * (p - po).dot(lateral) < 2 * half_width_) p = po + (p - po).dot(ahead) * ahead + sgn * 2 * half_width_ * lateral;
+    s.pos = Eigen::Vector3d(p.x(), p.y(), ground_z_);
+    s.yaw = yaw;
+    mid_[j + 1] = n;
+    yaw_before_[j + 1] = yaw_before_[j];
+    yaw_before_[j + 1][s.foot] += std::remainder(s.yaw - (yaw0_[s.foot] + yaw_before_[j][s.foot]), 2 * M_PI);
+  };
+  int next = first;
+  if (walk_) {
+    const int last = std::min(first + preview_steps_, max_steps_ - 2);  // footsteps first .. last − 1
+    for (int j = first; j < last; ++j) {
+      const Eigen::Vector3d& m = mid_[j];
+      const double th = m.z() + 0.5 * cmd_.z() * T, dx = cmd_.x() * T, dy = cmd_.y() * T;
+      place(j, Eigen::Vector3d(m.x() + std::cos(th) * dx - std::sin(th) * dy, m.y() + std::sin(th) * dx + std::cos(th) * dy,
+                               m.z() + cmd_.z() * T));
+    }
+    next = last;
+  } else {
+    // Stop: the feet close around the ideal mid-point, parallel at the standing width: a step,
+    // and a second one when the first leaves the mid-point or the yaw more than 1 cm or 1° off.
+    const Eigen::Vector3d m = mid_[first];
+    for (int j = first; j < std::min(first + 2, max_steps_); ++j) {
+      Footstep& s = plan_[j];
+      const double side = s.foot == 0 ? half_width_ : -half_width_;
+      s.pos = Eigen::Vector3d(m.x() - std::sin(m.z()) * side, m.y() + std::cos(m.z()) * side, ground_z_);
+      s.yaw = m.z();
+      mid_[j + 1] = m;
+      yaw_before_[j + 1] = yaw_before_[j];
+      yaw_before_[j + 1][s.foot] += std::remainder(s.yaw - (yaw0_[s.foot] + yaw_before_[j][s.foot]), 2 * M_PI);
+      next = j + 1;
+      Eigen::Vector2d po;
+      double yo;
+      other(j + 1 < max_steps_ ? j + 1 : j, po, yo);
+      const Eigen::Vector2d home = m.head<2>() - Eigen::Vector2d(-std::sin(m.z()), std::cos(m.z())) * side;
+      if ((po - home).norm() < 0.01 && std::fabs(std::remainder(yo - m.z(), 2 * M_PI)) < M_PI / 180) break;
+    }
+    closed_ = true;
+  }
+  steps_ = next;  // the footsteps the ZMP reference may use
+  if (closed_) end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
+  footsteps_out_->steps.resize(steps_);
+  for (int k = first; k < steps_; ++k)
+    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}};
+  if (first > 0) fill_zmp(static_cast<size_t>(std::max<long long>(0, std::llround(step_start(first) / dt_))));
 }
 
 void LipmPlanner::support_height(double t, double& z, double& v, double& a) const {
@@ -293,9 +381,50 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
   a = d * s * (60 + s * (-180 + 120 * s)) / (T * T);
 }
 
+// ZMP reference per tick from tick `from` on: ramps in double support, the support foot in single
+// support; beyond the last footstep, between the feet. Transitions follow a smoothstep (zero rate
+// at both ends): the ZMP reference is C1, so the LIPM starts and changes support without jerk
+// spikes. Online, only as far as the footsteps planned so far reach (filled_).
+void LipmPlanner::fill_zmp(size_t from) {
+  auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
+  auto smooth = [](double a) { return a * a * (3.0 - 2.0 * a); };
+  Eigen::Vector2d f[2] = {xy(foot_pos_[0]), xy(foot_pos_[1])};
+  int applied = 0;  // footsteps in f
+  size_t to = zmp_.size();
+  if (online_) to = std::min(to, static_cast<size_t>(std::llround((step_start(steps_) + settle_) / dt_)) + gains_.Gp.size() + 2);
+  for (size_t i = from; i < to; ++i) {
+    const double t = static_cast<double>(i) * dt_;
+    Eigen::Vector2d z;
+    if (t < initial_ds_) {
+      // From under the CoM (where the ZMP of the standing robot is) to the first support foot.
+      const double a = smooth(t / initial_ds_);
+      const Eigen::Vector2d start(com0_.x(), com0_.y());
+      z = start + a * (f[1 - plan_[0].foot] - start);
+    } else {
+      const int k = std::min(step_at(t), steps_);
+      for (; applied < k; ++applied) f[plan_[applied].foot] = xy(plan_[applied].pos);
+      if (k >= steps_) {
+        z = 0.5 * (f[0] + f[1]);
+      } else {
+        const double ts = time_in_step(t, k), tss = single_support(k);
+        const Eigen::Vector2d support = f[1 - plan_[k].foot];
+        if (ts < tss) {
+          z = support;
+        } else {
+          const double a = smooth((ts - tss) / plan_[k].double_support_time);
+          const Eigen::Vector2d next = k + 1 < steps_ ? xy(plan_[k].pos) : 0.5 * (support + xy(plan_[k].pos));
+          z = support + a * (next - support);
+        }
+      }
+    }
+    zmp_[i] = z;
+  }
+  filled_ = to;
+}
+
 Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
   if (i < 0) return Eigen::Vector2d(com0_.x(), com0_.y());  // standing before the plan
-  return zmp_[std::min(i, static_cast<long>(zmp_.size()) - 1)];
+  return zmp_[std::min(i, static_cast<long>(filled_) - 1)];
 }
 
 // One step of the preview servo from tick k to k + 1 (both axes).
@@ -376,6 +505,12 @@ void LipmPlanner::update(const Tick& tick) {
   const long k = static_cast<long>(tick.index) - delay_;
   const double t = tick.time - delay_time_;
   const int step = step_at(t);
+  if (online_ && !closed_ && step >= 0 && step < steps_ && step > sampled_step_) {
+    // A footstep begins: the command is sampled and the footsteps after it made again.
+    sampled_step_ = step;
+    sample_command();
+    replan_from(step + 1);
+  }
   const bool in_plan = step >= 0 && step < steps_;
   const double ts = in_plan ? time_in_step(t, step) : 0.0;
   const double tss = in_plan ? single_support(step) : 0.0;
@@ -569,7 +704,7 @@ void LipmPlanner::summarize(Summary& s) const {
     // The plan ends with the CoM over the final feet's mid-point; the base where it stood relative
     // to the CoM, turned by the plan's heading.
     Eigen::Vector3d last[2] = {foot_pos_[0], foot_pos_[1]};
-    for (const Footstep& f : plan_) last[f.foot] = f.pos;
+    for (int k = 0; k < steps_; ++k) last[plan_[k].foot] = plan_[k].pos;
     const Eigen::Vector3d mid0 = 0.5 * (foot_pos_[0] + foot_pos_[1]), mid = 0.5 * (last[0] + last[1]);
     const double h = 0.5 * (yaw_before_[steps_][0] + yaw_before_[steps_][1]);
     Eigen::Vector3d off = base0_ - com0_;
@@ -592,6 +727,7 @@ void LipmPlanner::summarize(Summary& s) const {
              "\", \"x\": " + Summary::number(f.pos[0]) + ", \"y\": " + Summary::number(f.pos[1]) +
              ", \"z\": " + Summary::number(f.pos[2]) + "}";
   s.set_json("planned_footsteps", steps + "]");
+  if (online_) s.set("walk_commands_limited", commands_limited_);
   if (contact_.connected()) {
     s.set("late_contacts", late_contacts_);
     s.set("late_contact_longest_wait_s", longest_wait_);

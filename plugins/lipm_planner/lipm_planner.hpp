@@ -71,9 +71,15 @@ class LipmPlanner : public Component {
   double time_in_step(double t, int k) const;
   double single_support(int k) const { return plan_[k].step_time - plan_[k].double_support_time; }
   void load_plan();  // configure: the plan file, or the straight line's timing
+  void fill_zmp(size_t from);
+  // Online (walk_command connected): the command sampled within its limits, and footsteps
+  // first .. first + preview_steps_ − 1 made from it (or the closing step when it says stop).
+  void sample_command();
+  void replan_from(int first);
 
   Input<RobotState> state_;
   Input<ContactWrenches> contact_;
+  Input<WalkCommand> command_;
   Output<CentroidalReference> com_ref_;
   Output<Support> support_;
   Output<SwingFootReference> swing_;
@@ -82,6 +88,9 @@ class LipmPlanner : public Component {
   // parameters
   std::string robot_file_, first_foot_, footsteps_file_;
   double max_reach_ = 0.6, max_turn_deg_ = 45, max_rise_ = 0.2;
+  // online
+  int max_steps_ = 400;
+  double max_speed_ = 0.35, max_side_speed_ = 0.15, max_yaw_rate_deg_ = 30, max_acceleration_ = 0.5;
   int steps_ = 6;
   double stride_ = 0.35, step_time_ = 0.7, ds_time_ = 0.14, initial_ds_ = 1.0, settle_ = 2.0;
   double lift_ = 0.12, touchdown_velocity_ = -0.1, landing_height_ = 0, preview_time_ = 1.6, qe_ = 1.0, r_ = 1e-6;
@@ -153,6 +162,17 @@ class LipmPlanner : public Component {
   // Each completed footstep's sole against its plan: ground-plane position and yaw errors.
   double fs_pos_max_ = 0, fs_pos_sum_ = 0, fs_yaw_max_ = 0, fs_yaw_sum_ = 0;
   int fs_count_ = 0;
+  // Online: the footsteps follow the ideal path of the feet's mid-point (x, y, yaw) the sampled
+  // commands integrate, mid_[j] before footstep j; lateral motion and turns are taken by the foot
+  // on their side (twice the step's share; the other foot closes to the standing width).
+  bool online_ = false, closed_ = false;
+  size_t filled_ = 0;                 // ZMP ticks filled
+  int sampled_step_ = -1, preview_steps_ = 0;
+  std::vector<Eigen::Vector3d> mid_;
+  Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();  // vx, vy, yaw rate in force (limited)
+  bool walk_ = false;
+  double half_width_ = 0.09;
+  long long commands_limited_ = 0;
   std::atomic<const char*> phase_text_{"not started"};
 };
 

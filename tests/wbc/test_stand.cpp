@@ -184,6 +184,27 @@ TEST(Walk, NoAllocationWhileSeekingTheGround) {
   EXPECT_EQ(*sum.raw("late_contacts"), "1");  // the pit's late contact happened in those ticks
 }
 
+TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
+  // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
+  // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
+  // ... 7 s) and the stop (t = 10.5 ... 13 s: the closing steps).
+  InProcessGraph turn("configs/graphs/walk_impedance.xml", [](GraphSpec& spec) {
+    for (auto& c : spec.components)
+      if (c.name == "planner") c.params["footsteps"].value = "configs/footsteps/turn90.xml";
+  });
+  Executor ex(turn.g, ExecutorOptions{});
+  ex.start();
+  EXPECT_EQ(allocations_while_ticking(ex, 900, 2000), 0) << "allocations in 2000 ticks of turn90";
+  ex.stop();
+  InProcessGraph command("configs/graphs/walk_command.xml");
+  Executor ec(command.g, ExecutorOptions{});
+  ec.start();
+  EXPECT_EQ(allocations_while_ticking(ec, 5000, 2000), 0) << "allocations in 2000 ticks of the command walk's turn";
+  EXPECT_EQ(allocations_while_ticking(ec, 3500, 2500), 0) << "allocations in 2500 ticks of the command walk's stop";
+  EXPECT_EQ(ec.stop_reason(), nullptr);
+  ec.stop();
+}
+
 TEST(Stand, NoAllocationInAControllerTick) {
   InProcessGraph w("configs/graphs/stand.xml");
   Executor ex(w.g, ExecutorOptions{});

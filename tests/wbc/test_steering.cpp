@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "support/test_util.hpp"
 #include "support/walk_log.hpp"
@@ -169,6 +171,55 @@ TEST(STEERING, StairsUpAndDownWithAndWithoutTheCompensator) {
   }
 }
 
+TEST(STEERING, WalksAVelocityCommandTimeline) {
+  // configs/graphs/walk_command.xml: footsteps made online from configs/commands/tour.xml
+  // (forward 0.25 m/s, a walking turn of 20°/s at 0.15 m/s, side steps of 0.1 m/s, stop). The
+  // planner samples the command at each footstep: footstep 0 takes the command at t = 0,
+  // footstep j > 0 the one at the start of step j − 1 (t = 1 + 0.7 (j − 1) s); the ideal path is
+  // those samples integrated, step by step, until the first that says stop.
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "command_" + kBackend,
+                         "--set sim.backend=" + kBackend, false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_EQ(summary_number(g.summary, "steps_completed"), summary_number(g.summary, "steps_planned"));
+  EXPECT_EQ(summary_number(g.summary, "walk_commands_limited"), 0);
+  EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02);
+  EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0);
+  struct Cmd {
+    double t, vx, vy, w;
+    bool walk;
+  };
+  const Cmd tour[] = {{0, 0.25, 0, 0, true}, {4, 0.15, 0, 20 * M_PI / 180, true}, {8, 0, 0.1, 0, true}, {11, 0, 0, 0, false}};
+  auto at = [&](double t) {
+    Cmd c = tour[0];
+    for (const Cmd& e : tour)
+      if (e.t <= t + 1e-9) c = e;
+    return c;
+  };
+  const double T = 0.7;
+  double x = 0.03, y = 0, th = 0;
+  int steps = 0;
+  for (int j = 0;; ++j) {
+    const Cmd c = at(j == 0 ? 0.0 : 1.0 + T * (j - 1));
+    if (!c.walk) break;
+    const double mid = th + 0.5 * c.w * T;
+    x += std::cos(mid) * c.vx * T - std::sin(mid) * c.vy * T;
+    y += std::sin(mid) * c.vx * T + std::cos(mid) * c.vy * T;
+    th += c.w * T;
+    ++steps;
+  }
+  EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), th * 180 / M_PI, 1e-6);
+  EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - th * 180 / M_PI), 0, 5.0);
+  // The pelvis stands 1.6 cm behind the CoM, which ends over the feet's mid-point.
+  EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 0), x, 0.05);
+  EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 1), y, 0.05);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i), 0.05);
+  std::printf("%s commands: %d walking steps, ideal end (%.3f, %.3f) %.1f°; base (%.3f, %.3f) %.1f°\n", kBackend.c_str(),
+              steps, x, y, th * 180 / M_PI, summary_number(g.summary, "base_final_pos", 0),
+              summary_number(g.summary, "base_final_pos", 1), summary_number(g.summary, "base_final_yaw_deg"));
+}
+
 #ifndef WBC_TEST_BULLET
 TEST(STEERING, APlanThatBreaksARuleIsRefusedBeforeAnythingRuns) {
   const auto dir = temp_dir("bad_plan");
@@ -185,6 +236,39 @@ TEST(STEERING, APlanThatBreaksARuleIsRefusedBeforeAnythingRuns) {
   r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_impedance.xml --quiet --set planner.footsteps=nope.xml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("footstep file 'nope.xml' not found (looked in"));
+}
+
+TEST(STEERING, CommandLimitsAreEnforcedAndBadTimelinesRefused) {
+  // 1 m/s asked: the planner walks at planner.max_speed, reached within planner.max_acceleration.
+  const auto dir = temp_dir("fast_commands");
+  write_file(dir / "fast.xml", "<commands>\n  <walk t=\"0\" vx=\"1.0\"/>\n  <stop t=\"3\"/>\n</commands>\n");
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "fast_command",
+                         "--set commands.file=" + (dir / "fast.xml").string() +
+                             " --set planner.max_speed=0.3 --set planner.max_acceleration=0.25",
+                         false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_GE(summary_number(g.summary, "walk_commands_limited"), 3);
+  // Samples at t = 0, 1, 1.7, 2.4 (stop at 3): 0.175, 0.3, 0.3, 0.3 m/s within 0.25 m/s² x 0.7 s
+  // steps, then 0.125 and 0 (the stop, braked), each for 0.7 s.
+  const double advance = 0.7 * (0.175 + 0.3 + 0.3 + 0.3 + 0.125);
+  EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 0), 0.03 + advance, 0.05);
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {"<commands>\n  <walk t=\"2\" vx=\"0.1\"/>\n  <walk t=\"1\"/>\n</commands>\n",
+            ":3: <walk> t = 1 s is not after the entry before (2 s)"},
+           {"<commands>\n  <walk t=\"0\" speed=\"0.1\"/>\n</commands>\n",
+            ":2: <walk> has no attribute 'speed' (attributes: t, vx, vy, yaw_rate_deg)"},
+           {"<commands>\n  <run t=\"0\"/>\n</commands>\n", ":2: unknown element <run> (allowed: walk, stop)"},
+           {"<commands>\n  <walk vx=\"0.1\"/>\n</commands>\n", ":2: <walk> needs attribute 't'"}}) {
+    write_file(dir / "bad.xml", text);
+    RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_command.xml --quiet --set commands.file=" +
+                              (dir / "bad.xml").string());
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_THAT(r.err, HasSubstr((dir / "bad.xml").string() + message)) << r.err;
+  }
+  RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_command.xml --quiet --set planner.footsteps=configs/footsteps/turn90.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("a footstep file and a connected walk_command exclude each other"));
 }
 
 TEST(STEERING, WithoutAPlanFileTheStraightWalkKeepsItsHeading) {

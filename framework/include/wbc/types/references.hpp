@@ -59,6 +59,14 @@ struct TaskSetStatus {
   std::array<std::array<double, 3>, 2> foot_pos{}, foot_vel{}, foot_rpy{}, foot_des{}, foot_des_vel{};
 };
 
+// A walking command for a planner that makes its footsteps online: velocities in the frame of
+// the robot's heading, sampled at each footstep. walk = false: stop (close the feet, stand).
+struct WalkCommand {
+  bool walk = false;
+  double vx = 0, vy = 0;  // m/s, forward and to the left
+  double yaw_rate = 0;    // rad/s, to the left
+};
+
 // The plan's footsteps, for displays (the live viewer's footprints): set when the plan is made.
 // Not logged (its length is the plan's); the summary's "planned_footsteps" lists the same.
 struct FootstepPlan {
@@ -148,6 +156,20 @@ struct wbc::PortTraits<wbc::TaskSetStatus> {
     for (int k = 0; k < 2; ++k)
       for (const auto* a : {&s.foot_pos[k], &s.foot_vel[k], &s.foot_rpy[k], &s.foot_des[k], &s.foot_des_vel[k]})
         for (double v : *a) *o++ = v;
+  }
+};
+
+template <>
+struct wbc::PortTraits<wbc::WalkCommand> {
+  static constexpr const char* name = "WalkCommand";
+  static void columns(const wbc::WalkCommand&, std::vector<std::string>& c) {
+    for (const char* n : {"walk", "vx", "vy", "yaw_rate"}) c.push_back(n);
+  }
+  static void write(const wbc::WalkCommand& w, double* o) {
+    o[0] = w.walk;
+    o[1] = w.vx;
+    o[2] = w.vy;
+    o[3] = w.yaw_rate;
   }
 };
 

@@ -1,0 +1,102 @@
+#include "command_timeline.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+#include "wbc/data_path.hpp"
+#include "wbc/error.hpp"
+#include "wbc/xml_error.hpp"
+
+namespace wbc::plugins {
+
+namespace {
+
+double number(const SourceLoc& at, const char* element, const char* name, const char* text, double min, double max) {
+  const std::string s(text);
+  double v = 0;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v))
+    throw ConfigError(at, std::string("<") + element + "> " + name + " expects a number, got '" + s + "'");
+  if (v < min || v > max)
+    throw ConfigError(at, std::string("<") + element + "> " + name + " = " + s + " is out of range [" +
+                              Summary::number(min) + ", " + Summary::number(max) + "]");
+  return v;
+}
+
+}  // namespace
+
+void CommandTimeline::declare(Interface& io) {
+  io.doc("Walking commands from a timeline file, for a planner that makes its footsteps online");
+  io.output("command", out_).doc("the walking command in force");
+  io.param("file", file_, "configs/commands/tour.xml").doc("command timeline (configs/commands/*.xml)");
+}
+
+void CommandTimeline::configure() {
+  const std::string path = find_data_file(file_);
+  if (path.empty())
+    throw ParamError("file", "command file '" + file_ + "' not found (looked in " + data_search_text(file_) + ")");
+  tinyxml2::XMLDocument doc;
+  try {
+    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+      throw ConfigError(SourceLoc{path, std::max(1, doc.ErrorLineNum()), ""},
+                        describe_xml_error(doc.ErrorName(), doc.ErrorStr()));
+    const tinyxml2::XMLElement* root = doc.RootElement();
+    if (!root || std::string(root->Name()) != "commands")
+      throw ConfigError(SourceLoc{path, root ? root->GetLineNum() : 1, ""}, "root element must be <commands>");
+    entries_.clear();
+    for (const auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const SourceLoc at{path, e->GetLineNum(), ""};
+      const std::string name = e->Name();
+      if (name != "walk" && name != "stop") throw ConfigError(at, "unknown element <" + name + "> (allowed: walk, stop)");
+      Entry en;
+      en.command.walk = name == "walk";
+      bool has_t = false;
+      for (auto* a = e->FirstAttribute(); a; a = a->Next()) {
+        const std::string attr = a->Name();
+        if (attr == "t") {
+          en.t = number(at, name.c_str(), "t", a->Value(), 0, 1e6);
+          has_t = true;
+        } else if (name == "walk" && attr == "vx") {
+          en.command.vx = number(at, "walk", "vx", a->Value(), -5, 5);
+        } else if (name == "walk" && attr == "vy") {
+          en.command.vy = number(at, "walk", "vy", a->Value(), -5, 5);
+        } else if (name == "walk" && attr == "yaw_rate_deg") {
+          en.command.yaw_rate = number(at, "walk", "yaw_rate_deg", a->Value(), -360, 360) * std::numbers::pi / 180.0;
+        } else {
+          throw ConfigError(at, "<" + name + "> has no attribute '" + attr + "' (attributes: " +
+                                    (name == "walk" ? "t, vx, vy, yaw_rate_deg" : "t") + ")");
+        }
+      }
+      if (!has_t) throw ConfigError(at, "<" + name + "> needs attribute 't'");
+      if (!entries_.empty() && en.t <= entries_.back().t)
+        throw ConfigError(at, "<" + name + "> t = " + Summary::number(en.t) + " s is not after the entry before (" +
+                                  Summary::number(entries_.back().t) + " s)");
+      entries_.push_back(en);
+    }
+    if (entries_.empty()) throw ConfigError(SourceLoc{path, root->GetLineNum(), ""}, "<commands> has no <walk> or <stop>");
+  } catch (const ConfigError& e) {
+    throw ParamError("file", e.what());
+  }
+}
+
+void CommandTimeline::start() {
+  // In force before the first tick, for a planner that samples the command when it starts.
+  next_ = 0;
+  *out_ = WalkCommand{};
+  while (next_ < entries_.size() && entries_[next_].t <= 0) *out_ = entries_[next_++].command;
+}
+
+void CommandTimeline::update(const Tick& tick) {
+  while (next_ < entries_.size() && entries_[next_].t <= tick.time + 1e-9) *out_ = entries_[next_++].command;
+}
+
+void CommandTimeline::summarize(Summary& s) const {
+  s.set("commands", static_cast<long long>(entries_.size()));
+  s.set("commands_played", static_cast<long long>(next_));
+}
+
+}  // namespace wbc::plugins
