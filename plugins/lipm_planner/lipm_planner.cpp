@@ -116,6 +116,8 @@ void LipmPlanner::load_plan() {
     mid_.assign(steps_ + 1, Eigen::Vector3d::Zero());
     preview_steps_ = static_cast<int>(std::ceil((preview_time_ + step_time_) / step_time_)) + 1;
     footsteps_out_->steps.reserve(steps_);
+    step_from_z_.reserve(steps_);  // so that a plan made in the loop (at the first walk) allocates nothing
+    height_keys_.reserve(4);
   } else if (footsteps_file_.empty()) {
     plan_.assign(steps_, Footstep{});
     for (int k = 0; k < steps_; ++k) {
@@ -468,12 +470,33 @@ Eigen::Vector2d LipmPlanner::zmp_reference(double t) const {
 }
 
 void LipmPlanner::start() {
-  // The plan and the preview pre-roll (~3 ms) from the initial state, before the loop starts.
-  make_plan(*state_);
+  // The plan and the preview pre-roll (~3 ms) from the initial state, before the loop starts;
+  // online, at the first command to walk (the robot stands until then).
+  started_ = false;
+  if (!online_ || command_->walk) {
+    make_plan(*state_);
+    started_ = true;
+  } else {
+    steps_ = 0;  // none made yet
+  }
 }
 
 void LipmPlanner::update(const Tick& tick) {
   const RobotState& s = *state_;
+  if (!started_) {
+    if (!command_->walk) {  // standing: the task set holds the CoM and both feet
+      com_ref_->valid = false;
+      support_->valid = false;
+      swing_->foot = -1;
+      phase_text_.store("standing, waiting for a walk command", std::memory_order_relaxed);
+      return;
+    }
+    // Walking from here: the plan from the robot as it stands now, its clock from this tick.
+    make_plan(s);
+    started_ = true;
+    delay_ = static_cast<long>(tick.index);
+    delay_time_ = static_cast<double>(delay_) * dt_;
+  }
   const bool sensing = contact_.connected() && contact_->valid;
   // Late contact. A seeking foot that touches (or has waited `max_wait`) ends its wait; the depth
   // where it was found is kept for the CoM height.
@@ -700,7 +723,7 @@ void LipmPlanner::update(const Tick& tick) {
 void LipmPlanner::summarize(Summary& s) const {
   s.set("steps_planned", steps_);
   s.set("steps_completed", steps_completed_);
-  if (!plan_.empty()) {
+  if (started_ && steps_ > 0) {
     // The plan ends with the CoM over the final feet's mid-point; the base where it stood relative
     // to the CoM, turned by the plan's heading.
     Eigen::Vector3d last[2] = {foot_pos_[0], foot_pos_[1]};

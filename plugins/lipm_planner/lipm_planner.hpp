@@ -165,7 +165,7 @@ class LipmPlanner : public Component {
   // Online: the footsteps follow the ideal path of the feet's mid-point (x, y, yaw) the sampled
   // commands integrate, mid_[j] before footstep j; lateral motion and turns are taken by the foot
   // on their side (twice the step's share; the other foot closes to the standing width).
-  bool online_ = false, closed_ = false;
+  bool online_ = false, closed_ = false, started_ = true;
   size_t filled_ = 0;                 // ZMP ticks filled
   int sampled_step_ = -1, preview_steps_ = 0;
   std::vector<Eigen::Vector3d> mid_;

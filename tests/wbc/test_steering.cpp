@@ -271,6 +271,29 @@ TEST(STEERING, CommandLimitsAreEnforcedAndBadTimelinesRefused) {
   EXPECT_THAT(r.err, HasSubstr("a footstep file and a connected walk_command exclude each other"));
 }
 
+TEST(STEERING, AWalkStartsFromStandingWhenItsFirstCommandComes) {
+  // tests/fixtures/commands/delayed_start.xml: standing until t = 2 s, then 0.2 m/s until the stop
+  // at 5 s. The plan starts at the first walk (its initial double support from then): footstep 0
+  // takes the command at 2 s, footstep j the one at 2 + 1 + 0.7 (j − 1) s.
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "delayed_command",
+                         "--set commands.file=tests/fixtures/commands/delayed_start.xml", true);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  int walking = 0;
+  for (int j = 0;; ++j) {
+    const double t = j == 0 ? 2.0 : 3.0 + 0.7 * (j - 1);
+    if (t >= 5.0) break;
+    ++walking;
+  }
+  EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 0), 0.03 - 0.016 + walking * 0.2 * 0.7, 0.05);
+  // Before 2 s the planner asks nothing (the task set holds the standing robot).
+  const Columns sup = read_csv((g.log / "planner.support.csv").string());
+  for (size_t i = 0; i < sup.at("time").size() && sup.at("time")[i] < 2.0; ++i)
+    ASSERT_EQ(sup.at("left_support")[i] + sup.at("right_support")[i], 2) << sup.at("time")[i];
+  const Columns st = read_csv((g.log / "sim.state.csv").string());
+  EXPECT_LT(std::fabs(st.at("base_x")[1990] - st.at("base_x")[0]), 0.005);  // stood still
+}
+
 TEST(STEERING, WithoutAPlanFileTheStraightWalkKeepsItsHeading) {
   GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "steer_straight", "", true);
   ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
