@@ -1,5 +1,5 @@
 # Every type that crosses a process boundary, compiled by fastddsgen at build time into wbc_idl.
-set(WBC_IDL_FILES RobotState.idl JointCommand.idl ControllerStatus.idl SimControl.idl)
+set(WBC_IDL_FILES RobotState.idl JointCommand.idl ControllerStatus.idl SimControl.idl WalkCommand.idl)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/wbc/msg)
 file(MAKE_DIRECTORY ${gen_dir})
 set(gen_sources)

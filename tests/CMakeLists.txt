@@ -93,7 +93,7 @@ gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 
 # Everything wbc_host may load at run time; the tests that start the host depend on all of it.
 add_custom_target(wbc_runtime)
-add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_render wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
+add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_walkctl wbc_render wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
   wbc_plugin_joint_pd wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner
   wbc_plugin_impedance_compensator wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics
   wbc_plugin_command_timeline)
@@ -113,6 +113,7 @@ function(wbc_host_test name)
     WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
     WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"
     WBC_TEST_SIMCTL="$<TARGET_FILE:wbc_simctl>"
+    WBC_TEST_WALKCTL="$<TARGET_FILE:wbc_walkctl>"
     WBC_TEST_RENDER="$<TARGET_FILE:wbc_render>")
   add_dependencies(${name} wbc_runtime)
   if(T_LOCK)

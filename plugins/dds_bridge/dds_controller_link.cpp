@@ -15,6 +15,7 @@ void DdsControllerLink::declare(Interface& io) {
   io.input("command", command_).doc("the command of the previous tick (from torque.command, delay 1)");
   io.input("support", support_).optional().doc("walking phase, for the controller status");
   io.input("qp", qp_).optional().doc("QP solution, for the controller status");
+  io.output("walk_command", walk_).doc("the last walking command a tool sent (PREFIX/walk_command, wbc_walkctl); stop before any");
   params_.declare(io);
   io.plant();  // waiting for the simulator is not control time (summary key control_tick_us)
 }
@@ -90,10 +91,22 @@ void DdsControllerLink::configure() {
   last_step_ = incoming_.step;
   *state_ = incoming_;
   command_msg_.tau().reserve(kMaxJoints);
+  take_walk_commands();  // one sent before this controller joined (kept for late joiners)
+}
+
+void DdsControllerLink::take_walk_commands() {
+  while (link_->take(walk_msg_, nanoseconds(0))) {
+    walk_->walk = walk_msg_.walk();
+    walk_->vx = walk_msg_.vx();
+    walk_->vy = walk_msg_.vy();
+    walk_->yaw_rate = walk_msg_.yaw_rate();
+    ++walk_commands_;
+  }
 }
 
 void DdsControllerLink::update(const Tick& tick) {
   if (sim_ended_) return;
+  take_walk_commands();
   if (tick.index > 0) {
     to_message(*command_, command_msg_);
     command_msg_.final_command(false);
@@ -158,7 +171,8 @@ void DdsControllerLink::summarize(Summary& s) const {
                         Summary::quote(params_.transport) + ", \"states_rejected\": {\"wrong_joint_count\": " +
                         n(wrong_size_) + ", \"not_finite\": " + n(not_finite_) + ", \"stale\": " + n(stale_) +
                         "}, \"states_skipped\": " + n(skipped_) + ", \"states_repeated\": " + n(repeated_) +
-                        ", \"commands_resent\": " + n(resent_) + ", \"simulator_lost\": " +
+                        ", \"commands_resent\": " + n(resent_) + ", \"walk_commands\": " + n(walk_commands_) +
+                        ", \"simulator_lost\": " +
                         (sim_lost_ ? "true" : "false") + "}");
 }
 

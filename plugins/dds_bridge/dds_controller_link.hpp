@@ -9,7 +9,8 @@
 // ended"). When this process ends its run first, its last command is marked final, and its summary
 // goes to the simulator process. While a tool has the simulator paused, there is no timeout.
 // A state that comes again, the same sample (the simulator re-sends it when its answer was lost),
-// is answered with the last command again.
+// is answered with the last command again. A tool's walking commands (wbc_walkctl) come out on
+// walk_command, taken at every tick and once the link has joined.
 
 #include <chrono>
 #include <memory>
@@ -43,6 +44,8 @@ class DdsControllerLink : public Component {
   Input<JointCommand> command_;
   Input<Support> support_;
   Input<QpSolution> qp_;
+  Output<WalkCommand> walk_;
+  void take_walk_commands();  // the last one sent wins; non-blocking
   LinkParams params_;
 
   std::unique_ptr<DdsLink> link_;
@@ -50,6 +53,8 @@ class DdsControllerLink : public Component {
   msg::JointCommand command_msg_;
   msg::ControllerStatus status_msg_;
   msg::SimControl control_msg_;
+  msg::WalkCommand walk_msg_;
+  long long walk_commands_ = 0;
   RobotState incoming_;
   std::uint64_t last_step_ = 0;
   std::chrono::steady_clock::time_point received_at_{};

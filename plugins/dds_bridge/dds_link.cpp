@@ -24,6 +24,7 @@
 #include "wbc/msg/JointCommandPubSubTypes.h"
 #include "wbc/msg/RobotStatePubSubTypes.h"
 #include "wbc/msg/SimControlPubSubTypes.h"
+#include "wbc/msg/WalkCommandPubSubTypes.h"
 
 namespace wbc::dds {
 
@@ -115,7 +116,7 @@ struct DdsLink::Impl {
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
-  Endpoint state, command, status, control, summary;
+  Endpoint state, command, status, control, summary, walk;
   bool spin_mode = false, spinning = false;
 
   ~Impl() {
@@ -223,6 +224,7 @@ DdsLink::DdsLink(const DdsSettings& s, Side side) : impl_(std::make_unique<Impl>
   make(m.status, status_type, "controller_status", ctrl, sim, true);
   make(m.control, fdds::TypeSupport(new msg::SimControlPubSubType()), "sim_control", !ctrl, !(side == Side::Tool), false);
   make(m.summary, status_type, "controller_summary", ctrl, sim, false);
+  make(m.walk, fdds::TypeSupport(new msg::WalkCommandPubSubType()), "walk_command", side == Side::Tool, ctrl, false);
 }
 
 DdsLink::~DdsLink() = default;
@@ -231,6 +233,7 @@ bool DdsLink::write(msg::RobotState& x) { return impl_->state.write(&x); }
 bool DdsLink::write(msg::JointCommand& x) { return impl_->command.write(&x); }
 bool DdsLink::write(msg::ControllerStatus& x) { return impl_->status.write(&x); }
 bool DdsLink::write(msg::SimControl& x) { return impl_->control.write(&x); }
+bool DdsLink::write(msg::WalkCommand& x) { return impl_->walk.write(&x); }
 
 bool DdsLink::write_summary(msg::ControllerStatus& x) { return impl_->summary.write(&x); }
 
@@ -245,6 +248,9 @@ bool DdsLink::take(msg::ControllerStatus& x, std::chrono::nanoseconds t) {
 }
 bool DdsLink::take(msg::SimControl& x, std::chrono::nanoseconds t) {
   return impl_->control.reader && impl_->control.take(&x, t, false);
+}
+bool DdsLink::take(msg::WalkCommand& x, std::chrono::nanoseconds t) {
+  return impl_->walk.reader && impl_->walk.take(&x, t, false);
 }
 bool DdsLink::take_summary(msg::ControllerStatus& x, std::chrono::nanoseconds t) {
   return impl_->summary.reader && impl_->summary.take(&x, t, false);
@@ -262,6 +268,13 @@ int DdsLink::matched_peers() const {
   return 0;
 }
 
+int DdsLink::matched_walk_readers() const {
+  if (!impl_->walk.writer) return 0;
+  fdds::PublicationMatchedStatus st;
+  impl_->walk.writer->get_publication_matched_status(st);
+  return st.current_count;
+}
+
 bool DdsLink::wait_for_peers(int n, std::chrono::nanoseconds timeout, const std::function<bool()>& give_up) const {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (matched_peers() < n) {
@@ -272,7 +285,7 @@ bool DdsLink::wait_for_peers(int n, std::chrono::nanoseconds timeout, const std:
 }
 
 void DdsLink::flush(std::chrono::nanoseconds timeout) {
-  for (Endpoint* e : {&impl_->state, &impl_->command, &impl_->status, &impl_->control, &impl_->summary})
+  for (Endpoint* e : {&impl_->state, &impl_->command, &impl_->status, &impl_->control, &impl_->summary, &impl_->walk})
     if (e->writer) e->writer->wait_for_acknowledgments(duration(timeout));
 }
 

@@ -14,10 +14,12 @@
 #include "wbc/msg/JointCommand.h"
 #include "wbc/msg/RobotState.h"
 #include "wbc/msg/SimControl.h"
+#include "wbc/msg/WalkCommand.h"
 
 namespace wbc::dds {
 
-// Tool: a process that only commands the simulator (pause, resume) on the control topic.
+// Tool: a process that only commands: the simulator on the control topic (pause, resume), the
+// controller's planner on the walk command topic (reliable, the last one kept for late joiners).
 enum class Side { Simulator, Controller, Tool };
 
 class DdsLink {
@@ -36,6 +38,7 @@ class DdsLink {
   bool write(msg::JointCommand& m);
   bool write(msg::ControllerStatus& m);
   bool write(msg::SimControl& m);
+  bool write(msg::WalkCommand& m);  // a tool
   // The controller's run summary (ControllerStatus with its summary keys), always reliable.
   bool write_summary(msg::ControllerStatus& m);
 
@@ -44,6 +47,7 @@ class DdsLink {
   bool take(msg::JointCommand& m, std::chrono::nanoseconds timeout);
   bool take(msg::ControllerStatus& m, std::chrono::nanoseconds timeout);
   bool take(msg::SimControl& m, std::chrono::nanoseconds timeout);
+  bool take(msg::WalkCommand& m, std::chrono::nanoseconds timeout);  // the controller
   bool take_summary(msg::ControllerStatus& m, std::chrono::nanoseconds timeout);
 
   // With settings.wait == Spin, takes poll while on (the lockstep is running) and block while off
@@ -52,6 +56,8 @@ class DdsLink {
 
   // Readers currently matched with this side's main writer (state, command; a tool's control).
   int matched_peers() const;
+  // A tool: controllers reading its walk commands.
+  int matched_walk_readers() const;
   // Waits until at least `n` are matched (true) or `timeout` passes (false). Best-effort samples
   // written before are lost to a reader that is not matched yet: the first write waits for it.
   // give_up, polled every 200 µs, ends the wait early (false), e.g. on an interrupt.

@@ -395,6 +395,42 @@ TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+TEST(Distributed, WalkCtlSteersTheControllerOverDds) {
+  // dist_controller_command.xml: the robot stands until wbc_walkctl's first command to walk, walks
+  // and turns by the commands sent over PREFIX/walk_command, and the run ends after --stop.
+  Pair p{temp_dir("dds_walkctl")};
+  p.sim = start_sim(p.dir, 63, "");
+  p.ctrl = std::make_unique<Process>(host_cmd("dist_controller_command.xml", "--set dds.domain=63 --realtime --progress"),
+                                     p.dir / "ctrl.txt", kRoot);
+  ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
+  const std::string walkctl = WBC_TEST_WALKCTL;
+  RunResult r = run_command(walkctl + " --vx 0.2 --domain 63");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::this_thread::sleep_for(3s);
+  r = run_command(walkctl + " --vx 0.1 --yaw-rate 0.3 --domain 63");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::this_thread::sleep_for(2s);
+  r = run_command(walkctl + " --stop --domain 63");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(p.ended_cleanly());
+  const std::string s = p.sim_summary();
+  EXPECT_THAT(s, HasSubstr("\"success\": true"));
+  EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_GT(summary_number(s, "steps_completed"), 3);
+  EXPECT_EQ(summary_number(s, "steps_completed"), summary_number(s, "steps_planned"));
+  EXPECT_GT(summary_number(s, "base_final_pos", 0), 0.3);    // walked
+  EXPECT_GT(summary_number(s, "base_final_yaw_deg"), 10.0);  // and turned left
+  // Bad usage: one line, exit 2.
+  r = run_command(walkctl + " --vx fast");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("wbc_walkctl: --vx expects a number, got 'fast'"));
+  r = run_command(walkctl + " --stop --vx 0.1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--stop takes no --vx, --vy or --yaw-rate"));
+  r = run_command(walkctl + " --vx 0.1 --domain 500");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   Pair p{temp_dir("dds_kill_ctrl")};
   // The host's first progress line comes 2 s after start: at real time, mid-walk (first steps).
