@@ -298,12 +298,11 @@ void LipmPlanner::sample_command() {
 
 void LipmPlanner::replan_from(int first) {
   const double T = step_time_, turn_max = max_turn_deg_ * M_PI / 180.0;
-  // The other foot's planned pose before footstep j.
+  // The other foot's planned pose before footstep j: the footstep before (the feet alternate), or
+  // where it stands.
   auto other = [&](int j, Eigen::Vector2d& p, double& yaw) {
     const int o = 1 - plan_[j].foot;
-    int i = j - 1;
-    while (i >= 0 && plan_[i].foot != o) --i;
-    p = i >= 0 ? Eigen::Vector2d(plan_[i].pos.head<2>()) : Eigen::Vector2d(foot_pos_[o].head<2>());
+    p = j > 0 ? Eigen::Vector2d(plan_[j - 1].pos.head<2>()) : Eigen::Vector2d(foot_pos_[o].head<2>());
     yaw = yaw0_[o] + yaw_before_[j][o];
   };
   // Footstep j beside the ideal mid-point after it, mid_[j + 1] (standing half-width to its side,

@@ -96,6 +96,30 @@ TEST(STEERING, SideStepsBackwardsAndACurve) {
   }
 }
 
+TEST(STEERING, StepsOfTheirOwnTimingLandWhenPlanned) {
+  // tests/fixtures/footsteps/mixed_timing.xml: 0.7, 0.9, 0.9, 0.6, 0.6, 0.7 s steps (double
+  // support 0.14, 0.2, 0.2, 0.12, 0.12, 0.14 s) after the 1 s initial double support: each
+  // touchdown planned at its step's start plus its single support.
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "mixed_timing_" + kBackend,
+                         "--set sim.backend=" + kBackend + " --set planner.footsteps=tests/fixtures/footsteps/mixed_timing.xml",
+                         false);
+  expect_on_plan(g, "mixed_timing");
+  const double step[] = {0.7, 0.9, 0.9, 0.6, 0.6, 0.7}, ds[] = {0.14, 0.2, 0.2, 0.12, 0.12, 0.14};
+  double start = 1.0;
+  size_t p = 0;
+  for (int k = 0; k < 6; ++k) {
+    p = g.summary.find("\"planned_time_s\": ", p);
+    ASSERT_NE(p, std::string::npos) << k;
+    const double planned = std::strtod(g.summary.c_str() + p + 18, nullptr);
+    const double contact = std::strtod(g.summary.c_str() + g.summary.find("\"contact_time_s\": ", p) + 18, nullptr);
+    EXPECT_NEAR(planned, start + step[k] - ds[k], 1.5e-3) << k;
+    EXPECT_NEAR(contact, planned, 0.03) << k;
+    start += step[k];
+    ++p;
+  }
+  EXPECT_NEAR(summary_number(g.summary, "sim_time_s"), start + 2.0, 2e-3);  // then settle_time
+}
+
 TEST(STEERING, AWiderGait) {
   // The cases: stride 0.45 m at 0.7 s, 0.5 s steps with 0.1 s double support, 0.2 m
   // backwards (the straight line); side steps of 0.15 m and a walking turn of 20° per step
