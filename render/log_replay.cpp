@@ -111,7 +111,8 @@ LogReplay read_log(const std::string& dir) {
     if (s.contains("planned_footsteps"))
       for (const auto& f : s.at("planned_footsteps"))
         r.footsteps.push_back({f.at("foot").get<std::string>() == "left" ? 0 : 1, f.at("x").get<double>(),
-                               f.at("y").get<double>(), f.at("z").get<double>()});
+                               f.at("y").get<double>(), f.at("z").get<double>(),
+                               f.value("yaw_deg", 0.0) * M_PI / 180.0});  // logs before plans turned: 0
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(summary_file + ": \"world\" or \"planned_footsteps\": " + e.what());
   }

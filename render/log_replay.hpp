@@ -27,6 +27,7 @@ struct LogReplay {
   struct Footstep {
     int foot = 0;  // 0 left, 1 right
     double x = 0, y = 0, z = 0;
+    double yaw = 0;  // rad
   };
   std::vector<Footstep> footsteps;              // the plan's, from the summary (when a planner ran)
   bool has_support = false;                     // planner.support.csv was logged

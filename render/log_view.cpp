@@ -109,7 +109,8 @@ void LogView::add_overlays(int row) {
   for (const auto& f : log_.footsteps)
     if (mjvGeom* b = new_geom(scn_)) {
       const mjtNum size[3] = {sole_half_[f.foot][0], sole_half_[f.foot][1], 0.001}, pos[3] = {f.x, f.y, f.z + 0.002};
-      mjv_initGeom(b, mjGEOM_BOX, size, pos, nullptr, f.foot == 0 ? kLeft : kRight);
+      const mjtNum c = std::cos(f.yaw), s = std::sin(f.yaw), mat[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+      mjv_initGeom(b, mjGEOM_BOX, size, pos, mat, f.foot == 0 ? kLeft : kRight);
       b->category = mjCAT_DECOR;
     }
   const mjtNum* com = d_->subtree_com + 3;  // the base's subtree: the whole robot

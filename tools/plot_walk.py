@@ -1,10 +1,14 @@
 #!/usr/bin/python3
 """Walking overview from a wbc_host --log directory: CoM and ZMP (reference and measured), foot
-heights (desired and actual), vertical foot forces, with the support phases shaded.
+heights (desired and actual), vertical foot forces, with the support phases shaded. With --map,
+the footprints from above instead: the plan's (outlines, from the log's summary.json) against the
+walked ones (filled: each sole 0.15 s after its touchdown, from tasks.status), with the CoM path.
 
-    /usr/bin/python3 tools/plot_walk.py LOG_DIR [-o walk.png]
+    /usr/bin/python3 tools/plot_walk.py LOG_DIR [-o walk.png] [--map]
 """
 import argparse
+import json
+import math
 import os
 import sys
 
@@ -24,11 +28,70 @@ def find(log, suffix):
     sys.exit(f"plot_walk: no *{suffix} in {log} (run wbc_host with --log {log})")
 
 
+SOLE = (0.20, 0.10)  # the sole's footprint (x, y), m: configs/robots/humanoid28.xml's contact points
+COLOURS = {"left": "tab:blue", "right": "tab:red"}
+
+
+def footprint(ax, x, y, yaw, foot, planned):
+    from matplotlib.patches import Polygon
+
+    c, s = math.cos(yaw), math.sin(yaw)
+    corners = [(x + c * dx - s * dy, y + s * dx + c * dy)
+               for dx, dy in ((SOLE[0] / 2, SOLE[1] / 2), (-SOLE[0] / 2, SOLE[1] / 2), (-SOLE[0] / 2, -SOLE[1] / 2),
+                              (SOLE[0] / 2, -SOLE[1] / 2))]
+    if planned:
+        ax.add_patch(Polygon(corners, closed=True, fill=False, ls="--", lw=1.0, ec=COLOURS[foot]))
+    else:
+        ax.add_patch(Polygon(corners, closed=True, fc=COLOURS[foot], alpha=0.35, ec="none"))
+
+
+def footprint_map(log, out):
+    path = os.path.join(log, "summary.json")
+    if not os.path.exists(path):
+        sys.exit(f"plot_walk: no summary.json in {log} (run wbc_host with --log {log})")
+    summary = json.load(open(path))
+    st = read(find(log, "tasks.status.csv"))
+    t = st["time"]
+    fig, ax = plt.subplots(figsize=(9, 8))
+    for f in summary.get("planned_footsteps", []):
+        footprint(ax, f["x"], f["y"], math.radians(f.get("yaw_deg", 0.0)), f["foot"], True)
+    for land in summary.get("landings", []):
+        if land.get("contact_time_s") is None:
+            continue
+        i = min(range(len(t)), key=lambda k: abs(t[k] - (land["contact_time_s"] + 0.15)))
+        foot = land["foot"]
+        footprint(ax, st[foot + "_x"][i], st[foot + "_y"][i], st[foot + "_yaw"][i], foot, False)
+    ax.plot(st["com_x"], st["com_y"], "k", lw=0.8, label="CoM")
+    ax.plot([], [], "--", color="gray", label="planned footprints")
+    ax.plot([], [], "s", color="gray", alpha=0.4, label="walked (0.15 s after touchdown)")
+    err = summary.get("footstep_error", {})
+    title = f"footprints from above: {os.path.basename(os.path.abspath(log))}"
+    if err:
+        title += (f"\nfootstep error max {1000 * err['position_max_m']:.1f} mm, {err['yaw_max_deg']:.2f}°"
+                  f" ({err.get('steps', 0)} steps); {summary.get('backend', '')}")
+    ax.set_title(title)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.margins(0.1)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    print(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("log")
-    ap.add_argument("-o", "--output", default=None, help="PNG file (default LOG/walk_overview.png)")
+    ap.add_argument("-o", "--output", default=None,
+                    help="PNG file (default LOG/walk_overview.png, with --map LOG/footprints.png)")
+    ap.add_argument("--map", action="store_true", help="the footprints from above, planned and walked")
     a = ap.parse_args()
+    if a.map:
+        footprint_map(a.log, a.output or os.path.join(a.log, "footprints.png"))
+        return
     ref = read(find(a.log, ".com_ref.csv"))
     sup = read(find(a.log, ".support.csv"))
     st = read(find(a.log, "tasks.status.csv"))

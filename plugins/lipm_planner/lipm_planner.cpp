@@ -270,7 +270,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
   }
   footsteps_out_->steps.resize(steps_);
   for (int k = 0; k < steps_; ++k)
-    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}};
+    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}, plan_[k].yaw};
   fill_zmp(0);
   lipm_x_ << com0_.x(), 0, 0;
   lipm_y_ << com0_.y(), 0, 0;
@@ -362,7 +362,7 @@ void LipmPlanner::replan_from(int first) {
   if (closed_) end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
   footsteps_out_->steps.resize(steps_);
   for (int k = first; k < steps_; ++k)
-    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}};
+    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}, plan_[k].yaw};
   if (first > 0) fill_zmp(static_cast<size_t>(std::max<long long>(0, std::llround(step_start(first) / dt_))));
 }
 
@@ -747,7 +747,7 @@ void LipmPlanner::summarize(Summary& s) const {
   for (const auto& f : footsteps_out_->steps)
     steps += (steps.size() > 1 ? ", " : "") + std::string("{\"foot\": \"") + (f.foot == 0 ? "left" : "right") +
              "\", \"x\": " + Summary::number(f.pos[0]) + ", \"y\": " + Summary::number(f.pos[1]) +
-             ", \"z\": " + Summary::number(f.pos[2]) + "}";
+             ", \"z\": " + Summary::number(f.pos[2]) + ", \"yaw_deg\": " + Summary::number(f.yaw * 180.0 / M_PI) + "}";
   s.set_json("planned_footsteps", steps + "]");
   if (online_) s.set("walk_commands_limited", commands_limited_);
   if (contact_.connected()) {

@@ -193,7 +193,7 @@ void Viewer::start() {
   shared_->live.has_support = support_.connected();
   if (!footsteps_.connected()) return;
   shared_->footsteps.clear();
-  for (const auto& f : footsteps_->steps) shared_->footsteps.push_back({f.foot, f.pos[0], f.pos[1], f.pos[2]});
+  for (const auto& f : footsteps_->steps) shared_->footsteps.push_back({f.foot, f.pos[0], f.pos[1], f.pos[2], f.yaw});
   shared_->new_footsteps = true;
 }
 

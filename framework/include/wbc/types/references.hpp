@@ -73,6 +73,7 @@ struct FootstepPlan {
   struct Step {
     int foot = 0;                     // 0 left, 1 right
     std::array<double, 3> pos{};      // sole centre target, world
+    double yaw = 0;                   // rad
   };
   std::vector<Step> steps;
 };
