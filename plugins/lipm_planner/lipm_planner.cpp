@@ -234,6 +234,11 @@ void LipmPlanner::make_plan(const RobotState& s) {
     steps_ = 0;
     step_from_z_.assign(plan_.size(), ground_z_);
     sample_command();
+    // The foot on the side the walk first moves to steps first (a side step or a turn to the
+    // right: the right foot); straight ahead or back, planner.first_foot.
+    const double side = cmd_.y() != 0 ? cmd_.y() : cmd_.z();
+    const int first = side > 0 ? 0 : side < 0 ? 1 : first_;
+    for (size_t k = 0; k < plan_.size(); ++k) plan_[k].foot = static_cast<int>((first + k) % 2);
     replan_from(0);
   } else if (footsteps_file_.empty()) {
     plan_ = straight_line_footsteps(start, steps_, stride_, first_, ground_z_, step_time_, ds_time_);
@@ -352,7 +357,7 @@ void LipmPlanner::replan_from(int first) {
       next = j + 1;
       Eigen::Vector2d po;
       double yo;
-      other(j + 1 < max_steps_ ? j + 1 : j, po, yo);
+      other(j, po, yo);  // the foot that would close next: where it stands
       const Eigen::Vector2d home = m.head<2>() - Eigen::Vector2d(-std::sin(m.z()), std::cos(m.z())) * side;
       if ((po - home).norm() < 0.01 && std::fabs(std::remainder(yo - m.z(), 2 * M_PI)) < M_PI / 180) break;
     }

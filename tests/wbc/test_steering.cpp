@@ -318,6 +318,22 @@ TEST(STEERING, AWalkStartsFromStandingWhenItsFirstCommandComes) {
   EXPECT_LT(std::fabs(st.at("base_x")[1990] - st.at("base_x")[0]), 0.005);  // stood still
 }
 
+TEST(STEERING, TheFootOnTheSideOfTheFirstMotionStepsFirst) {
+  // tests/fixtures/commands/right.xml: side steps to the right, then a turn to the right: the right
+  // foot leads (planner.first_foot is left). The turn is sampled at 5 footsteps (t = 3.1 ... 5.9 s):
+  // 5 x 0.7 s x −20°/s.
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "right_command",
+                         "--set commands.file=tests/fixtures/commands/right.xml", false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_THAT(g.summary, HasSubstr("\"planned_footsteps\": [{\"foot\": \"right\""));
+  EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), -70, 1e-6);
+  EXPECT_NEAR(summary_number(g.summary, "base_final_yaw_deg"), -70, 3.0);
+  EXPECT_LT(summary_number(g.summary, "base_final_pos", 1), -0.2);  // went right
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i), 0.05);
+}
+
 TEST(STEERING, WithoutAPlanFileTheStraightWalkKeepsItsHeading) {
   GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "steer_straight", "", true);
   ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
