@@ -3,7 +3,6 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -23,18 +22,6 @@ struct Attr {
 constexpr Attr kAttrs[] = {{"x", -1e3, 1e3, "m"},        {"y", -1e3, 1e3, "m"},
                            {"z", -1, 5, "m"},            {"yaw_deg", -1e4, 1e4, "deg"},
                            {"step_time", 0.2, 5, "s"},   {"double_support_time", 0.01, 4, "s"}};
-
-double number(const SourceLoc& at, const Attr& a, const char* text) {
-  const std::string s(text);
-  double v = 0;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v))
-    throw ConfigError(at, std::string("<step> ") + a.name + " expects a number, got '" + s + "'");
-  if (v < a.min || v > a.max)
-    throw ConfigError(at, std::string("<step> ") + a.name + " = " + s + " is out of range [" + Summary::number(a.min) +
-                              ", " + Summary::number(a.max) + "] " + a.unit);
-  return v;
-}
 
 }  // namespace
 
@@ -79,7 +66,7 @@ std::vector<Footstep> load_footstep_file(const std::string& path, double default
         for (const Attr& k : kAttrs) list += std::string(", ") + k.name;
         throw ConfigError(at, "<step> has no attribute '" + name + "' (attributes: " + list + ")");
       }
-      const double v = number(at, *spec, a->Value());
+      const double v = xml_number(at, std::string("<step> ") + spec->name, a->Value(), spec->min, spec->max, spec->unit);
       if (name == "x") f.pos.x() = v, has_x = true;
       else if (name == "y") f.pos.y() = v, has_y = true;
       else if (name == "z") f.pos.z() = v;

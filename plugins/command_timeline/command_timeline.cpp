@@ -3,7 +3,6 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -12,22 +11,6 @@
 #include "wbc/xml_error.hpp"
 
 namespace wbc::plugins {
-
-namespace {
-
-double number(const SourceLoc& at, const char* element, const char* name, const char* text, double min, double max) {
-  const std::string s(text);
-  double v = 0;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v))
-    throw ConfigError(at, std::string("<") + element + "> " + name + " expects a number, got '" + s + "'");
-  if (v < min || v > max)
-    throw ConfigError(at, std::string("<") + element + "> " + name + " = " + s + " is out of range [" +
-                              Summary::number(min) + ", " + Summary::number(max) + "]");
-  return v;
-}
-
-}  // namespace
 
 void CommandTimeline::declare(Interface& io) {
   io.doc("Walking commands from a timeline file, for a planner that makes its footsteps online");
@@ -58,14 +41,14 @@ void CommandTimeline::configure() {
       for (auto* a = e->FirstAttribute(); a; a = a->Next()) {
         const std::string attr = a->Name();
         if (attr == "t") {
-          en.t = number(at, name.c_str(), "t", a->Value(), 0, 1e6);
+          en.t = xml_number(at, "<" + name + "> t", a->Value(), 0, 1e6);
           has_t = true;
         } else if (name == "walk" && attr == "vx") {
-          en.command.vx = number(at, "walk", "vx", a->Value(), -5, 5);
+          en.command.vx = xml_number(at, "<walk> vx", a->Value(), -5, 5);
         } else if (name == "walk" && attr == "vy") {
-          en.command.vy = number(at, "walk", "vy", a->Value(), -5, 5);
+          en.command.vy = xml_number(at, "<walk> vy", a->Value(), -5, 5);
         } else if (name == "walk" && attr == "yaw_rate_deg") {
-          en.command.yaw_rate = number(at, "walk", "yaw_rate_deg", a->Value(), -360, 360) * std::numbers::pi / 180.0;
+          en.command.yaw_rate = xml_number(at, "<walk> yaw_rate_deg", a->Value(), -360, 360) * std::numbers::pi / 180.0;
         } else {
           throw ConfigError(at, "<" + name + "> has no attribute '" + attr + "' (attributes: " +
                                     (name == "walk" ? "t, vx, vy, yaw_rate_deg" : "t") + ")");

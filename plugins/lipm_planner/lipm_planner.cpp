@@ -211,10 +211,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
   forward_kinematics(model_, *data_, q_);
   com0_ = data_->com;
   base0_ = Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]);
-  {
-    const auto& q = s.base_quat;  // w, x, y, z
-    heading0_ = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
-  }
+  heading0_ = quat_yaw(s.base_quat);
   Footstep start[2];
   for (int k = 0; k < 2; ++k) {
     foot_pos_[k] = sole_position(k);
@@ -245,11 +242,8 @@ void LipmPlanner::make_plan(const RobotState& s) {
   }
   // Each foot's yaw from its start, unwrapped step by step (a plan may turn all the way round).
   yaw_before_[0] = {0.0, 0.0};
-  for (int k = 0; k < steps_; ++k) {
-    const int f = plan_[k].foot;
-    yaw_before_[k + 1] = yaw_before_[k];
-    yaw_before_[k + 1][f] += std::remainder(plan_[k].yaw - (yaw0_[f] + yaw_before_[k][f]), 2 * M_PI);
-  }
+  if (!online_)  // online, replan_from did it as it made them
+    for (int k = 0; k < steps_; ++k) unwrap_yaw(k);
   // The support height's keys, from the standing feet.
   height_keys_.clear();
   height_keys_.push_back({0.0, ground_z_});
@@ -273,9 +267,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
     }
     zf[f] = to;
   }
-  footsteps_out_->steps.resize(steps_);
-  for (int k = 0; k < steps_; ++k)
-    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}, plan_[k].yaw};
+  if (!online_) publish_footsteps(0);  // online, replan_from did
   fill_zmp(0);
   lipm_x_ << com0_.x(), 0, 0;
   lipm_y_ << com0_.y(), 0, 0;
@@ -285,6 +277,18 @@ void LipmPlanner::make_plan(const RobotState& s) {
   const long pre = static_cast<long>(gains_.Gp.size());
   for (long k = -pre; k < 0; ++k) preview_step(k);
   end_tick_ = online_ && !closed_ ? std::numeric_limits<long long>::max() : std::llround((step_start(steps_) + settle_) / dt_);
+}
+
+void LipmPlanner::unwrap_yaw(int j) {
+  const int f = plan_[j].foot;
+  yaw_before_[j + 1] = yaw_before_[j];
+  yaw_before_[j + 1][f] += std::remainder(plan_[j].yaw - (yaw0_[f] + yaw_before_[j][f]), 2 * M_PI);
+}
+
+void LipmPlanner::publish_footsteps(int first) {
+  footsteps_out_->steps.resize(steps_);  // online within the capacity reserved at configure
+  for (int k = first; k < steps_; ++k)
+    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}, plan_[k].yaw};
 }
 
 void LipmPlanner::sample_command() {
@@ -329,8 +333,7 @@ void LipmPlanner::replan_from(int first) {
     s.pos = Eigen::Vector3d(p.x(), p.y(), ground_z_);
     s.yaw = yaw;
     mid_[j + 1] = n;
-    yaw_before_[j + 1] = yaw_before_[j];
-    yaw_before_[j + 1][s.foot] += std::remainder(s.yaw - (yaw0_[s.foot] + yaw_before_[j][s.foot]), 2 * M_PI);
+    unwrap_yaw(j);
   };
   int next = first;
   if (walk_) {
@@ -352,8 +355,7 @@ void LipmPlanner::replan_from(int first) {
       s.pos = Eigen::Vector3d(m.x() - std::sin(m.z()) * side, m.y() + std::cos(m.z()) * side, ground_z_);
       s.yaw = m.z();
       mid_[j + 1] = m;
-      yaw_before_[j + 1] = yaw_before_[j];
-      yaw_before_[j + 1][s.foot] += std::remainder(s.yaw - (yaw0_[s.foot] + yaw_before_[j][s.foot]), 2 * M_PI);
+      unwrap_yaw(j);
       next = j + 1;
       Eigen::Vector2d po;
       double yo;
@@ -365,9 +367,7 @@ void LipmPlanner::replan_from(int first) {
   }
   steps_ = next;  // the footsteps the ZMP reference may use
   if (closed_) end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
-  footsteps_out_->steps.resize(steps_);
-  for (int k = first; k < steps_; ++k)
-    footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}, plan_[k].yaw};
+  publish_footsteps(first);
   if (first > 0) fill_zmp(static_cast<size_t>(std::max<long long>(0, std::llround(step_start(first) / dt_))));
 }
 
@@ -397,7 +397,10 @@ void LipmPlanner::fill_zmp(size_t from) {
   Eigen::Vector2d f[2] = {xy(foot_pos_[0]), xy(foot_pos_[1])};
   int applied = 0;  // footsteps in f
   size_t to = zmp_.size();
-  if (online_) to = std::min(to, static_cast<size_t>(std::llround((step_start(steps_) + settle_) / dt_)) + gains_.Gp.size() + 2);
+  // Online, as far as the preview can look from the last step start (the settle only once closed).
+  if (online_)
+    to = std::min(to, static_cast<size_t>(std::llround((step_start(steps_) + (closed_ ? settle_ : 0.0)) / dt_)) +
+                          gains_.Gp.size() + 2);
   for (size_t i = from; i < to; ++i) {
     const double t = static_cast<double>(i) * dt_;
     Eigen::Vector2d z;
@@ -580,17 +583,11 @@ void LipmPlanner::update(const Tick& tick) {
   const Eigen::Vector2d pk = zmp_at(k);
   CentroidalReference& r = *com_ref_;
   r.valid = true;
-  if (height_keys_.size() > 1) {  // known footstep heights: the CoM keeps its height above them
-    double hz, hv, ha;
-    support_height(t, hz, hv, ha);
-    r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + (hz - ground_z_) + com_off_};
-    r.com_vel = {lipm_x_[1], lipm_y_[1], hv + com_off_vel_};
-    r.com_acc = {lipm_x_[2], lipm_y_[2], ha + com_off_acc_};
-  } else {
-    r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + com_off_};
-    r.com_vel = {lipm_x_[1], lipm_y_[1], com_off_vel_};
-    r.com_acc = {lipm_x_[2], lipm_y_[2], com_off_acc_};
-  }
+  double hz, hv, ha;  // the CoM keeps its height above the support (known footstep heights)
+  support_height(t, hz, hv, ha);
+  r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + (hz - ground_z_) + com_off_};
+  r.com_vel = {lipm_x_[1], lipm_y_[1], hv + com_off_vel_};
+  r.com_acc = {lipm_x_[2], lipm_y_[2], ha + com_off_acc_};
   r.zmp = {pk.x(), pk.y(), ground_z_};
   preview_step(k);
 

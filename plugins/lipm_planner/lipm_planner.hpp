@@ -76,6 +76,8 @@ class LipmPlanner : public Component {
   // first .. first + preview_steps_ − 1 made from it (or the closing step when it says stop).
   void sample_command();
   void replan_from(int first);
+  void unwrap_yaw(int j);             // yaw_before_[j + 1] from footstep j
+  void publish_footsteps(int first);  // footstep_plan from footstep first on
 
   Input<RobotState> state_;
   Input<ContactWrenches> contact_;

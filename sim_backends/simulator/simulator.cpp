@@ -194,11 +194,7 @@ void Simulator::summarize(Summary& s) const {
   s.set("peak_foot_force_z_n", std::vector<std::pair<std::string, double>>{{"left", peak_fz_[0]},
                                                                            {"right", peak_fz_[1]}});
   s.set("base_final_pos", std::vector<double>{state_->base_pos[0], state_->base_pos[1], state_->base_pos[2]});
-  {  // the pelvis's heading at the end: the yaw of its x axis in the ground plane
-    const auto& q = state_->base_quat;  // w, x, y, z
-    const double yaw = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
-    s.set("base_final_yaw_deg", yaw * 180.0 / M_PI);
-  }
+  s.set("base_final_yaw_deg", quat_yaw(state_->base_quat) * 180.0 / M_PI);  // the pelvis's heading
   s.set("sim_substeps", substeps_);
   s.set("rejected_commands", rejected_commands_);
   // The world as simulated (the scene after its sim.scene.* overrides), so that a log directory

@@ -11,6 +11,7 @@
 // world frame, torque about the sole centre.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,6 +26,12 @@ struct Wrench {
   std::array<double, 3> force{};
   std::array<double, 3> torque{};
 };
+
+// The yaw (about the world z axis) of a quaternion (w, x, y, z): where its x axis points in the
+// ground plane.
+inline double quat_yaw(const std::array<double, 4>& q) {
+  return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+}
 
 struct RobotState {
   std::uint64_t step = 0;  // control tick index k
