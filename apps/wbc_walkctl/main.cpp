@@ -1,7 +1,9 @@
 // wbc_walkctl: sends a walking command to a distributed run's controller over DDS
 // (PREFIX/walk_command; dist_controller_command.xml walks by it).
-//   wbc_walkctl [--vx M/S] [--vy M/S] [--yaw-rate RAD/S] [--stop] [--domain N] [--transport udp|shm]
-//               [--prefix P]
+//   wbc_walkctl [--vx M/S] [--vy M/S] [--yaw-rate RAD/S] [--stop | --end] [--domain N]
+//               [--transport udp|shm] [--prefix P]
+// --stop: close the feet and stand (a later command walks again); --end: stop, and the run ends
+// once the robot stands.
 // Waits until a controller reads the topic (10 s), sends the command reliably (the last one is kept
 // for a controller that joins later), waits for its acknowledgement and exits 0; exit 2 on bad
 // usage, 1 when no controller is there.
@@ -17,8 +19,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: wbc_walkctl [--vx M/S] [--vy M/S] [--yaw-rate RAD/S] [--stop] [--domain N] [--transport udp|shm] "
-    "[--prefix P]";
+    "usage: wbc_walkctl [--vx M/S] [--vy M/S] [--yaw-rate RAD/S] [--stop | --end] [--domain N] "
+    "[--transport udp|shm] [--prefix P]";
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "wbc_walkctl: %s\n%s\n", why.c_str(), kUsage);
@@ -39,11 +41,11 @@ int main(int argc, char** argv) {
   using namespace wbc;
   dds::DdsSettings s;
   double vx = 0, vy = 0, yaw_rate = 0;
-  bool stop = false, moving = false;
+  bool stop = false, end = false, moving = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--stop") {
-      stop = true;
+    if (a == "--stop" || a == "--end") {
+      (a == "--stop" ? stop : end) = true;
       continue;
     }
     if (a == "--help" || a == "-h") {
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
       return usage("unknown option " + a);
     }
   }
-  if (stop && moving) return usage("--stop takes no --vx, --vy or --yaw-rate");
+  if (stop && end) return usage("--stop and --end exclude each other (--end stops too)");
+  if ((stop || end) && moving) return usage(std::string(stop ? "--stop" : "--end") + " takes no --vx, --vy or --yaw-rate");
   if (std::string err = s.check(); !err.empty()) return usage("--domain: " + err);
   try {
     dds::DdsLink link(s, dds::Side::Tool);
@@ -83,7 +86,8 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     msg::WalkCommand c;
-    c.walk(!stop);
+    c.walk(!stop && !end);
+    c.end_run(end);
     c.vx(vx);
     c.vy(vy);
     c.yaw_rate(yaw_rate);

@@ -37,7 +37,7 @@ void CommandTimeline::configure() {
       if (name != "walk" && name != "stop") throw ConfigError(at, "unknown element <" + name + "> (allowed: walk, stop)");
       Entry en;
       en.command.walk = name == "walk";
-      bool has_t = false;
+      bool has_t = false, has_end = false;
       for (auto* a = e->FirstAttribute(); a; a = a->Next()) {
         const std::string attr = a->Name();
         if (attr == "t") {
@@ -49,18 +49,27 @@ void CommandTimeline::configure() {
           en.command.vy = xml_number(at, "<walk> vy", a->Value(), -5, 5);
         } else if (name == "walk" && attr == "yaw_rate_deg") {
           en.command.yaw_rate = xml_number(at, "<walk> yaw_rate_deg", a->Value(), -360, 360) * std::numbers::pi / 180.0;
+        } else if (name == "stop" && attr == "end") {
+          const std::string v = a->Value();
+          if (v != "true" && v != "false") throw ConfigError(at, "<stop> end must be true or false, got '" + v + "'");
+          en.command.end_run = v == "true";
+          has_end = true;
         } else {
           throw ConfigError(at, "<" + name + "> has no attribute '" + attr + "' (attributes: " +
-                                    (name == "walk" ? "t, vx, vy, yaw_rate_deg" : "t") + ")");
+                                    (name == "walk" ? "t, vx, vy, yaw_rate_deg" : "t, end") + ")");
         }
       }
       if (!has_t) throw ConfigError(at, "<" + name + "> needs attribute 't'");
       if (!entries_.empty() && en.t <= entries_.back().t)
         throw ConfigError(at, "<" + name + "> t = " + Summary::number(en.t) + " s is not after the entry before (" +
                                   Summary::number(entries_.back().t) + " s)");
+      en.end_given = has_end;
       entries_.push_back(en);
     }
     if (entries_.empty()) throw ConfigError(SourceLoc{path, root->GetLineNum(), ""}, "<commands> has no <walk> or <stop>");
+    // The last stop ends the run unless it says otherwise.
+    Entry& last = entries_.back();
+    if (!last.command.walk && !last.end_given) last.command.end_run = true;
   } catch (const ConfigError& e) {
     throw ParamError("file", e.what());
   }

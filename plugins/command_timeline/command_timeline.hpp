@@ -4,9 +4,12 @@
 //     <walk t="0" vx="0.2"/>                       from t = 0 s: 0.2 m/s forward
 //     <walk t="4" vx="0.1" yaw_rate_deg="15"/>     vx, vy (m/s), yaw_rate_deg (deg/s), 0 if absent
 //     <stop t="11"/>                               stop: close the feet and stand
-//   </commands>
+//     <walk t="14" vy="0.1"/>                      a walk after a stop starts again from standing
+//     <stop t="17"/>                               the last entry, a stop: the run ends once the
+//   </commands>                                    robot stands (end="false": it stands on)
 // Each entry holds from its time until the next (times strictly increasing); before the first,
-// stop. Errors name file:line.
+// stop. A stop ends the run when its end attribute says so (default: true for the last entry,
+// false before). Errors name file:line.
 
 #include <string>
 #include <vector>
@@ -28,6 +31,7 @@ class CommandTimeline : public Component {
   struct Entry {
     double t = 0;
     WalkCommand command;
+    bool end_given = false;  // a stop's end attribute was in the file
   };
   Output<WalkCommand> out_;
   std::string file_;

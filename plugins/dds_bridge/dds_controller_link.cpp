@@ -100,6 +100,7 @@ void DdsControllerLink::take_walk_commands() {
     walk_->vx = walk_msg_.vx();
     walk_->vy = walk_msg_.vy();
     walk_->yaw_rate = walk_msg_.yaw_rate();
+    walk_->end_run = walk_msg_.end_run();
     ++walk_commands_;
   }
 }

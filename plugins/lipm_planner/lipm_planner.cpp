@@ -166,6 +166,11 @@ void LipmPlanner::load_plan() {
     run_first_.push_back(k);
     run_start_.push_back(start);
   }
+  closes_.assign(static_cast<size_t>(steps_), 0);
+  if (online_) {  // a run per walk after a stop, made in the loop: no allocation there
+    run_first_.reserve(static_cast<size_t>(max_steps_));
+    run_start_.reserve(static_cast<size_t>(max_steps_));
+  }
 }
 
 int LipmPlanner::step_at(double t) const {
@@ -231,10 +236,7 @@ void LipmPlanner::make_plan(const RobotState& s) {
     steps_ = 0;
     step_from_z_.assign(plan_.size(), ground_z_);
     sample_command();
-    // The foot on the side the walk first moves to steps first (a side step or a turn to the
-    // right: the right foot); straight ahead or back, planner.first_foot.
-    const double side = cmd_.y() != 0 ? cmd_.y() : cmd_.z();
-    const int first = side > 0 ? 0 : side < 0 ? 1 : first_;
+    const int first = first_foot_for_command();
     for (size_t k = 0; k < plan_.size(); ++k) plan_[k].foot = static_cast<int>((first + k) % 2);
     replan_from(0);
   } else if (footsteps_file_.empty()) {
@@ -305,15 +307,54 @@ void LipmPlanner::sample_command() {
   walk_ = c.walk || v.head<2>().norm() > 1e-12;
 }
 
-void LipmPlanner::replan_from(int first) {
+// The foot on the side the walk first moves to steps first (a side step or a turn to the right:
+// the right foot); straight ahead or back, planner.first_foot.
+int LipmPlanner::first_foot_for_command() const {
+  const double side = cmd_.y() != 0 ? cmd_.y() : cmd_.z();
+  return side > 0 ? 0 : side < 0 ? 1 : first_;
+}
+
+void LipmPlanner::pose_before(int foot, int j, Eigen::Vector2d& p, double& yaw) const {
+  int i = j - 1;
+  while (i >= 0 && plan_[i].foot != foot) --i;  // one back while the feet alternate
+  p = i >= 0 ? Eigen::Vector2d(plan_[i].pos.head<2>()) : Eigen::Vector2d(foot_pos_[foot].head<2>());
+  yaw = yaw0_[foot] + yaw_before_[j][foot];
+}
+
+bool LipmPlanner::restart_walk(long k) {
+  const int s0 = steps_;
+  // The robot stands on for a preview horizon (the preview sees the weight shift coming a horizon
+  // ahead, so the CoM reference starts moving at once, without a jump or a jerk), then shifts its
+  // weight to the first support foot over a step's double support, and the first footstep starts.
+  const long horizon = static_cast<long>(gains_.Gp.size());
+  const double first_start = static_cast<double>(k + horizon) * dt_ + ds_time_;
+  // Room for the footsteps the preview needs and a close.
+  const double need = first_start + (preview_steps_ + 2) * step_time_ + settle_;
+  if (s0 + preview_steps_ + 2 > max_steps_ ||
+      static_cast<size_t>(std::llround(need / dt_)) + gains_.Gp.size() + 2 > zmp_.size()) {
+    if (!refused_) ++restarts_refused_;  // once per stop
+    refused_ = true;
+    return false;
+  }
+  closes_[s0 - 1] = 1;
+  run_first_.push_back(s0);  // within the capacity reserved at configure
+  run_start_.push_back(first_start - initial_ds_);  // step_start adds initial_ds_
+  closed_ = false;
+  stand_ticks_ = 0;
+  end_tick_ = std::numeric_limits<long long>::max();
+  sample_command();
+  const int first = first_foot_for_command();
+  for (int j = s0; j < max_steps_; ++j) plan_[j].foot = (first + j - s0) % 2;
+  sampled_step_ = s0 - 1;  // sampled now; again at its first footstep's start, as at the first walk
+  replan_from(s0, k);       // the ZMP from k: standing, the weight shift, the footsteps
+  ++restarts_;
+  return true;
+}
+
+void LipmPlanner::replan_from(int first, long fill_from) {
   const double T = step_time_, turn_max = max_turn_deg_ * M_PI / 180.0;
-  // The other foot's planned pose before footstep j: the footstep before (the feet alternate), or
-  // where it stands.
-  auto other = [&](int j, Eigen::Vector2d& p, double& yaw) {
-    const int o = 1 - plan_[j].foot;
-    p = j > 0 ? Eigen::Vector2d(plan_[j - 1].pos.head<2>()) : Eigen::Vector2d(foot_pos_[o].head<2>());
-    yaw = yaw0_[o] + yaw_before_[j][o];
-  };
+  // The other foot's planned pose before footstep j.
+  auto other = [&](int j, Eigen::Vector2d& p, double& yaw) { pose_before(1 - plan_[j].foot, j, p, yaw); };
   // Footstep j beside the ideal mid-point after it, mid_[j + 1] (standing half-width to its side,
   // its yaw); a foot that would close on the other (toes converging, or nearer than the standing
   // width: the trailing foot of a side step or a turn) is put parallel at the standing width
@@ -366,9 +407,14 @@ void LipmPlanner::replan_from(int first) {
     closed_ = true;
   }
   steps_ = next;  // the footsteps the ZMP reference may use
-  if (closed_) end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
+  if (closed_) {
+    refused_ = false;
+    hold_tick_ = std::llround(step_start(steps_) / dt_);
+    end_tick_ = std::llround((step_start(steps_) + settle_) / dt_);
+  }
   publish_footsteps(first);
-  if (first > 0) fill_zmp(static_cast<size_t>(std::max<long long>(0, std::llround(step_start(first) / dt_))));
+  if (fill_from >= 0) fill_zmp(static_cast<size_t>(fill_from));
+  else if (first > 0) fill_zmp(static_cast<size_t>(std::max<long long>(0, std::llround(step_start(first) / dt_))));
 }
 
 void LipmPlanner::support_height(double t, double& z, double& v, double& a) const {
@@ -417,12 +463,22 @@ void LipmPlanner::fill_zmp(size_t from) {
       } else {
         const double ts = time_in_step(t, k), tss = single_support(k);
         const Eigen::Vector2d support = f[1 - plan_[k].foot];
+        const bool closing = k + 1 >= steps_ || closes_[k];
         if (ts < tss) {
           z = support;
-        } else {
+        } else if (ts < plan_[k].step_time || !closing) {
           const double a = smooth((ts - tss) / plan_[k].double_support_time);
-          const Eigen::Vector2d next = k + 1 < steps_ ? xy(plan_[k].pos) : 0.5 * (support + xy(plan_[k].pos));
+          const Eigen::Vector2d next = !closing ? xy(plan_[k].pos) : 0.5 * (support + xy(plan_[k].pos));
           z = support + a * (next - support);
+        } else {
+          // Standing between a stop and the next walk: between the feet, then over the next
+          // walk's first double support to its first support foot.
+          const Eigen::Vector2d mid = 0.5 * (support + xy(plan_[k].pos));
+          Eigen::Vector2d g[2] = {f[0], f[1]};
+          g[plan_[k].foot] = xy(plan_[k].pos);
+          const double ds = plan_[k + 1].double_support_time;
+          const double a = smooth(std::clamp(1.0 - (step_start(k + 1) - t) / ds, 0.0, 1.0));
+          z = mid + a * (g[1 - plan_[k + 1].foot] - mid);
         }
       }
     }
@@ -496,6 +552,7 @@ void LipmPlanner::update(const Tick& tick) {
       support_->valid = false;
       swing_->foot = -1;
       phase_text_.store("standing, waiting for a walk command", std::memory_order_relaxed);
+      if (command_->end_run) tick.request_stop("plan done");
       return;
     }
     // Walking from here: the plan from the robot as it stands now, its clock from this tick.
@@ -503,6 +560,16 @@ void LipmPlanner::update(const Tick& tick) {
     started_ = true;
     delay_ = static_cast<long>(tick.index);
     delay_time_ = static_cast<double>(delay_) * dt_;
+  }
+  // Online, standing after a stop (the feet closed, the last double support over): the plan's
+  // clock holds, the preview seeing the standing ZMP, until a command to walk starts a new run of
+  // footsteps from here (or, if there is no room left for one, the robot stands on).
+  if (online_ && closed_ && waiting_step_ < 0 && static_cast<long>(tick.index) - delay_ > hold_tick_) {
+    if (!command_->walk || !restart_walk(static_cast<long>(tick.index) - delay_)) {
+      ++delay_;
+      delay_time_ = static_cast<double>(delay_) * dt_;
+      ++stand_ticks_;
+    }
   }
   const bool sensing = contact_.connected() && contact_->valid;
   // Late contact. A seeking foot that touches (or has waited `max_wait`) ends its wait; the depth
@@ -716,7 +783,10 @@ void LipmPlanner::update(const Tick& tick) {
   }
   if (waiting) ++seek_ticks_;
   if (waiting || watch_step_ >= 0) ++late_ticks_;
-  if (!waiting && k + 1 >= end_tick_) {
+  // The end: the plan's, or, online, settle_time standing after a stop that ends the run (the
+  // clock held meanwhile).
+  const long long stood = online_ ? stand_ticks_ : 0;
+  if (!waiting && k + stood + 1 >= end_tick_ && (!online_ || command_->end_run)) {
     tick.request_stop("plan done");
   }
 }
@@ -751,7 +821,11 @@ void LipmPlanner::summarize(Summary& s) const {
              "\", \"x\": " + Summary::number(f.pos[0]) + ", \"y\": " + Summary::number(f.pos[1]) +
              ", \"z\": " + Summary::number(f.pos[2]) + ", \"yaw_deg\": " + Summary::number(f.yaw * 180.0 / M_PI) + "}";
   s.set_json("planned_footsteps", steps + "]");
-  if (online_) s.set("walk_commands_limited", commands_limited_);
+  if (online_) {
+    s.set("walk_commands_limited", commands_limited_);
+    s.set("walk_restarts", restarts_);
+    if (restarts_refused_) s.set("walk_restarts_refused", restarts_refused_);
+  }
   if (contact_.connected()) {
     s.set("late_contacts", late_contacts_);
     s.set("late_contact_longest_wait_s", longest_wait_);

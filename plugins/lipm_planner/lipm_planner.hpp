@@ -75,7 +75,15 @@ class LipmPlanner : public Component {
   // Online (walk_command connected): the command sampled within its limits, and footsteps
   // first .. first + preview_steps_ − 1 made from it (or the closing step when it says stop).
   void sample_command();
-  void replan_from(int first);
+  int first_foot_for_command() const;  // the foot on the side the sampled command moves to
+  // Footsteps from `first` on; the ZMP reference re-made from tick fill_from (default: the
+  // start of footstep first).
+  void replan_from(int first, long fill_from = -1);
+  // Standing after a stop, a command to walk: a new run of footsteps from plan tick k, its first
+  // a preview horizon and a double support later (false: no room left in the plan's capacity).
+  bool restart_walk(long k);
+  // The planned pose of `foot` before footstep j: its last footstep, or where it stood.
+  void pose_before(int foot, int j, Eigen::Vector2d& p, double& yaw) const;
   void unwrap_yaw(int j);             // yaw_before_[j + 1] from footstep j
   void publish_footsteps(int first);  // footstep_plan from footstep first on
 
@@ -169,6 +177,14 @@ class LipmPlanner : public Component {
   // on their side (twice the step's share; the other foot closes to the standing width).
   bool online_ = false, closed_ = false, started_ = true;
   size_t filled_ = 0;                 // ZMP ticks filled
+  // closes_[k]: footstep k closed a walk and footstep k + 1 starts the next one from standing (its
+  // run starts after an initial double support). While the robot stands after a stop the plan's
+  // clock holds at hold_tick_ (the closing double support's end: the preview sees the standing
+  // ZMP), for stand_ticks_ so far.
+  std::vector<unsigned char> closes_;
+  long hold_tick_ = 0;
+  long long stand_ticks_ = 0, restarts_ = 0, restarts_refused_ = 0;
+  bool refused_ = false;  // a restart refused since the last stop
   int sampled_step_ = -1, preview_steps_ = 0;
   std::vector<Eigen::Vector3d> mid_;
   Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();  // vx, vy, yaw rate in force (limited)

@@ -397,10 +397,12 @@ TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
 
 TEST(Distributed, WalkCtlSteersTheControllerOverDds) {
   // dist_controller_command.xml: the robot stands until wbc_walkctl's first command to walk, walks
-  // and turns by the commands sent over PREFIX/walk_command, and the run ends after --stop.
+  // and turns by the commands sent over PREFIX/walk_command, stops and stands at --stop, walks
+  // again, and the run ends after --end.
   Pair p{temp_dir("dds_walkctl")};
   p.sim = start_sim(p.dir, 63, "");
-  p.ctrl = std::make_unique<Process>(host_cmd("dist_controller_command.xml", "--set dds.domain=63 --realtime --progress"),
+  p.ctrl = std::make_unique<Process>(host_cmd("dist_controller_command.xml", "--set dds.domain=63 --realtime --progress --summary " +
+                                                                              (p.dir / "ctrl.json").string()),
                                      p.dir / "ctrl.txt", kRoot);
   ASSERT_TRUE(wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) << p.ctrl_log();
   const std::string walkctl = WBC_TEST_WALKCTL;
@@ -412,10 +414,18 @@ TEST(Distributed, WalkCtlSteersTheControllerOverDds) {
   std::this_thread::sleep_for(2s);
   r = run_command(walkctl + " --stop --domain 63");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::this_thread::sleep_for(4s);  // the feet close and the robot stands; the run goes on
+  ASSERT_TRUE(p.ctrl->running()) << p.ctrl_log();
+  r = run_command(walkctl + " --vx 0.15 --domain 63");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::this_thread::sleep_for(3s);
+  r = run_command(walkctl + " --end --domain 63");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(p.ended_cleanly());
   const std::string s = p.sim_summary();
   EXPECT_THAT(s, HasSubstr("\"success\": true"));
   EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_EQ(summary_number(p.ctrl_summary(), "walk_restarts"), 1);
   EXPECT_GT(summary_number(s, "steps_completed"), 3);
   EXPECT_EQ(summary_number(s, "steps_completed"), summary_number(s, "steps_planned"));
   EXPECT_GT(summary_number(s, "base_final_pos", 0), 0.3);    // walked
@@ -427,6 +437,9 @@ TEST(Distributed, WalkCtlSteersTheControllerOverDds) {
   r = run_command(walkctl + " --stop --vx 0.1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--stop takes no --vx, --vy or --yaw-rate"));
+  r = run_command(walkctl + " --stop --end");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--stop and --end exclude each other"));
   r = run_command(walkctl + " --vx 0.1 --domain 500");
   EXPECT_EQ(r.exit_code, 2);
 }

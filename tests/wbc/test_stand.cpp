@@ -187,7 +187,7 @@ TEST(Walk, NoAllocationWhileSeekingTheGround) {
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
-  // ... 7 s) and the stop (t = 10.5 ... 13 s: the closing steps).
+  // ... 7 s) and the stop (t = 10.5 ... 13 s: the closing steps); a walk after a stop.
   InProcessGraph turn("configs/graphs/walk_impedance.xml", [](GraphSpec& spec) {
     for (auto& c : spec.components)
       if (c.name == "planner") c.params["footsteps"].value = "configs/footsteps/turn90.xml";
@@ -203,6 +203,17 @@ TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   EXPECT_EQ(allocations_while_ticking(ec, 3500, 2500), 0) << "allocations in 2500 ticks of the command walk's stop";
   EXPECT_EQ(ec.stop_reason(), nullptr);
   ec.stop();
+  // Walking again after a stop (tests/fixtures/commands/restart.xml: the walk at t = 7 s, the
+  // first footstep at 8.74 s): a new run of footsteps and the ZMP reference made again.
+  InProcessGraph restart("configs/graphs/walk_command.xml", [](GraphSpec& spec) {
+    for (auto& c : spec.components)
+      if (c.name == "commands") c.params["file"].value = "tests/fixtures/commands/restart.xml";
+  });
+  Executor er(restart.g, ExecutorOptions{});
+  er.start();
+  EXPECT_EQ(allocations_while_ticking(er, 6500, 3000), 0) << "allocations in 3000 ticks around the walk after a stop";
+  EXPECT_EQ(er.stop_reason(), nullptr);
+  er.stop();
 }
 
 TEST(Stand, NoAllocationInAControllerTick) {

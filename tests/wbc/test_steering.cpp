@@ -244,6 +244,82 @@ TEST(STEERING, WalksAVelocityCommandTimeline) {
               summary_number(g.summary, "base_final_pos", 1), summary_number(g.summary, "base_final_yaw_deg"));
 }
 
+TEST(STEERING, WalksAgainAfterAStop) {
+  // tests/fixtures/commands/restart.xml: forward at 0.2 m/s, stop at 2.5 s, stand, walk again at
+  // 7 s (0.15 m/s turning 15°/s to the left), stop at 10.5 s (the last stop ends the run). The
+  // second walk's first footstep takes the command at 7 s; the robot stands a preview horizon
+  // (1.6 s) longer, shifts its weight over a double support (0.14 s) and lifts its foot at
+  // 8.74 s; its footstep j > 0 takes the command at 8.74 + 0.7 (j − 1) s. The ideal path goes on
+  // from where the first walk closed.
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "restart_" + kBackend,
+                         "--set sim.backend=" + kBackend + " --set commands.file=tests/fixtures/commands/restart.xml", true);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_THAT(g.summary, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_EQ(summary_number(g.summary, "walk_restarts"), 1);
+  EXPECT_EQ(summary_number(g.summary, "steps_completed"), summary_number(g.summary, "steps_planned"));
+  EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02);
+  EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0);
+  EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0);
+  const double T = 0.7;
+  double x = 0.03, y = 0, th = 0;
+  auto walk = [&](const std::vector<double>& samples, double vx, double w, double stop_at) {
+    for (double t : samples) {
+      if (t >= stop_at) break;
+      const double mid = th + 0.5 * w * T;
+      x += std::cos(mid) * vx * T;
+      y += std::sin(mid) * vx * T;
+      th += w * T;
+    }
+  };
+  std::vector<double> first{0.0}, second{7.0};
+  for (int j = 1; j < 20; ++j) {
+    first.push_back(1.0 + T * (j - 1));
+    second.push_back(8.74 + T * (j - 1));
+  }
+  walk(first, 0.2, 0, 2.5);
+  walk(second, 0.15, 15 * M_PI / 180, 10.5);
+  EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), th * 180 / M_PI, 1e-6);
+  EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - th * 180 / M_PI), 0, 5.0);
+  EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 0), x, 0.05);
+  EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 1), y, 0.05);
+  // Standing between the walks: both feet in support; at the restart the CoM at rest over the
+  // feet (the ZMP reference).
+  const Columns sup = read_csv((g.log / "planner.support.csv").string());
+  const Columns st = read_csv((g.log / "tasks.status.csv").string());
+  const Columns ref = read_csv((g.log / "planner.com_ref.csv").string());
+  const std::vector<double>& time = sup.at("time");
+  size_t i5 = 0, i7 = 0;
+  while (time[i5] < 5.0) ++i5;
+  while (time[i7] < 7.0) ++i7;
+  for (size_t i = i5; i < i7; ++i) ASSERT_EQ(sup.at("left_support")[i] + sup.at("right_support")[i], 2) << time[i];
+  for (const char* c : {"x", "y"}) {
+    EXPECT_LT(std::fabs(st.at(std::string("com_") + c)[i7] - ref.at(std::string("zmp_") + c)[i7 - 1]), 0.002) << c;
+    EXPECT_LT(std::fabs(st.at(std::string("com_v") + c)[i7]), 0.002) << c;
+  }
+  // The second walk's first single support.
+  size_t lift = i7;
+  while (lift < time.size() && sup.at("left_support")[lift] + sup.at("right_support")[lift] == 2) ++lift;
+  ASSERT_LT(lift, time.size());
+  EXPECT_NEAR(time[lift], 8.74, 0.002);
+  // The CoM reference starts smoothly: the preview sees the weight shift a horizon ahead. (With
+  // the shift inside the horizon its acceleration steps by 0.3-10 m/s² in a tick; with the
+  // first walk's pre-roll its position steps by 11 mm, and in Bullet the far foot lifts.)
+  double jump = 0, pos_jump = 0;
+  for (size_t i = i7 - 100; i < lift + 500; ++i)
+    for (const char* a : {"x", "y"}) {
+      const std::vector<double>& acc = ref.at(std::string("acc_") + a);
+      const std::vector<double>& pos = ref.at(std::string("com_") + a);
+      jump = std::max(jump, std::fabs(acc[i + 1] - acc[i]));
+      pos_jump = std::max(pos_jump, std::fabs(pos[i + 1] - pos[i]));
+    }
+  EXPECT_LT(jump, 0.05);
+  EXPECT_LT(pos_jump, 0.0005);
+  std::printf("%s restart: ideal end (%.3f, %.3f) %.1f°; base (%.3f, %.3f) %.1f°; CoM acceleration step %.3f m/s²\n",
+              kBackend.c_str(), x, y, th * 180 / M_PI, summary_number(g.summary, "base_final_pos", 0),
+              summary_number(g.summary, "base_final_pos", 1), summary_number(g.summary, "base_final_yaw_deg"), jump);
+}
+
 #ifndef WBC_TEST_BULLET
 TEST(STEERING, APlanThatBreaksARuleIsRefusedBeforeAnythingRuns) {
   const auto dir = temp_dir("bad_plan");
@@ -283,7 +359,10 @@ TEST(STEERING, CommandLimitsAreEnforcedAndBadTimelinesRefused) {
            {"<commands>\n  <walk t=\"0\" speed=\"0.1\"/>\n</commands>\n",
             ":2: <walk> has no attribute 'speed' (attributes: t, vx, vy, yaw_rate_deg)"},
            {"<commands>\n  <run t=\"0\"/>\n</commands>\n", ":2: unknown element <run> (allowed: walk, stop)"},
-           {"<commands>\n  <walk vx=\"0.1\"/>\n</commands>\n", ":2: <walk> needs attribute 't'"}}) {
+           {"<commands>\n  <walk vx=\"0.1\"/>\n</commands>\n", ":2: <walk> needs attribute 't'"},
+           {"<commands>\n  <stop t=\"0\" end=\"yes\"/>\n</commands>\n", ":2: <stop> end must be true or false, got 'yes'"},
+           {"<commands>\n  <walk t=\"0\" end=\"true\"/>\n</commands>\n",
+            ":2: <walk> has no attribute 'end' (attributes: t, vx, vy, yaw_rate_deg)"}}) {
     write_file(dir / "bad.xml", text);
     RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_command.xml --quiet --set commands.file=" +
                               (dir / "bad.xml").string());
@@ -293,6 +372,37 @@ TEST(STEERING, CommandLimitsAreEnforcedAndBadTimelinesRefused) {
   RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/walk_command.xml --quiet --set planner.footsteps=configs/footsteps/turn90.xml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("a footstep file and a connected walk_command exclude each other"));
+}
+
+TEST(STEERING, AStopThatDoesNotEndTheRunStandsOnAndAWalkWithoutRoomIsRefused) {
+  // <stop end="false"/> as the last entry: the robot closes its feet and stands; the run ends at
+  // --duration. An earlier stop with end="true" ends the run there (what follows is not played).
+  // A walk after a stop with no room left in the plan is refused.
+  const auto dir = temp_dir("stand_on_files");
+  write_file(dir / "stand.xml", "<commands>\n  <walk t=\"0\" vx=\"0.2\"/>\n  <stop t=\"1.5\" end=\"false\"/>\n</commands>\n");
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "stand_on",
+                         "--set commands.file=" + (dir / "stand.xml").string() + " --duration 9", false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_THAT(g.summary, HasSubstr("\"stop_reason\": null"));  // the duration, not the plan
+  EXPECT_NEAR(summary_number(g.summary, "sim_time_s"), 9.0, 1e-9);
+  EXPECT_EQ(summary_number(g.summary, "steps_completed"), summary_number(g.summary, "steps_planned"));
+  write_file(dir / "end.xml",
+             "<commands>\n  <walk t=\"0\" vx=\"0.2\"/>\n  <stop t=\"1.5\" end=\"true\"/>\n  <walk t=\"20\" vx=\"0.2\"/>\n</commands>\n");
+  g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "end_early", "--set commands.file=" + (dir / "end.xml").string(), false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_LT(summary_number(g.summary, "sim_time_s"), 8.0);
+  EXPECT_EQ(summary_number(g.summary, "walk_restarts"), 0);
+  // No room for another walk (planner.max_steps 10: the first took 5, a walk needs the preview's
+  // 5 and 2 to close): refused once, the robot stands on and the run ends at the last stop.
+  g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "no_room",
+                "--set commands.file=tests/fixtures/commands/restart.xml --set planner.max_steps=10", false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_EQ(summary_number(g.summary, "walk_restarts"), 0);
+  EXPECT_EQ(summary_number(g.summary, "walk_restarts_refused"), 1);
+  EXPECT_EQ(summary_number(g.summary, "steps_completed"), 5);
 }
 
 TEST(STEERING, AWalkStartsFromStandingWhenItsFirstCommandComes) {

@@ -60,11 +60,14 @@ struct TaskSetStatus {
 };
 
 // A walking command for a planner that makes its footsteps online: velocities in the frame of
-// the robot's heading, sampled at each footstep. walk = false: stop (close the feet, stand).
+// the robot's heading, sampled at each footstep. walk = false: stop (close the feet, stand; a
+// later walk starts again from standing); with end_run as well, the run then ends once the robot
+// has stood planner.settle_time.
 struct WalkCommand {
   bool walk = false;
   double vx = 0, vy = 0;  // m/s, forward and to the left
   double yaw_rate = 0;    // rad/s, to the left
+  bool end_run = false;
 };
 
 // The plan's footsteps, for displays (the live viewer's footprints): set when the plan is made.
