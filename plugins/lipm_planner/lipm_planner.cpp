@@ -64,7 +64,7 @@ void LipmPlanner::declare(Interface& io) {
   io.param("max_acceleration", max_acceleration_, 0.5).unit("m/s^2").range(0.01, 10)
       .doc("online: change of vx, vy from one footstep to the next, over its step time");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
-      .doc("LIPM height above the soles; 0: from the standing posture");
+      .doc("LIPM and walking CoM height above the soles (reached over the initial double support); 0: the standing CoM's");
 }
 
 void LipmPlanner::configure() {
@@ -225,6 +225,9 @@ void LipmPlanner::make_plan(const RobotState& s) {
     start[k].yaw = yaw0_[k];
   }
   ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
+  // A LIPM height other than the standing CoM's (planner.com_height): the CoM goes to it over the
+  // initial double support and walks there (a long stride needs it lower: the trailing leg's reach).
+  com_drop_ = com_height_ > 0 ? (com0_.z() - ground_z_) - zc_ : 0.0;
   if (online_) {
     const Eigen::Vector3d mid = 0.5 * (foot_pos_[0] + foot_pos_[1]);
     const double yaw = yaw0_[1] + 0.5 * std::remainder(yaw0_[0] - yaw0_[1], 2 * M_PI);
@@ -655,6 +658,14 @@ void LipmPlanner::update(const Tick& tick) {
   r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + (hz - ground_z_) + com_off_};
   r.com_vel = {lipm_x_[1], lipm_y_[1], hv + com_off_vel_};
   r.com_acc = {lipm_x_[2], lipm_y_[2], ha + com_off_acc_};
+  if (com_drop_ != 0) {  // rest to rest over the initial double support
+    const double T = initial_ds_, u = std::clamp(t / T, 0.0, 1.0);
+    r.com[2] -= com_drop_ * u * u * u * (10 + u * (-15 + 6 * u));
+    if (u < 1) {
+      r.com_vel[2] -= com_drop_ * u * u * (30 + u * (-60 + 30 * u)) / T;
+      r.com_acc[2] -= com_drop_ * u * (60 + u * (-180 + 120 * u)) / (T * T);
+    }
+  }
   r.zmp = {pk.x(), pk.y(), ground_z_};
   preview_step(k);
 
@@ -814,6 +825,7 @@ void LipmPlanner::summarize(Summary& s) const {
                  Summary::number(fs_yaw_max_) + ", \"yaw_mean_deg\": " +
                  Summary::number(fs_count_ ? fs_yaw_sum_ / fs_count_ : 0.0) + ", \"steps\": " + std::to_string(fs_count_) + "}");
   s.set("lipm_com_height_m", zc_);
+  if (com_drop_ != 0) s.set("com_lowered_m", com_drop_);
   // The plan's footsteps (the footstep_plan output), for wbc_render's footprints.
   std::string steps = "[";
   for (const auto& f : footsteps_out_->steps)

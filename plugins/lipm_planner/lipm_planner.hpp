@@ -105,6 +105,7 @@ class LipmPlanner : public Component {
   double stride_ = 0.35, step_time_ = 0.7, ds_time_ = 0.14, initial_ds_ = 1.0, settle_ = 2.0;
   double lift_ = 0.12, touchdown_velocity_ = -0.1, landing_height_ = 0, preview_time_ = 1.6, qe_ = 1.0, r_ = 1e-6;
   double com_height_ = 0.0;
+  double com_drop_ = 0;  // standing CoM height above the soles less com_height (0: not set)
   double descent_speed_ = 0.3, max_wait_ = 0.4, max_extension_ = 0.08;
 
   Model model_;

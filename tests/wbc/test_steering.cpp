@@ -123,18 +123,28 @@ TEST(STEERING, StepsOfTheirOwnTimingLandWhenPlanned) {
 TEST(STEERING, AWiderGait) {
   // The cases: stride 0.45 m at 0.7 s, 0.5 s steps with 0.1 s double support, 0.2 m
   // backwards (the straight line); side steps of 0.15 m and a walking turn of 20° per step
-  // (plans).
-  for (const char* args : {"--set planner.stride=0.45", "--set planner.step_time=0.5 --set planner.double_support_time=0.1",
-                           "--set planner.stride=-0.2 --set planner.steps=8"}) {
+  // (plans). At 0.45 m from the standing height the trailing knee reaches its limit (0 rad) at
+  // lift-off, the foot drags and lands 2.3 cm off; with the CoM walking at 0.83 m
+  // (planner.com_height) every footstep is on its plan.
+  struct Case {
+    const char* args;
+    bool on_plan;
+  };
+  for (const Case& c : {Case{"--set planner.stride=0.45", false}, Case{"--set planner.stride=0.45 --set planner.com_height=0.83", true},
+                        Case{"--set planner.step_time=0.5 --set planner.double_support_time=0.1", true},
+                        Case{"--set planner.stride=-0.2 --set planner.steps=8", true}}) {
     GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "gait_" + kBackend,
-                           "--set sim.backend=" + kBackend + " " + args, false);
+                           "--set sim.backend=" + kBackend + " " + c.args, false);
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
-    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << args;
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << c.args;
     for (int i = 0; i < 2; ++i)
       EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i),
-                  0.05) << args << " " << i;
-    // Not asserted: at 0.45 m the footsteps land up to 2.3 cm off (README "Footstep plans").
-    std::printf("%s %s: footstep error max %.1f mm %.2f°\n", kBackend.c_str(), args,
+                  0.05) << c.args << " " << i;
+    if (c.on_plan) {
+      EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << c.args;
+      EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0) << c.args;
+    }
+    std::printf("%s %s: footstep error max %.1f mm %.2f°\n", kBackend.c_str(), c.args,
                 1000 * summary_number(g.summary, "position_max_m"), summary_number(g.summary, "yaw_max_deg"));
   }
   // A walking turn: the feet's mid-point advances 0.15 m per step along a heading that turns 20°
