@@ -294,6 +294,7 @@ void LipmPlanner::publish_footsteps(int first) {
   footsteps_out_->steps.resize(steps_);  // online within the capacity reserved at configure
   for (int k = first; k < steps_; ++k)
     footsteps_out_->steps[k] = {plan_[k].foot, {plan_[k].pos.x(), plan_[k].pos.y(), plan_[k].pos.z()}, plan_[k].yaw};
+  ++footsteps_out_->revision;
 }
 
 void LipmPlanner::sample_command() {

@@ -28,7 +28,7 @@ struct Viewer::Shared {
   std::string error;           // why the window did not open
   bool paused = false, step = false, closed = false, quit = false;
   double pace = 1.0;           // simulated per wall second; 0: as fast as it goes
-  std::vector<render::LogReplay::Footstep> footsteps;  // from start(), for the window to take
+  std::vector<render::LogReplay::Footstep> footsteps;  // the plan's, for the window to take
   bool new_footsteps = false;
   std::atomic<long> frames{0};
   render::LogReplay live;      // a one-row log: what the window draws
@@ -192,9 +192,20 @@ void Viewer::start() {
   shared_->live.has_plan = com_ref_.connected();
   shared_->live.has_support = support_.connected();
   if (!footsteps_.connected()) return;
+  shared_->footsteps.reserve(footsteps_->steps.capacity());
+  footsteps_seen_ = -1;
+  footstep_updates_ = 0;
+  take_footsteps();
+}
+
+// With the lock held: the plan's footsteps for the window, when they changed.
+void Viewer::take_footsteps() {
+  if (footsteps_->revision == footsteps_seen_) return;
+  footsteps_seen_ = footsteps_->revision;
   shared_->footsteps.clear();
   for (const auto& f : footsteps_->steps) shared_->footsteps.push_back({f.foot, f.pos[0], f.pos[1], f.pos[2], f.yaw});
   shared_->new_footsteps = true;
+  ++footstep_updates_;
 }
 
 void Viewer::update(const Tick& tick) {
@@ -203,6 +214,7 @@ void Viewer::update(const Tick& tick) {
   s.latest = *state_;  // fixed-size copies
   if (com_ref_.connected()) s.plan = *com_ref_;
   if (support_.connected()) s.support = *support_;
+  if (footsteps_.connected()) take_footsteps();  // an online plan's footsteps as they are made
   if (s.closed) {
     tick.request_stop("viewer closed");
     return;
@@ -240,6 +252,7 @@ void Viewer::stop() {
 
 void Viewer::summarize(Summary& s) const {
   s.set("viewer_frames", shared_ ? static_cast<long long>(shared_->frames.load()) : 0LL);
+  if (footsteps_.connected()) s.set("viewer_footstep_updates", footstep_updates_);
 }
 
 }  // namespace wbc::plugins

@@ -27,12 +27,15 @@ class Viewer : public Component {
   void declare(Interface& io) override;
   void configure() override;  // opens the window: a one-line ParamError without a display
   void start() override;      // takes the plan's footsteps, when connected
-  void update(const Tick& tick) override;
+  void update(const Tick& tick) override;  // and again whenever they change
   void stop() override;
   void summarize(Summary& s) const override;
 
  private:
   void render_loop();
+  void take_footsteps();
+  long footsteps_seen_ = -1;  // the plan's revision the window has
+  long long footstep_updates_ = 0;
   Input<RobotState> state_;
   Input<FootstepPlan> footsteps_;
   Input<CentroidalReference> com_ref_;

@@ -251,6 +251,23 @@ TEST(Viewer, ShowsTheRunLiveUnderXvfb) {
   EXPECT_GT(blue, 300);
 }
 
+TEST(Viewer, FootprintsOfFootstepsMadeOnlineFollowThePlan) {
+  // walk_command.xml makes its footsteps at each step start (the tour: 18 footsteps): the window
+  // takes them each time they change, not only those of the start (none: it stands until the
+  // first command).
+  const fs::path summary = temp_dir("viewer_online") / "s.json";
+  RunResult r = run_command("cd " + kRoot + " && xvfb-run -a " + kHost +
+                            " configs/graphs/walk_command.xml --viewer --set viewer.pace=0 --quiet --summary " + summary.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string s = read_file(summary);
+  EXPECT_THAT(s, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_GE(summary_number(s, "viewer_footstep_updates"), 15);
+  r = run_command("cd " + kRoot + " && xvfb-run -a " + kHost +
+                  " configs/graphs/walk_impedance.xml --viewer --set viewer.pace=0 --quiet --duration 2 --summary " + summary.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(summary_number(read_file(summary), "viewer_footstep_updates"), 1);  // a fixed plan: once
+}
+
 TEST(Viewer, ADistributedSimulatorProcessShowsItToo) {
   // dist_sim.xml alone (no controller joins): its window shows the simulator while the DDS link
   // waits, until the join gives up.

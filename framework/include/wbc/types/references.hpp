@@ -79,6 +79,7 @@ struct FootstepPlan {
     double yaw = 0;                   // rad
   };
   std::vector<Step> steps;
+  long revision = 0;  // counts changes (a planner making footsteps online changes them each step)
 };
 
 }  // namespace wbc
