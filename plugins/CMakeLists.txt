@@ -19,7 +19,7 @@ install(TARGETS wbc_lipm LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 wbc_add_plugin(lipm_planner SOURCES lipm_planner/lipm_planner.cpp lipm_planner/plugin.cpp
   LIBRARIES wbc_model wbc_lipm wbc_footsteps)
 
-wbc_add_plugin(command_timeline SOURCES command_timeline/command_timeline.cpp command_timeline/plugin.cpp
+wbc_add_plugin(command_timeline SOURCES command_timeline/command_timeline.cpp command_timeline/command_file.cpp command_timeline/plugin.cpp
   LIBRARIES tinyxml2::tinyxml2)
 
 wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_filter.cpp

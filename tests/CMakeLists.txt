@@ -56,9 +56,9 @@ add_test(NAME sdk.install_build_run
 set_tests_properties(sdk.install_build_run PROPERTIES LABELS "sdk;slow" TIMEOUT 600)
 
 # Input fuzzing (clang, libFuzzer, ASan + UBSan), 60 s each: graph files, --set overrides, scene
-# files, robot files. Not in the default run:
+# files, robot files, footstep plans, command timelines. Not in the default run:
 #   ctest -C Fuzz -L fuzz
-foreach(fuzzer graph_loader set_override scene_loader robot_file)
+foreach(fuzzer graph_loader set_override scene_loader robot_file footstep_file command_file)
   add_test(NAME fuzz.${fuzzer} CONFIGURATIONS Fuzz
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DFUZZER=${fuzzer}
             -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/fuzz_work -DSECONDS=60

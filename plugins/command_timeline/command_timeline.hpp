@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "command_file.hpp"
 #include "wbc/component.hpp"
 #include "wbc/types/references.hpp"
 
@@ -28,14 +29,9 @@ class CommandTimeline : public Component {
   void summarize(Summary& s) const override;
 
  private:
-  struct Entry {
-    double t = 0;
-    WalkCommand command;
-    bool end_given = false;  // a stop's end attribute was in the file
-  };
   Output<WalkCommand> out_;
   std::string file_;
-  std::vector<Entry> entries_;
+  std::vector<TimedCommand> entries_;
   size_t next_ = 0;  // the first entry not yet in force
 };
 

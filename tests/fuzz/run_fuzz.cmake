@@ -1,5 +1,5 @@
 # Builds the input fuzzers with clang and runs FUZZER (graph_loader, set_override, scene_loader,
-# robot_file; default graph_loader) for SECONDS on a corpus seeded from the shipped configs and the fixtures.
+# robot_file, footstep_file, command_file; default graph_loader) for SECONDS on a corpus seeded from the shipped configs and the fixtures.
 # Fails on any crash or sanitizer report.
 find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(build ${WORK_DIR}/build)
@@ -25,6 +25,12 @@ elseif(FUZZER STREQUAL "scene_loader")
   file(COPY ${seeds} DESTINATION ${corpus})
 elseif(FUZZER STREQUAL "robot_file")
   file(GLOB seeds ${SOURCE_DIR}/configs/robots/*.xml ${SOURCE_DIR}/tests/fixtures/robots/*.xml)
+  file(COPY ${seeds} DESTINATION ${corpus})
+elseif(FUZZER STREQUAL "footstep_file")
+  file(GLOB seeds ${SOURCE_DIR}/configs/footsteps/*.xml ${SOURCE_DIR}/tests/fixtures/footsteps/*.xml)
+  file(COPY ${seeds} DESTINATION ${corpus})
+elseif(FUZZER STREQUAL "command_file")
+  file(GLOB seeds ${SOURCE_DIR}/configs/commands/*.xml ${SOURCE_DIR}/tests/fixtures/commands/*.xml)
   file(COPY ${seeds} DESTINATION ${corpus})
 else()  # overrides as a user types them
   set(i 0)
