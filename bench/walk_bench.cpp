@@ -1,6 +1,8 @@
-// Walking in one process (configs/graphs/walk_qp_only.xml, 6 steps, MuJoCo): the closed-loop
-// real-time factor, the controller tick (every component but the simulator) median and p99, and
-// the planner's own tick, from the executor's per-tick timing.
+// Walking in one process (MuJoCo, 6 steps): the closed-loop real-time factor, the controller tick
+// (every component but the simulator) median and p99, and the planner's, the QP's and (in
+// walk_stabilized.xml) the DCM stabiliser's own tick, from the executor's per-tick timing. The
+// paper's baseline (walk_qp_only.xml), the paper's controller (walk_impedance.xml) and the same
+// with the stabiliser, run one after the other in this process.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -10,14 +12,14 @@
 
 namespace {
 
-void BM_WalkQpOnlyClosedLoop(benchmark::State& state) {
+void walk(benchmark::State& state, const char* graph) {
   wbc::TypeRegistry reg;
   wbc::PluginLoader loader(reg);
   loader.load_dir(WBC_BENCH_PLUGIN_DIR, true);
   std::filesystem::current_path(WBC_BENCH_SOURCE_DIR);
-  double rtf = 0, control_median = 0, control_p99 = 0, planner_median = 0, qp_median = 0;
+  double rtf = 0, control_median = 0, control_p99 = 0, planner_median = 0, qp_median = 0, stabilizer_median = 0;
   for (auto _ : state) {
-    wbc::Graph g = wbc::build_graph(wbc::load_graph_file("configs/graphs/walk_qp_only.xml"), reg);
+    wbc::Graph g = wbc::build_graph(wbc::load_graph_file(graph), reg);
     wbc::configure_graph(g);
     wbc::Executor ex(g, {});
     ex.start();
@@ -31,6 +33,7 @@ void BM_WalkQpOnlyClosedLoop(benchmark::State& state) {
     for (size_t i = 0; i < g.instances.size(); ++i) {
       if (g.instances[i]->name == "planner") planner_median = ex.timing(i).quantile_us(0.5);
       if (g.instances[i]->name == "qp") qp_median = ex.timing(i).quantile_us(0.5);
+      if (g.instances[i]->name == "stabilizer") stabilizer_median = ex.timing(i).quantile_us(0.5);
     }
   }
   state.counters["realtime_factor"] = rtf;
@@ -38,8 +41,15 @@ void BM_WalkQpOnlyClosedLoop(benchmark::State& state) {
   state.counters["control_tick_p99_us"] = control_p99;
   state.counters["planner_tick_median_us"] = planner_median;
   state.counters["qp_median_us"] = qp_median;
+  if (stabilizer_median > 0) state.counters["stabilizer_tick_median_us"] = stabilizer_median;
 }
+
+void BM_WalkQpOnlyClosedLoop(benchmark::State& state) { walk(state, "configs/graphs/walk_qp_only.xml"); }
+void BM_WalkImpedanceClosedLoop(benchmark::State& state) { walk(state, "configs/graphs/walk_impedance.xml"); }
+void BM_WalkStabilizedClosedLoop(benchmark::State& state) { walk(state, "configs/graphs/walk_stabilized.xml"); }
 BENCHMARK(BM_WalkQpOnlyClosedLoop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_WalkImpedanceClosedLoop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_WalkStabilizedClosedLoop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace
 

@@ -19,8 +19,14 @@ controller and backend in OUT/monte_carlo.csv, OUT/monte_carlo.md and OUT/monte_
     /usr/bin/python3 tools/sweep.py --courses 100 --course-max-height 0.04 --course-max-tilt 10 \
         --controllers qp_only,impedance --backends mujoco,bullet --out out/mc
 
+Push margins (tools/push_margins.py): per push direction x phase of a step, the largest impulse
+survived (bisection), in OUT/push_margins.md, OUT/push_margins.png and OUT/push_sweep.csv.
+
+    /usr/bin/python3 tools/sweep.py --pushes --controllers impedance,stabilized --out out/push
+
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
-(walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + the planner waiting for a late foot). Backends:
+(walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + the planner waiting for a late foot),
+stabilized (walk_stabilized.xml: impedance + the DCM stabiliser with step adjustment). Backends:
 mujoco, bullet (--backends mujoco,bullet).
 """
 import argparse
@@ -36,9 +42,10 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+import push_margins  # noqa: E402
 import uneven_course  # noqa: E402
 GRAPHS = {"qp_only": "configs/graphs/walk_qp_only.xml", "impedance": "configs/graphs/walk_impedance.xml",
-          "touchdown": "configs/graphs/walk_touchdown.xml"}
+          "touchdown": "configs/graphs/walk_touchdown.xml", "stabilized": "configs/graphs/walk_stabilized.xml"}
 
 
 def floats(text):
@@ -247,6 +254,15 @@ def main():
     ap.add_argument("--course-boxes", type=int, default=10)
     ap.add_argument("--course-steps", type=int, default=16)
     ap.add_argument("--course-span", type=float, default=0.3, help="probability of a box under two footprints")
+    ap.add_argument("--pushes", action="store_true", help="push margins instead of obstacles")
+    ap.add_argument("--push-directions", default="0,45,90,135,180,225,270,315", help="deg, world frame")
+    ap.add_argument("--push-phases", default="0.05,0.2,0.4,0.6,0.75,0.9", help="fractions of the pushed step")
+    ap.add_argument("--push-step", type=int, default=2, help="the pushed footstep (from 0)")
+    ap.add_argument("--push-step-time", type=float, default=0.7, help="s: planner.step_time of the runs")
+    ap.add_argument("--push-initial-ds", type=float, default=1.0, help="s: planner.initial_double_support")
+    ap.add_argument("--push-duration", type=float, default=0.1, help="s")
+    ap.add_argument("--push-max-impulse", type=float, default=60.0, help="N·s: the bisection's upper end")
+    ap.add_argument("--push-resolution", type=float, default=0.5, help="N·s")
     a = ap.parse_args()
     ctrls = a.controllers.split(",")
     for c in ctrls:
@@ -257,6 +273,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     if a.courses:
         return monte_carlo(a, ctrls)
+    if a.pushes:
+        return push_margins.sweep(a, ctrls, run_one, write_csv)
     jobs = [({"height_m": h, "tilt_x_deg": tx, "tilt_y_deg": ty}, c, b, obstacle_sets(h, tx, ty))
             for h, tx, ty, c, b in itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls,
                                                      a.backends.split(",")) if h >= 0 or (tx == 0 and ty == 0)]

@@ -18,6 +18,8 @@ void LipmPlanner::declare(Interface& io) {
   io.input("state", state_);
   io.input("walk_command", command_).optional()
       .doc("walking command (vx, vy, yaw rate, walk/stop); connected: footsteps made online from it, sampled at each footstep");
+  io.input("step_adjustment", adjust_).optional()
+      .doc("a stabiliser's move of a footstep (connected with a delay): the ZMP reference goes through it");
   io.input("contact", contact_).optional()
       .doc("the feet's contact (contact estimator); connected: the plan waits for a late touchdown");
   io.output("com_ref", com_ref_).doc("CoM position, velocity, acceleration and ZMP reference");
@@ -167,6 +169,7 @@ void LipmPlanner::load_plan() {
     run_start_.push_back(start);
   }
   closes_.assign(static_cast<size_t>(steps_), 0);
+  moved_.assign(static_cast<size_t>(steps_), Eigen::Vector2d::Zero());
   if (online_) {  // a run per walk after a stop, made in the loop: no allocation there
     run_first_.reserve(static_cast<size_t>(max_steps_));
     run_start_.reserve(static_cast<size_t>(max_steps_));
@@ -441,6 +444,11 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
 // support; beyond the last footstep, between the feet. Transitions follow a smoothstep (zero rate
 // at both ends): the ZMP reference is C1, so the LIPM starts and changes support without jerk
 // spikes. Online, only as far as the footsteps planned so far reach (filled_).
+Eigen::Vector2d LipmPlanner::target_xy(int k) const {
+  const Eigen::Vector2d p(plan_[k].pos.x(), plan_[k].pos.y());
+  return adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p;
+}
+
 void LipmPlanner::fill_zmp(size_t from) {
   auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
   auto smooth = [](double a) { return a * a * (3.0 - 2.0 * a); };
@@ -461,7 +469,7 @@ void LipmPlanner::fill_zmp(size_t from) {
       z = start + a * (f[1 - plan_[0].foot] - start);
     } else {
       const int k = std::min(step_at(t), steps_);
-      for (; applied < k; ++applied) f[plan_[applied].foot] = xy(plan_[applied].pos);
+      for (; applied < k; ++applied) f[plan_[applied].foot] = target_xy(applied);
       if (k >= steps_) {
         z = 0.5 * (f[0] + f[1]);
       } else {
@@ -472,14 +480,14 @@ void LipmPlanner::fill_zmp(size_t from) {
           z = support;
         } else if (ts < plan_[k].step_time || !closing) {
           const double a = smooth((ts - tss) / plan_[k].double_support_time);
-          const Eigen::Vector2d next = !closing ? xy(plan_[k].pos) : 0.5 * (support + xy(plan_[k].pos));
+          const Eigen::Vector2d next = !closing ? target_xy(k) : 0.5 * (support + target_xy(k));
           z = support + a * (next - support);
         } else {
           // Standing between a stop and the next walk: between the feet, then over the next
           // walk's first double support to its first support foot.
-          const Eigen::Vector2d mid = 0.5 * (support + xy(plan_[k].pos));
+          const Eigen::Vector2d mid = 0.5 * (support + target_xy(k));
           Eigen::Vector2d g[2] = {f[0], f[1]};
-          g[plan_[k].foot] = xy(plan_[k].pos);
+          g[plan_[k].foot] = target_xy(k);
           const double ds = plan_[k + 1].double_support_time;
           const double a = smooth(std::clamp(1.0 - (step_start(k + 1) - t) / ds, 0.0, 1.0));
           z = mid + a * (g[1 - plan_[k + 1].foot] - mid);
@@ -606,6 +614,14 @@ void LipmPlanner::update(const Tick& tick) {
   const long k = static_cast<long>(tick.index) - delay_;
   const double t = tick.time - delay_time_;
   const int step = step_at(t);
+  if (adjust_.connected()) {  // a footstep the stabiliser moved (by more than a millimetre since)
+    const StepAdjustment& a = *adjust_;
+    if (a.step >= 0 && a.step < steps_ && (Eigen::Vector2d(a.offset[0], a.offset[1]) - moved_[a.step]).norm() > 1e-3) {
+      moved_[a.step] = Eigen::Vector2d(a.offset[0], a.offset[1]);
+      fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
+      ++footstep_moves_;
+    }
+  }
   if (online_ && !closed_ && step >= 0 && step < steps_ && step > sampled_step_) {
     // A footstep begins: the command is sampled and the footsteps after it made again.
     sampled_step_ = step;
@@ -770,7 +786,7 @@ void LipmPlanner::update(const Tick& tick) {
       // Where the foot stands against its footstep (ground plane) and its yaw against the plan's.
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
-      const double e_pos = (sole_position(f) - plan_[j].pos).head<2>().norm();
+      const double e_pos = (sole_position(f).head<2>() - target_xy(j)).norm();  // where it was to land
       const double e_yaw = std::fabs(std::remainder(sole_yaw(f) - plan_[j].yaw, 2 * M_PI)) * 180.0 / M_PI;
       fs_pos_max_ = std::max(fs_pos_max_, e_pos);
       fs_yaw_max_ = std::max(fs_yaw_max_, e_yaw);
@@ -834,6 +850,7 @@ void LipmPlanner::summarize(Summary& s) const {
              "\", \"x\": " + Summary::number(f.pos[0]) + ", \"y\": " + Summary::number(f.pos[1]) +
              ", \"z\": " + Summary::number(f.pos[2]) + ", \"yaw_deg\": " + Summary::number(f.yaw * 180.0 / M_PI) + "}";
   s.set_json("planned_footsteps", steps + "]");
+  if (adjust_.connected()) s.set("footstep_moves", footstep_moves_);
   if (online_) {
     s.set("walk_commands_limited", commands_limited_);
     s.set("walk_restarts", restarts_);

@@ -90,6 +90,7 @@ class LipmPlanner : public Component {
   Input<RobotState> state_;
   Input<ContactWrenches> contact_;
   Input<WalkCommand> command_;
+  Input<StepAdjustment> adjust_;
   Output<CentroidalReference> com_ref_;
   Output<Support> support_;
   Output<SwingFootReference> swing_;
@@ -121,6 +122,10 @@ class LipmPlanner : public Component {
   // plan (sized in configure, filled at the first tick)
   std::vector<Eigen::Vector2d> zmp_;      // ZMP reference per tick, plus the preview horizon
   std::vector<Footstep> plan_;            // the footsteps (targets filled at start for the straight line)
+  // A stabiliser's moves of the footsteps (step_adjustment input): the ZMP reference goes through
+  // plan_[k].pos + moved_[k]; the swing trajectory stays the plan's (the stabiliser adds its move).
+  std::vector<Eigen::Vector2d> moved_;
+  Eigen::Vector2d target_xy(int k) const;
   std::vector<int> run_first_;            // first step of each run of equal step times
   std::vector<double> run_start_;         // its start, from the end of the initial double support
   // Each foot's yaw from its yaw at the start (unwrapped: a plan may turn beyond ±180°) before
@@ -168,7 +173,7 @@ class LipmPlanner : public Component {
   static double com_lowering_slope(double depth);
   static double com_lowering_curvature(double depth);
   static constexpr double kLateDoubleSupport = 0.06;  // s of double support left after a late contact
-  long long late_contacts_ = 0;
+  long long late_contacts_ = 0, footstep_moves_ = 0;
   double longest_wait_ = 0, deepest_found_ = 0;  // s, m below the footstep (measured)
   // Each completed footstep's sole against its plan: ground-plane position and yaw errors.
   double fs_pos_max_ = 0, fs_pos_sum_ = 0, fs_yaw_max_ = 0, fs_yaw_sum_ = 0;

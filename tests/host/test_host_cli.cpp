@@ -158,7 +158,7 @@ TEST(HostCli, UnknownTypeListsPluginPaths) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(count_lines(r.err), 1);
   EXPECT_THAT(r.err, HasSubstr((dir / "g.xml").string() + ":2: unknown component type 'Nope' (known: "
-                               "CommandTimeline, ContactEstimator, DdsControllerLink, DdsSimLink, GainFilter, "));
+                               "CommandTimeline, ContactEstimator, DcmStabilizer, DdsControllerLink, DdsSimLink, GainFilter, "));
   EXPECT_THAT(r.err, HasSubstr(", SignalSource, "));
   EXPECT_THAT(r.err, HasSubstr("; plugin paths searched: " + std::string(WBC_TEST_BUILD_LIB_DIR) + ")"));
   std::filesystem::remove_all(dir);

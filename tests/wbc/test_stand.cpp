@@ -187,7 +187,7 @@ TEST(Walk, NoAllocationWhileSeekingTheGround) {
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
-  // ... 7 s) and the stop (t = 10.5 ... 13 s: the closing steps); a walk after a stop.
+  // ... 7 s) and the stop (t = 10.5 ... 13 s: the closing steps); a walk after a stop; a stabilised push.
   InProcessGraph turn("configs/graphs/walk_impedance.xml", [](GraphSpec& spec) {
     for (auto& c : spec.components)
       if (c.name == "planner") c.params["footsteps"].value = "configs/footsteps/turn90.xml";
@@ -214,6 +214,20 @@ TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   EXPECT_EQ(allocations_while_ticking(er, 6500, 3000), 0) << "allocations in 3000 ticks around the walk after a stop";
   EXPECT_EQ(er.stop_reason(), nullptr);
   er.stop();
+  // The DCM stabiliser moving a footstep after a side push (t = 2.54 s) and the planner re-making
+  // its ZMP reference through it.
+  InProcessGraph pushed("configs/graphs/walk_stabilized.xml", [](GraphSpec& spec) {
+    for (auto& c : spec.components)
+      if (c.name == "sim") {
+        c.params["push.force"].value = "0,160,0";
+        c.params["push.start"].value = "2.54";
+        c.params["push.duration"].value = "0.1";
+      }
+  });
+  Executor es(pushed.g, ExecutorOptions{});
+  es.start();
+  EXPECT_EQ(allocations_while_ticking(es, 2400, 2000), 0) << "allocations in 2000 ticks of a stabilised push";
+  es.stop();
 }
 
 TEST(Stand, NoAllocationInAControllerTick) {

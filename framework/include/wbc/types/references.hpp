@@ -70,6 +70,13 @@ struct WalkCommand {
   bool end_run = false;
 };
 
+// A stabiliser's move of one footstep from the plan (ground plane, world): the planner re-makes
+// its ZMP reference through the moved footstep, so that the CoM goes where the foot lands.
+struct StepAdjustment {
+  int step = -1;  // footstep index, -1: none
+  std::array<double, 2> offset{};  // m
+};
+
 // The plan's footsteps, for displays (the live viewer's footprints): set when the plan is made.
 // Not logged (its length is the plan's); the summary's "planned_footsteps" lists the same.
 struct FootstepPlan {
@@ -175,6 +182,19 @@ struct wbc::PortTraits<wbc::WalkCommand> {
     o[1] = w.vx;
     o[2] = w.vy;
     o[3] = w.yaw_rate;
+  }
+};
+
+template <>
+struct wbc::PortTraits<wbc::StepAdjustment> {
+  static constexpr const char* name = "StepAdjustment";
+  static void columns(const wbc::StepAdjustment&, std::vector<std::string>& c) {
+    for (const char* n : {"step", "dx", "dy"}) c.push_back(n);
+  }
+  static void write(const wbc::StepAdjustment& a, double* o) {
+    o[0] = a.step;
+    o[1] = a.offset[0];
+    o[2] = a.offset[1];
   }
 };
 
