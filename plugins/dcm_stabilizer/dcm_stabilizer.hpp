@@ -2,15 +2,19 @@
 // A DCM stabiliser between the planner and the task set (beyond the paper; Englsberger et al.
 // 2015; step adjustment after Khadiv et al. 2016). From the measured CoM state: the divergent
 // component of motion ξ = c + ċ/ω against the plan's ξ_d (ω² = g / CoM height above the ZMP);
-// the ZMP that makes the error decay at rate `dcm_gain`, p = p_d + (1 + k/ω)(ξ − ξ_d), within the
-// support polygon shrunk by `zmp_margin`; the CoM reference becomes the measured CoM with the
-// acceleration c̈ = ω²(c − p) (the task set's CoM feedback then adds nothing in x, y: the DCM
-// law is the feedback; z stays as planned). What the polygon cannot take moves the footstep of
+// the ZMP that makes the error decay at rate `dcm_gain`, p = p_d + (1 + k/ω)(ξ − ξ_d); the CoM
+// reference becomes the measured CoM with the acceleration c̈ = ω²(c − p) (the task set's CoM
+// feedback then adds nothing in x, y: the DCM law is the feedback; z stays as planned; p as it
+// is, the QP's contact limits and angular momentum taking what the soles cannot, or with
+// `clamp_zmp` clamped to the support polygon shrunk by `zmp_margin`). What the polygon cannot
+// take (p beyond its clamp) moves the footstep of
 // the swinging foot by the DCM offset predicted at its touchdown, ξ(T) − ξ_d(T) with the ZMP held
 // where it is clamped (less `step_deadband`), within `max_adjustment`, the stance foot's reach
 // and never across it (at least `min_width` beside it); the swing reference goes there over the
-// rest of the swing. The planner plans each swing from the foot's actual pose, so the walk goes
-// on from where the foot landed.
+// rest of the swing. When the swing ends the move goes to the planner (step_adjustment, connected
+// with a delay), which re-makes its ZMP reference through where the foot landed; it plans each
+// swing from the foot's actual pose, so the walk goes on from there. Not yet: timing adjustment,
+// moving the step after (what a push toward the stance side needs).
 
 #include <memory>
 #include <string>

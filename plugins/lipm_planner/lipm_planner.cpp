@@ -440,15 +440,16 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
   a = d * s * (60 + s * (-180 + 120 * s)) / (T * T);
 }
 
-// ZMP reference per tick from tick `from` on: ramps in double support, the support foot in single
-// support; beyond the last footstep, between the feet. Transitions follow a smoothstep (zero rate
-// at both ends): the ZMP reference is C1, so the LIPM starts and changes support without jerk
-// spikes. Online, only as far as the footsteps planned so far reach (filled_).
+// Footstep k's ground-plane target: the plan's, moved by a stabiliser's step adjustment.
 Eigen::Vector2d LipmPlanner::target_xy(int k) const {
   const Eigen::Vector2d p(plan_[k].pos.x(), plan_[k].pos.y());
   return adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p;
 }
 
+// ZMP reference per tick from tick `from` on: ramps in double support, the support foot in single
+// support; beyond the last footstep, between the feet. Transitions follow a smoothstep (zero rate
+// at both ends): the ZMP reference is C1, so the LIPM starts and changes support without jerk
+// spikes. Online, only as far as the footsteps planned so far reach (filled_).
 void LipmPlanner::fill_zmp(size_t from) {
   auto xy = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(p.x(), p.y()); };
   auto smooth = [](double a) { return a * a * (3.0 - 2.0 * a); };
