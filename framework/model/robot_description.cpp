@@ -280,4 +280,16 @@ void state_to_configuration(const RobotDescription& robot, const RobotState& s, 
   for (int j = 0; j < s.nj; ++j) (*v)[robot.joints[j].vadr] = s.qd[j];
 }
 
+void sole_footprint(const RobotDescription& robot, int foot, Eigen::Vector2d& centre, Eigen::Vector2d& half_size) {
+  const FootDesc& fd = robot.feet[foot];
+  const Eigen::Vector3d sole = robot.sites[fd.sole_site].pos;
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const Eigen::Vector3d& c : fd.contacts) {
+    lo = lo.cwiseMin((c - sole).head<2>());
+    hi = hi.cwiseMax((c - sole).head<2>());
+  }
+  centre = 0.5 * (hi + lo);
+  half_size = 0.5 * (hi - lo);
+}
+
 }  // namespace wbc

@@ -45,13 +45,9 @@ void DcmStabilizer::configure() {
   for (int k = 0; k < 2; ++k) {
     const FootDesc& f = r.feet[k];
     sole_[k] = model_.frame(r.sites[f.sole_site].name);
-    const Eigen::Vector3d sole = r.sites[f.sole_site].pos;
-    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
-    for (const Eigen::Vector3d& c : f.contacts) {
-      lo = lo.cwiseMin((c - sole).head<2>());
-      hi = hi.cwiseMax((c - sole).head<2>());
-    }
-    const Eigen::Vector2d mid = 0.5 * (lo + hi), half = (0.5 * (hi - lo)).array() - margin_;
+    Eigen::Vector2d mid, half;
+    sole_footprint(r, k, mid, half);
+    half.array() -= margin_;
     if ((half.array() <= 0).any()) throw ParamError("zmp_margin", "leaves nothing of the sole (" + Summary::number(margin_) + " m)");
     corners_[k] = {mid + Eigen::Vector2d(half.x(), half.y()), mid + Eigen::Vector2d(-half.x(), half.y()),
                    mid + Eigen::Vector2d(-half.x(), -half.y()), mid + Eigen::Vector2d(half.x(), -half.y())};

@@ -136,16 +136,7 @@ void LipmPlanner::load_plan() {
     limits.max_reach = max_reach_;
     limits.max_yaw_change = max_turn_deg_ * M_PI / 180.0;
     limits.max_height_change = max_rise_;
-    // The sole's footprint: the box around its contact points.
-    const FootDesc& fd = model_.description.feet[0];
-    const Eigen::Vector3d sole = model_.description.sites[fd.sole_site].pos;
-    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
-    for (const Eigen::Vector3d& c : fd.contacts) {
-      lo = lo.cwiseMin((c - sole).head<2>());
-      hi = hi.cwiseMax((c - sole).head<2>());
-    }
-    limits.sole_half_size = 0.5 * (hi - lo);
-    limits.sole_centre = 0.5 * (hi + lo);
+    sole_footprint(model_.description, 0, limits.sole_centre, limits.sole_half_size);
     try {
       plan_ = load_footstep_file(path, step_time_, ds_time_);
       // Checked from the feet of the standing keyframe, where the robot starts.

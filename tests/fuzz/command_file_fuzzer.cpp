@@ -10,16 +10,12 @@
 #include <string>
 
 #include "command_file.hpp"
+#include "fuzz_input_file.hpp"
 #include "wbc/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/wbc_command_fuzz_" + std::to_string(::getpid()) + ".xml";
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  if (!write_fuzz_input(path, data, size)) return 0;
   try {
     const std::vector<wbc::TimedCommand> entries = wbc::load_command_file(path);
     for (size_t i = 0; i < entries.size(); ++i) {

@@ -9,16 +9,12 @@
 
 #include "footstep_check.hpp"
 #include "footstep_file.hpp"
+#include "fuzz_input_file.hpp"
 #include "wbc/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/wbc_footstep_fuzz_" + std::to_string(::getpid()) + ".xml";
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  if (!write_fuzz_input(path, data, size)) return 0;
   try {
     const std::vector<wbc::Footstep> plan = wbc::load_footstep_file(path, 0.7, 0.14);
     wbc::Footstep start[2];

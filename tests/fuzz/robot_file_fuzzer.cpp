@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzz_input_file.hpp"
 #include "wbc/error.hpp"
 #include "wbc/model/model.hpp"
 #include "wbc/model/robot_description.hpp"
@@ -23,12 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return d ? std::string(d) : std::string("/tmp");
   }();
   static const std::string path = dir + "/robot.xml";
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  if (!write_fuzz_input(path, data, size)) return 0;
   try {
     const wbc::RobotDescription robot = wbc::load_robot_description(path);
     const wbc::Model model = wbc::build_model(robot);

@@ -7,18 +7,14 @@
 #include <cstdio>
 #include <string>
 
+#include "fuzz_input_file.hpp"
 #include "wbc/error.hpp"
 #include "wbc/sim/scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/wbc_scene_fuzz_" + std::to_string(::getpid()) + ".xml";
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(text.data(), 1, text.size(), f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  if (!write_fuzz_input(path, data, size)) return 0;
   try {
     wbc::Scene s = wbc::load_scene(path);
     const std::string first = text.substr(0, text.find('\n'));

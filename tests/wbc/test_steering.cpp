@@ -35,6 +35,18 @@ GraphRun walk_plan(const std::string& plan, bool log = false, const std::string&
 
 double wrap_deg(double a) { return std::remainder(a, 360.0); }
 
+// The ideal path of the feet's mid-point: one footstep of T s at a sampled command (vx, vy in the
+// heading's frame, w the yaw rate), along the mean heading of the step.
+struct MidPath {
+  double x = 0.03, y = 0, th = 0;
+  void step(double vx, double vy, double w, double T) {
+    const double mid = th + 0.5 * w * T;
+    x += std::cos(mid) * vx * T - std::sin(mid) * vy * T;
+    y += std::sin(mid) * vx * T + std::cos(mid) * vy * T;
+    th += w * T;
+  }
+};
+
 // Every touchdown within 2 cm and 3° of its footstep (the target), all steps landed.
 void expect_on_plan(const GraphRun& g, const std::string& plan) {
   ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
@@ -231,17 +243,15 @@ TEST(STEERING, WalksAVelocityCommandTimeline) {
     return c;
   };
   const double T = 0.7;
-  double x = 0.03, y = 0, th = 0;
+  MidPath path;
   int steps = 0;
   for (int j = 0;; ++j) {
     const Cmd c = at(j == 0 ? 0.0 : 1.0 + T * (j - 1));
     if (!c.walk) break;
-    const double mid = th + 0.5 * c.w * T;
-    x += std::cos(mid) * c.vx * T - std::sin(mid) * c.vy * T;
-    y += std::sin(mid) * c.vx * T + std::cos(mid) * c.vy * T;
-    th += c.w * T;
+    path.step(c.vx, c.vy, c.w, T);
     ++steps;
   }
+  const double x = path.x, y = path.y, th = path.th;
   EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), th * 180 / M_PI, 1e-6);
   EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - th * 180 / M_PI), 0, 5.0);
   // The pelvis stands 1.6 cm behind the CoM, which ends over the feet's mid-point.
@@ -272,14 +282,11 @@ TEST(STEERING, WalksAgainAfterAStop) {
   EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0);
   EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0);
   const double T = 0.7;
-  double x = 0.03, y = 0, th = 0;
+  MidPath path;
   auto walk = [&](const std::vector<double>& samples, double vx, double w, double stop_at) {
     for (double t : samples) {
       if (t >= stop_at) break;
-      const double mid = th + 0.5 * w * T;
-      x += std::cos(mid) * vx * T;
-      y += std::sin(mid) * vx * T;
-      th += w * T;
+      path.step(vx, 0, w, T);
     }
   };
   std::vector<double> first{0.0}, second{7.0};
@@ -289,6 +296,7 @@ TEST(STEERING, WalksAgainAfterAStop) {
   }
   walk(first, 0.2, 0, 2.5);
   walk(second, 0.15, 15 * M_PI / 180, 10.5);
+  const double x = path.x, y = path.y, th = path.th;
   EXPECT_NEAR(summary_number(g.summary, "planned_final_heading_deg"), th * 180 / M_PI, 1e-6);
   EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - th * 180 / M_PI), 0, 5.0);
   EXPECT_NEAR(summary_number(g.summary, "base_final_pos", 0), x, 0.05);

@@ -111,4 +111,8 @@ RobotDescription load_robot_parameter(const std::string& file, const char* param
 void state_to_configuration(const RobotDescription& robot, const RobotState& s, Eigen::Ref<Eigen::VectorXd> q,
                             Eigen::VectorXd* v);
 
+// A foot's footprint: the box around its contact points in the ground plane of its sole frame
+// (x, y from the sole site), as its centre and half sizes.
+void sole_footprint(const RobotDescription& robot, int foot, Eigen::Vector2d& centre, Eigen::Vector2d& half_size);
+
 }  // namespace wbc
