@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -254,12 +255,21 @@ RobotState standing_state() {
 
 // Starts the simulator and, at real time, the controller; returns once the controller's first
 // progress line (2 s after its start) says the walk is under way.
+// Returns once the controller's first progress line is out (2 s of wall time after its start);
+// the simulated time that line reports goes to *progress_sim_s. The simulated time is behind the
+// wall clock by the time the two processes took to find each other, so it can be under 2 s.
 ::testing::AssertionResult start_walking_at_real_time(Pair& p, int domain, const std::string& sim_args,
-                                                      const std::string& ctrl_args) {
+                                                      const std::string& ctrl_args, double* progress_sim_s = nullptr) {
   p.sim = start_sim(p.dir, domain, sim_args);
   p.ctrl = start_ctrl(p.dir, domain, "--realtime --progress " + ctrl_args);
-  if (wait_for_text(p.dir / "ctrl.txt", "[wbc_host] sim ", 60s)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "no progress line from the controller\n" << p.ctrl_log();
+  const std::string mark = "[wbc_host] sim ";
+  if (!wait_for_text(p.dir / "ctrl.txt", mark, 60s))
+    return ::testing::AssertionFailure() << "no progress line from the controller\n" << p.ctrl_log();
+  if (progress_sim_s) {
+    const std::string log = read_file(p.dir / "ctrl.txt");
+    *progress_sim_s = std::strtod(log.c_str() + log.find(mark) + mark.size(), nullptr);
+  }
+  return ::testing::AssertionSuccess();
 }
 
 double notice_after_kill(Process& victim, const std::filesystem::path& survivor_log, const std::string& text) {
@@ -446,8 +456,10 @@ TEST(Distributed, WalkCtlSteersTheControllerOverDds) {
 
 TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   Pair p{temp_dir("dds_kill_ctrl")};
-  // The host's first progress line comes 2 s after start: at real time, mid-walk (first steps).
-  ASSERT_TRUE(start_walking_at_real_time(p, 45, "", ""));
+  // Killed at the host's first progress line (2 s of wall time after its start): mid-walk, the
+  // six steps are walked from 1.0 s to 5.2 s of simulated time.
+  double progress_sim = 0;
+  ASSERT_TRUE(start_walking_at_real_time(p, 45, "", "", &progress_sim));
   const double took = notice_after_kill(*p.ctrl, p.dir / "sim.txt", "[dds] controller lost at t=");
   ASSERT_FALSE(std::isnan(took)) << p.sim_log();
   ASSERT_EQ(p.sim->wait(10s), 0) << p.sim_log();
@@ -457,8 +469,12 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   EXPECT_THAT(s, HasSubstr("\"peer_losses\": 1"));
   EXPECT_THAT(s, HasSubstr("\"safe_mode_ticks\": 1"));
   const double lost_at = summary_number(s, "first_loss_s");
-  EXPECT_GT(lost_at, 2.0);
-  EXPECT_LT(lost_at, 3.0);
+  // Lost after the moment the progress line reported and within the 50 ms timeout, the test's
+  // polling and a loaded machine's delay of it; and while walking.
+  EXPECT_GE(lost_at, progress_sim);
+  EXPECT_LT(lost_at, progress_sim + 0.5);
+  EXPECT_GT(lost_at, 1.0);
+  EXPECT_LT(lost_at, 5.2);
   // Noticed within the timeout (50 ms) and the test's 10 ms polling, with room for a loaded machine.
   std::printf("the simulator said so %.3f s after the controller was killed\n", took);
   EXPECT_LT(took, 0.5);
