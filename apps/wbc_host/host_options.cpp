@@ -13,6 +13,7 @@ const char* host_usage() {
          "                [--plugin-path DIR_OR_FILE]...\n"
          "       wbc_host --list [--plugin-path ...]      component types of all plugins\n"
          "       wbc_host --describe TYPE                 a type's ports and parameters\n"
+         "       wbc_host --version                       the build: version and git hash\n"
          "       wbc_host --help\n"
          "\n"
          "  --set NAME.PARAM=VALUE  override a component parameter (also of included graphs)\n"
@@ -60,6 +61,7 @@ HostOptions parse_host_options(int argc, char** argv) {
       return v;
     };
     if (a == "--help" || a == "-h") o.mode = HostOptions::Mode::Help;
+    else if (a == "--version") o.mode = HostOptions::Mode::Version;
     else if (a == "--list") o.mode = HostOptions::Mode::List;
     else if (a == "--describe") {
       o.mode = HostOptions::Mode::Describe;
@@ -86,7 +88,8 @@ HostOptions parse_host_options(int argc, char** argv) {
     else if (a.rfind("-", 0) == 0) fail(a, "unknown option (see --help)");
     else if (o.graph.empty()) o.graph = a;
     else fail(a, "unexpected argument: only one graph file is allowed");
-    if (has_inline && (a == "--realtime" || a == "--quiet" || a == "--viewer" || a == "--list" || a == "--help"))
+    if (has_inline && (a == "--realtime" || a == "--quiet" || a == "--viewer" || a == "--list" || a == "--help" ||
+                        a == "--version"))
       fail(a, "takes no value");
   }
   if (o.mode == HostOptions::Mode::Run && o.graph.empty())

@@ -8,7 +8,7 @@
 namespace wbc {
 
 struct HostOptions {
-  enum class Mode { Run, List, Describe, Help } mode = Mode::Run;
+  enum class Mode { Run, List, Describe, Help, Version } mode = Mode::Run;
   std::string graph;
   std::string describe_type;
   std::vector<std::string> sets;  // "inst.param=value"

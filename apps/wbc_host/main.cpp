@@ -10,6 +10,7 @@
 #include <memory>
 #include <thread>
 
+#include "build_version.hpp"
 #include "executor/executor.hpp"
 #include "graph/graph.hpp"
 #include "host_options.hpp"
@@ -174,6 +175,7 @@ std::vector<std::string> input_files(const GraphSpec& spec, const Graph& graph, 
 // interrupted loop.
 int interrupted_at_startup(const HostOptions& o, const char* during) {
   Summary s;
+  s.set("version", build_version());
   s.set("graph", o.graph);
   s.set("sim_time_s", 0.0);
   s.set("wall_time_s", 0.0);
@@ -193,7 +195,10 @@ int run(const HostOptions& o) {
   // killing the process without a summary.
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  GraphSpec spec = load_graph_file(o.graph);
+  // A relative graph path not under the working directory is looked up like data files (the
+  // install's share/wbc, the source tree), so an installed wbc_host runs the shipped graphs anywhere.
+  const std::string found = find_data_file(o.graph);
+  GraphSpec spec = load_graph_file(found.empty() ? o.graph : found);
   // --viewer: added after the simulator's overrides (it copies its world), before its own.
   const auto is_viewer_set = [&](const std::string& set) { return o.viewer && set.rfind("viewer.", 0) == 0; };
   for (const auto& s : o.sets)
@@ -295,6 +300,7 @@ int run(const HostOptions& o) {
 
   {
     Summary s;
+    s.set("version", build_version());
     s.set("graph", o.graph);
     s.set("sim_time_s", exec.sim_time());
     s.set("wall_time_s", wall);
@@ -371,6 +377,10 @@ int main(int argc, char** argv) {
     HostOptions o = parse_host_options(argc, argv);
     if (o.mode == HostOptions::Mode::Help) {
       std::fputs(host_usage(), stdout);
+      return 0;
+    }
+    if (o.mode == HostOptions::Mode::Version) {
+      std::printf("wbc_host %s\n", build_version());
       return 0;
     }
     if (o.mode == HostOptions::Mode::List || o.mode == HostOptions::Mode::Describe) {

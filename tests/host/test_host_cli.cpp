@@ -31,6 +31,32 @@ TEST(HostCli, Help) {
   EXPECT_THAT(r.out, HasSubstr("usage: wbc_host GRAPH.xml [--set NAME.PARAM=VALUE]..."));
 }
 
+TEST(HostCli, VersionIsTheBuildsCommitAndInEverySummary) {
+  // --version names the commit the build was made from (and a hash of uncommitted changes to
+  // tracked files, if any); every summary carries the same string, for sweeps to check builds by.
+  RunResult r = run_command(kHost + " --version");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string source = std::filesystem::path(kConfigs).parent_path().string();
+  const std::string head = run_command("git -C " + source + " rev-parse --short=12 HEAD 2>/dev/null").out;
+  if (head.size() == 13) {
+    EXPECT_THAT(r.out, ::testing::MatchesRegex("wbc_host [0-9]+\\.[0-9]+\\.[0-9]+ \\(git [0-9a-f]{12}(, dirty [0-9a-f]{12})?\\)\n"));
+    EXPECT_THAT(r.out, HasSubstr("(git " + head.substr(0, 12)));
+  } else {  // built from a tarball
+    EXPECT_THAT(r.out, ::testing::MatchesRegex("wbc_host [0-9]+\\.[0-9]+\\.[0-9]+ \\(no git\\)\n"));
+  }
+  const std::string version = r.out.substr(9, r.out.size() - 10);
+  // A relative graph path not under the working directory is found like data files (here: the
+  // source tree), as an installed wbc_host finds share/wbc/configs.
+  auto dir = temp_dir("host_version");
+  r = run_command("cd " + dir.string() + " && " + kHost + " configs/graphs/example.xml --quiet --duration 0.01 --summary s.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(read_file(dir / "s.json"), HasSubstr("{\n  \"version\": \"" + version + "\",\n"));
+  r = run_command(kHost + " --version=2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--version: takes no value\n");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostCli, ListAndDescribe) {
   RunResult r = run_command(kHost + " --list");
   EXPECT_EQ(r.exit_code, 0);
