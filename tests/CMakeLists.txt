@@ -55,6 +55,18 @@ add_test(NAME sdk.install_build_run
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/test_sdk.cmake)
 set_tests_properties(sdk.install_build_run PROPERTIES LABELS "sdk;slow" TIMEOUT 600)
 
+# Sweeps on a real Dask distributed cluster on loopback (tools/sweep.py --scheduler), one CTest
+# test per case; each starts its own scheduler and workers on a free port.
+foreach(case the_local_cluster_script_gives_the_local_rows a_worker_killed_while_it_holds_runs_loses_nothing
+             an_interrupted_sweep_resumes_without_running_its_done_runs_again a_worker_of_another_build_is_refused
+             a_run_that_hangs_or_crashes_is_a_row_with_its_error_and_stderr an_installed_prefix_is_a_workers_build)
+  add_test(NAME sweep.${case}
+    COMMAND /usr/bin/python3 -m unittest test_sweep_cluster.SweepOnACluster.test_${case}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
+  set_tests_properties(sweep.${case} PROPERTIES LABELS "cluster" TIMEOUT 600
+    ENVIRONMENT "WBC_TEST_HOST=$<TARGET_FILE:wbc_host>;WBC_TEST_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endforeach()
+
 # Input fuzzing (clang, libFuzzer, ASan + UBSan), 60 s each: graph files, --set overrides, scene
 # files, robot files, footstep plans, command timelines. Not in the default run:
 #   ctest -C Fuzz -L fuzz

@@ -10,7 +10,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
-  python3-matplotlib
+  python3-matplotlib python3-distributed
   iproute2
   ffmpeg libegl-dev libegl-mesa0 libgl1-mesa-dri nlohmann-json3-dev
   libglfw3-dev xvfb xauth

@@ -11,7 +11,6 @@ Directions are in the world frame (the straight walk goes along +x; 90 deg is to
 import math
 import os
 import sys
-import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 
@@ -27,7 +26,7 @@ def push_start(a, phase):
     return a.push_initial_ds + (a.push_step + phase) * a.push_step_time
 
 
-def bisect(run_one, a, ctrl, backend, direction, phase, tmp):
+def bisect(runner, spec, a, ctrl, backend, direction, phase):
     """Largest impulse survived in [0, a.push_max_impulse] to a.push_resolution, and the runs made.
     Assumes survival is monotone in the impulse (checked: a failure below a success is reported)."""
     start = push_start(a, phase)
@@ -35,7 +34,7 @@ def bisect(run_one, a, ctrl, backend, direction, phase, tmp):
 
     def trial(j):
         key = {"direction_deg": direction, "phase": phase, "push_start_s": round(start, 6), "impulse_ns": round(j, 6)}
-        row = run_one(a.host, key, ctrl, backend, push_sets(direction, j, start, a.push_duration), a.set, tmp)
+        row = runner.run(spec(a, key, ctrl, backend, push_sets(direction, j, start, a.push_duration)))
         rows.append(row)
         return bool(row.get("success"))
 
@@ -53,22 +52,33 @@ def bisect(run_one, a, ctrl, backend, direction, phase, tmp):
     return lo, rows
 
 
-def sweep(a, ctrls, run_one, write_csv):
+def sweep(a, ctrls, spec, cluster):
+    """Every cell's bisection at once, one trial at a time each, on the runner a asks for (its runs
+    bounded by the local cores or the cluster's workers)."""
     directions = [float(x) for x in a.push_directions.split(",") if x.strip()]
     phases = [float(x) for x in a.push_phases.split(",") if x.strip()]
     cells = [(c, b, d, p) for c in ctrls for b in a.backends.split(",") for d in directions for p in phases]
-    margins, rows, t0 = {}, [], time.time()
-    import tempfile
-    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as pool:
-        futures = {pool.submit(bisect, run_one, a, c, b, d, p, tmp): (c, b, d, p) for c, b, d, p in cells}
-        for i, f in enumerate(as_completed(futures), 1):
+    margins, rows = {}, []
+    keys = ["direction_deg", "phase", "push_start_s", "impulse_ns"]
+    runner = cluster.make_runner(a, os.path.join(a.out, "push_sweep.csv"), cluster.fields_for(keys), "pushes")
+    pool = ThreadPoolExecutor(min(len(cells), 256))
+    try:
+        runner.start_progress("pushes", len(cells), "cells")
+        futures = {pool.submit(bisect, runner, spec, a, c, b, d, p): (c, b, d, p) for c, b, d, p in cells}
+        for f in as_completed(futures):
             m, rs = f.result()
             margins[futures[f]] = m
             rows += rs
-            print(f"\r[pushes] {i}/{len(cells)} cells, {len(rows)} runs, {time.time() - t0:.0f} s", end="", file=sys.stderr)
-    print(file=sys.stderr)
+            runner.progress.unit_done()
+    except BaseException:
+        runner.interrupt()
+        raise
+    finally:
+        runner.stop_progress()
+        pool.shutdown(wait=True, cancel_futures=True)
+        runner.close()
+    runner.results.finish()
     rows.sort(key=lambda r: (r["controller"], r["backend"], r["direction_deg"], r["phase"], r["impulse_ns"]))
-    write_csv(rows, os.path.join(a.out, "push_sweep.csv"))
     md = report(a, margins, directions, phases)
     with open(os.path.join(a.out, "push_margins.md"), "w") as f:
         f.write(md)
@@ -76,8 +86,7 @@ def sweep(a, ctrls, run_one, write_csv):
     print(md)
     errors = [r for r in rows if r.get("error")]
     for r in errors:
-        print(f"[pushes] error: {r['controller']} {r['backend']} direction {r['direction_deg']:g} phase {r['phase']:g} "
-              f"impulse {r['impulse_ns']:g}: {r['error']}", file=sys.stderr)
+        print(f"[pushes] error: {r['run_id']}: {r['error']}", file=sys.stderr)
     return 1 if errors else 0
 
 

@@ -24,26 +24,30 @@ survived (bisection), in OUT/push_margins.md, OUT/push_margins.png and OUT/push_
 
     /usr/bin/python3 tools/sweep.py --pushes --controllers impedance,stabilized --out out/push
 
+On a Dask distributed cluster (--scheduler tcp://HOST:PORT; tools/cluster/cluster_local.sh N
+starts one here) each run is a task; the rows are those of the local run (timings aside). Every
+result is appended to the CSV as it arrives; --resume skips the run ids the CSV already holds.
+A run that crashes or outlives --run-timeout is a row with its error and stderr tail. See the
+README, "Running sweeps on a cluster".
+
+    /usr/bin/python3 tools/sweep.py --heights 0,0.02,0.04 --scheduler tcp://127.0.0.1:8786 --out out/sweep
+    /usr/bin/python3 tools/sweep.py --heights 0,0.02,0.04 --resume --out out/sweep   # after a ^C
+
 Extra --set options go to every run. Controllers: qp_only (walk_qp_only.xml), impedance
 (walk_impedance.xml), touchdown (walk_touchdown.xml: impedance + the planner waiting for a late foot),
 stabilized (walk_stabilized.xml: impedance + the DCM stabiliser with step adjustment). Backends:
 mujoco, bullet (--backends mujoco,bullet).
 """
 import argparse
-import csv
 import itertools
-import json
 import os
-import subprocess
 import sys
-import tempfile
-import time
-from concurrent.futures import ThreadPoolExecutor, as_completed
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import push_margins  # noqa: E402
 import uneven_course  # noqa: E402
+from cluster import runner as cluster  # noqa: E402
 GRAPHS = {"qp_only": "configs/graphs/walk_qp_only.xml", "impedance": "configs/graphs/walk_impedance.xml",
           "touchdown": "configs/graphs/walk_touchdown.xml", "stabilized": "configs/graphs/walk_stabilized.xml"}
 
@@ -60,32 +64,11 @@ def obstacle_sets(h, tx, ty):
             f"sim.scene.obstacle.tilt_x_deg={tx}", f"sim.scene.obstacle.tilt_y_deg={ty}"]
 
 
-def run_one(host, key, ctrl, backend, sets, extra, tmp):
-    """One wbc_host run; returns its row: `key` (a dict of the run's coordinates) plus the summary's figures."""
-    summary = os.path.join(tmp, "_".join([ctrl, backend] + [str(v) for v in key.values()]) + ".json")
-    cmd = [host, GRAPHS[ctrl], "--quiet", "--summary", summary, "--set", f"sim.backend={backend}"]
-    for s in sets + extra:
-        cmd += ["--set", s]
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    row = dict(key, controller=ctrl, backend=backend, exit_code=p.returncode)
-    if p.returncode != 0 or not os.path.exists(summary):
-        row["error"] = (p.stderr.strip().splitlines() or ["?"])[-1]
-        return row
-    with open(summary) as f:
-        s = json.load(f)
-    w = s.get("robot_weight_n") or 1.0
-    peak = s.get("peak_foot_force_z_n") or {}
-    row.update({
-        "success": s.get("success"), "fell": s.get("fell"), "fall_time_s": s.get("fall_time_s"),
-        "steps_completed": s.get("steps_completed"), "steps_planned": s.get("steps_planned"),
-        "max_base_tilt_deg": s.get("max_base_tilt_deg"),
-        "peak_force_over_weight": max(peak.values()) / w if peak else None,
-        "qp_failures": (s.get("qp") or {}).get("failures"), "realtime_factor": s.get("realtime_factor"),
-        "landing_peak_over_weight_max": s.get("landing_peak_over_weight_max"),
-        "landing_contact_losses_total": s.get("landing_contact_losses_total"),
-        "landing_slip_max_m": s.get("landing_slip_max_m"),
-    })
-    return row
+def spec(a, key, ctrl, backend, sets, files=None):
+    """One run of a sweep, as a plain value a worker can take (tools/cluster/run.py)."""
+    files = files or {}
+    return {"id": cluster.run_id(ctrl, backend, key, GRAPHS[ctrl], sets, a.set, files), "key": key,
+            "controller": ctrl, "graph": GRAPHS[ctrl], "backend": backend, "sets": sets, "files": files}
 
 
 def margins(rows):
@@ -149,32 +132,25 @@ def heatmap(rows, path):
     fig.savefig(path, dpi=90)
 
 
-def run_all(a, jobs, what):
-    """Runs (key, controller, backend, sets) jobs on a.jobs workers with a progress line."""
-    rows, t0 = [], time.time()
-    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as pool:
-        futures = [pool.submit(run_one, a.host, k, c, b, sets, a.set, tmp) for k, c, b, sets in jobs]
-        for i, f in enumerate(as_completed(futures), 1):
-            rows.append(f.result())
-            ok = sum(1 for r in rows if r.get("success"))
-            print(f"\r[{what}] {i}/{len(jobs)} runs, {ok} succeeded, {time.time() - t0:.0f} s", end="", file=sys.stderr)
-    print(file=sys.stderr)
+def run_all(a, specs, key_fields, csv_name, what):
+    """Runs the specs where a asks (local cores or a Dask cluster); rows in OUT/csv_name."""
+    r = cluster.make_runner(a, os.path.join(a.out, csv_name), cluster.fields_for(key_fields), what)
+    try:
+        r.start_progress(what, len(specs))
+        rows = r.map(specs)
+    finally:
+        r.stop_progress()
+        r.close()
+    r.results.finish()
     return rows
-
-
-def write_csv(rows, path):
-    fields = sorted({k for r in rows for k in r}, key=lambda k: list(rows[0].keys()).index(k) if k in rows[0] else 99)
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(rows)
 
 
 def report_errors(rows, what):
     errors = [r for r in rows if r.get("error")]
     for r in errors:
-        where = ", ".join(f"{k}={v}" for k, v in r.items() if k in ("height_m", "tilt_x_deg", "tilt_y_deg", "seed"))
-        print(f"[{what}] error: {r['controller']} {r['backend']} {where}: {r['error']}", file=sys.stderr)
+        print(f"[{what}] error: {r['run_id']}: {r['error']}", file=sys.stderr)
+        for line in (r.get("stderr_tail") or "").splitlines():
+            print(f"    {line}", file=sys.stderr)
     return 1 if errors else 0
 
 
@@ -182,19 +158,19 @@ def monte_carlo(a, ctrls):
     """Random courses, seeds 1..a.courses: every controller and backend on each."""
     cdir = os.path.join(a.out, "courses")
     os.makedirs(cdir, exist_ok=True)
-    jobs = []
+    specs = []
     for seed in range(1, a.courses + 1):
-        path = os.path.join(cdir, f"seed_{seed}.xml")
         boxes = uneven_course.course(seed, a.course_steps, boxes=a.course_boxes, max_height=a.course_max_height,
                                      min_height=min(0.01, a.course_max_height), max_tilt=a.course_max_tilt,
                                      span=a.course_span)
-        with open(path, "w") as f:
-            f.write(uneven_course.scene_xml(boxes, f"tools/sweep.py --courses: seed {seed}"))
+        text = uneven_course.scene_xml(boxes, f"tools/sweep.py --courses: seed {seed}")
+        with open(os.path.join(cdir, f"seed_{seed}.xml"), "w") as f:  # to look at; each run carries its own
+            f.write(text)
         for c, b in itertools.product(ctrls, a.backends.split(",")):
-            jobs.append(({"seed": seed}, c, b, [f"sim.scene={os.path.abspath(path)}", f"planner.steps={a.course_steps}"]))
-    rows = run_all(a, jobs, "courses")
+            specs.append(spec(a, {"seed": seed}, c, b, ["sim.scene={dir}/course.xml", f"planner.steps={a.course_steps}"],
+                              {"course.xml": text}))
+    rows = run_all(a, specs, ["seed"], "monte_carlo.csv", "courses")
     rows.sort(key=lambda r: (r["controller"], r["backend"], r["seed"]))
-    write_csv(rows, os.path.join(a.out, "monte_carlo.csv"))
     groups = sorted({(r["controller"], r["backend"]) for r in rows})
     med = lambda v: sorted(v)[len(v) // 2] if v else float("nan")  # noqa: E731
     lines = [f"{a.courses} random courses (tools/uneven_course.py: {a.course_boxes} boxes, heights 0.01-"
@@ -248,6 +224,10 @@ def main():
     ap.add_argument("--out", default="out/sweep")
     ap.add_argument("--host", default=os.path.join(ROOT, "build/bin/wbc_host"))
     ap.add_argument("--set", action="append", default=[], help="NAME.PARAM=VALUE for every run")
+    ap.add_argument("--scheduler", help="tcp://HOST:PORT of a Dask distributed scheduler: run there, not locally")
+    ap.add_argument("--resume", action="store_true", help="keep the rows already in OUT's CSV, run only the rest")
+    ap.add_argument("--run-timeout", type=float, default=900.0, help="s of wall time before a run is killed")
+    ap.add_argument("--logs", action="store_true", help="keep every run's --log directory in OUT/logs/RUN_ID")
     ap.add_argument("--courses", type=int, default=0, help="Monte Carlo: this many random courses (seeds 1..N)")
     ap.add_argument("--course-max-height", type=float, default=0.04, help="m")
     ap.add_argument("--course-max-tilt", type=float, default=10.0, help="deg")
@@ -270,17 +250,30 @@ def main():
             sys.exit(f"--controllers: unknown controller '{c}' (known: {', '.join(GRAPHS)})")
     if not os.path.exists(a.host):
         sys.exit(f"--host: {a.host} not found (build first)")
+    if a.run_timeout <= 0:
+        sys.exit("--run-timeout: expects a positive number of seconds")
     os.makedirs(a.out, exist_ok=True)
-    if a.courses:
-        return monte_carlo(a, ctrls)
-    if a.pushes:
-        return push_margins.sweep(a, ctrls, run_one, write_csv)
-    jobs = [({"height_m": h, "tilt_x_deg": tx, "tilt_y_deg": ty}, c, b, obstacle_sets(h, tx, ty))
-            for h, tx, ty, c, b in itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls,
-                                                     a.backends.split(",")) if h >= 0 or (tx == 0 and ty == 0)]
-    rows = run_all(a, jobs, "sweep")
+    try:
+        if a.courses:
+            return monte_carlo(a, ctrls)
+        if a.pushes:
+            return push_margins.sweep(a, ctrls, spec, cluster)
+        return obstacles(a, ctrls)
+    except cluster.SweepError as e:
+        print(f"sweep.py: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"\nsweep.py: interrupted; the runs done are in {a.out}; the same command with --resume goes on",
+              file=sys.stderr)
+        return 130
+
+
+def obstacles(a, ctrls):
+    specs = [spec(a, {"height_m": h, "tilt_x_deg": tx, "tilt_y_deg": ty}, c, b, obstacle_sets(h, tx, ty))
+             for h, tx, ty, c, b in itertools.product(floats(a.heights), floats(a.tilt_x), floats(a.tilt_y), ctrls,
+                                                      a.backends.split(",")) if h >= 0 or (tx == 0 and ty == 0)]
+    rows = run_all(a, specs, ["height_m", "tilt_x_deg", "tilt_y_deg"], "sweep.csv", "sweep")
     rows.sort(key=lambda r: (r["controller"], r["backend"], r["tilt_x_deg"], r["tilt_y_deg"], r["height_m"]))
-    write_csv(rows, os.path.join(a.out, "sweep.csv"))
     with open(os.path.join(a.out, "margins.md"), "w") as f:
         f.write(margins(rows))
     heatmap(rows, os.path.join(a.out, "heatmap.png"))
