@@ -38,6 +38,10 @@ def read_rows(path):
         return list(csv.DictReader(f))
 
 
+def read_rows_text(text):
+    return list(csv.DictReader(text.splitlines()))
+
+
 def without_timing(rows):
     return sorted(tuple((k, v) for k, v in r.items() if k not in TIMING) for r in rows)
 
@@ -223,6 +227,26 @@ class SweepOnACluster(unittest.TestCase):
         self.assertIn("refusing to mix builds", r.stderr)
         with open(path) as f:
             self.assertEqual(f.read(), text.replace("0.1.0 (git", "0.0.9 (git"))
+
+    def test_a_row_cut_short_by_a_killed_sweep_is_run_again(self):
+        # A sweep SIGKILLed while writing a row leaves it cut short: --resume drops it and runs it again.
+        out = os.path.join(self.tmp, "cut")
+        grid = ["--heights", "0,0.03", "--controllers", "impedance"]
+        r = subprocess.run(SWEEP + grid + ["--out", out], capture_output=True, text=True, cwd=ROOT, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        path = os.path.join(out, "sweep.csv")
+        with open(path) as f:
+            whole = f.read()
+        for cut in (5, len(whole.splitlines()[-1]) // 2):  # inside the run id, and mid-row
+            with open(path, "w") as f:
+                f.write(whole[:len(whole) - 1 - cut])
+            r = subprocess.run(SWEEP + grid + ["--out", out, "--resume"], capture_output=True, text=True, cwd=ROOT,
+                               timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("resuming: 1 runs already in", r.stderr)
+            rows = read_rows(path)
+            self.assertEqual(len(rows), 2)
+            self.assertEqual(without_timing(rows), without_timing(read_rows_text(whole)))
 
     def test_a_worker_of_another_build_is_refused(self):
         # --host is a wrapper of the build under test that reports another build on the worker

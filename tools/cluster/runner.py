@@ -13,6 +13,7 @@ import csv
 import hashlib
 import json
 import os
+import re
 import signal
 import sys
 import threading
@@ -24,6 +25,9 @@ from . import run as run_mod
 
 class SweepError(Exception):
     """A sweep that cannot start or go on (a worker of another build, a CSV of another sweep): one line."""
+
+
+ID_END = re.compile(r"#[0-9a-f]{8}$")
 
 
 def run_id(controller, backend, key, graph, sets, extra_sets, files):
@@ -63,15 +67,15 @@ class Results:
                 if reader.fieldnames != fields:
                     raise SweepError(f"--resume: {path} holds another sweep's columns; run without --resume to start afresh")
                 for r in reader:
+                    if None in r or any(v is None for v in r.values()) or not ID_END.search(r["run_id"]):
+                        continue  # a row cut short by a kill of the sweep mid-write: run again
                     row = {k: _parse(v) for k, v in r.items()}
                     if row.get("version") and row["version"] != version:
                         raise SweepError(f"--resume: {path} has rows of build '{row['version']}', this build is "
                                          f"'{version}': refusing to mix builds (run without --resume to start afresh)")
                     self.rows[row["run_id"]] = row
             self.resumed = len(self.rows)
-        else:
-            with open(path, "w", newline="") as f:
-                csv.writer(f).writerow(fields)
+        self._rewrite(list(self.rows.values()))  # the header and the rows kept, then appended to
         self.f = open(path, "a", newline="")
         self.writer = csv.DictWriter(self.f, fieldnames=fields, extrasaction="raise")
 
@@ -95,12 +99,15 @@ class Results:
     def finish(self):
         """Closes the CSV, rewritten sorted by run id (atomically: a crash leaves the unsorted one)."""
         self.f.close()
+        self._rewrite([self.rows[rid] for rid in sorted(self.rows)])
+
+    def _rewrite(self, rows):
         tmp = self.path + ".tmp"
         with open(tmp, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=self.fields)
             w.writeheader()
-            for rid in sorted(self.rows):
-                w.writerow({k: ("" if v is None else v) for k, v in self.rows[rid].items()})
+            for row in rows:
+                w.writerow({k: ("" if v is None else v) for k, v in row.items()})
         os.replace(tmp, self.path)
 
 
@@ -293,6 +300,7 @@ class DaskRunner(Runner):
             self.client.close()
             raise
         self.futures, self.lock, self.interrupted = set(), threading.Lock(), False
+        self.no_workers_since, self.warned = None, False
 
     def _check_builds(self, scheduler):
         """The number of workers, each with this machine's build at cfg["host"] (else SweepError)."""
@@ -307,10 +315,21 @@ class DaskRunner(Runner):
         return len(workers)
 
     def running(self):
+        """Runs on workers now (for the progress line, each second); says so once when the cluster
+        has had no worker for 30 s (the sweep waits for workers to come back)."""
         try:
-            return sum(len(v) for v in self.client.processing().values())
+            processing = self.client.processing()
         except Exception:  # the progress line must never stop a sweep
             return 0
+        if processing:
+            self.no_workers_since = None
+        elif self.no_workers_since is None:
+            self.no_workers_since = time.time()
+        elif time.time() - self.no_workers_since > 30 and not self.warned:
+            self.warned = True
+            print("\n[sweep] the cluster has had no workers for 30 s: waiting for some (or ^C, and --resume later)",
+                  file=sys.stderr)
+        return sum(len(v) for v in processing.values())
 
     def _submit(self, spec):
         with self.lock:
