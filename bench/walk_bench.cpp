@@ -1,8 +1,10 @@
 // Walking in one process (MuJoCo, 6 steps): the closed-loop real-time factor, the controller tick
 // (every component but the simulator) median and p99, and the planner's, the QP's and (in
 // walk_stabilized.xml) the DCM stabiliser's own tick, from the executor's per-tick timing. The
-// paper's baseline (walk_qp_only.xml), the paper's controller (walk_impedance.xml) and the same
-// with the stabiliser, run one after the other in this process.
+// paper's baseline (walk_qp_only.xml), the paper's controller (walk_impedance.xml, with
+// --threads 1 and 2) and the same with the stabiliser, run one after the other in this process,
+// and the simulator alone (pd_hold.xml: joint PD, the same MuJoCo robot) as the bound a
+// controller's real-time factor is held against.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -12,7 +14,7 @@
 
 namespace {
 
-void walk(benchmark::State& state, const char* graph) {
+void walk(benchmark::State& state, const char* graph, int threads = 1) {
   wbc::TypeRegistry reg;
   wbc::PluginLoader loader(reg);
   loader.load_dir(WBC_BENCH_PLUGIN_DIR, true);
@@ -21,10 +23,12 @@ void walk(benchmark::State& state, const char* graph) {
   for (auto _ : state) {
     wbc::Graph g = wbc::build_graph(wbc::load_graph_file(graph), reg);
     wbc::configure_graph(g);
-    wbc::Executor ex(g, {});
+    wbc::ExecutorOptions o;
+    o.threads = threads;
+    wbc::Executor ex(g, o);
     ex.start();
     const auto t0 = std::chrono::steady_clock::now();
-    ex.run(0);
+    ex.run(g.duration_s ? wbc::ticks_of(*g.duration_s, g.rate_hz) : 0);  // pd_hold ends by its duration
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ex.stop();
     rtf = ex.sim_time() / wall;
@@ -44,11 +48,15 @@ void walk(benchmark::State& state, const char* graph) {
   if (stabilizer_median > 0) state.counters["stabilizer_tick_median_us"] = stabilizer_median;
 }
 
+void BM_SimulatorOnly(benchmark::State& state) { walk(state, "configs/graphs/pd_hold.xml"); }
 void BM_WalkQpOnlyClosedLoop(benchmark::State& state) { walk(state, "configs/graphs/walk_qp_only.xml"); }
-void BM_WalkImpedanceClosedLoop(benchmark::State& state) { walk(state, "configs/graphs/walk_impedance.xml"); }
+void BM_WalkImpedanceClosedLoop(benchmark::State& state) {
+  walk(state, "configs/graphs/walk_impedance.xml", static_cast<int>(state.range(0)));
+}
 void BM_WalkStabilizedClosedLoop(benchmark::State& state) { walk(state, "configs/graphs/walk_stabilized.xml"); }
+BENCHMARK(BM_SimulatorOnly)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_WalkQpOnlyClosedLoop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
-BENCHMARK(BM_WalkImpedanceClosedLoop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_WalkImpedanceClosedLoop)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_WalkStabilizedClosedLoop)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace

@@ -10,7 +10,7 @@ namespace wbc {
 const char* host_usage() {
   return "usage: wbc_host GRAPH.xml [--set NAME.PARAM=VALUE]... [--duration SECONDS]\n"
          "                [--summary FILE.json] [--log DIR] [--realtime] [--quiet] [--viewer]\n"
-         "                [--plugin-path DIR_OR_FILE]...\n"
+         "                [--threads 1|2] [--plugin-path DIR_OR_FILE]...\n"
          "       wbc_host --list [--plugin-path ...]      component types of all plugins\n"
          "       wbc_host --describe TYPE                 a type's ports and parameters\n"
          "       wbc_host --version                       the build: version and git hash\n"
@@ -21,6 +21,8 @@ const char* host_usage() {
          "  --summary FILE.json     write the run summary as one JSON object\n"
          "  --log DIR               write DIR/<instance>.<port>.csv, a row per tick\n"
          "  --realtime              pace the loop to the wall clock (default: as fast as possible)\n"
+         "  --threads 1|2           2: the simulator prepares its next step on a second thread\n"
+         "                          while the controller computes (same results; default 1)\n"
          "  --quiet                 no progress on stderr\n"
          "  --viewer                a live window on the simulator (space: pause, .: one tick,\n"
          "                          s: x0.25, r: real time, f: fast, Esc: close and end the run)\n"
@@ -79,6 +81,10 @@ HostOptions parse_host_options(int argc, char** argv) {
       if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(d) || d <= 0)
         fail("--duration", "expects a positive number of seconds, got '" + s + "'");
       o.duration_s = d;
+    } else if (a == "--threads") {
+      std::string s = take();
+      if (s != "1" && s != "2") fail("--threads", "expects 1 or 2, got '" + s + "'");
+      o.threads = s[0] - '0';
     } else if (a == "--summary") o.summary_file = take_name();
     else if (a == "--log") o.log_dir = take_name();
     else if (a == "--plugin-path") o.plugin_paths.push_back(take_name());

@@ -19,6 +19,7 @@ struct HostOptions {
   bool realtime = false;
   bool quiet = false;
   bool viewer = false;  // add a Viewer on the simulator's state
+  int threads = 1;      // 2: the simulator's prepare_next_update() on a second thread
 };
 
 // Throws ConfigError naming the option.

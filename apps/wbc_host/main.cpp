@@ -245,6 +245,7 @@ int run(const HostOptions& o) {
   std::unique_ptr<PortLogger> logger;
   ExecutorOptions eo;
   eo.realtime = o.realtime;
+  eo.threads = o.threads;
   eo.interrupt = &g_interrupt;
   Executor exec(graph, eo);
 
@@ -307,6 +308,7 @@ int run(const HostOptions& o) {
     s.set("realtime_factor", wall > 0 ? exec.sim_time() / wall : 0.0);
     s.set("ticks", static_cast<long long>(exec.ticks()));
     s.set("rate_hz", graph.rate_hz);
+    s.set("threads", static_cast<long long>(o.threads));
     if (exec.stop_reason()) s.set("stop_reason", exec.stop_reason());
     else s.set_json("stop_reason", "null");
     if (error.empty()) s.set_json("error", "null");

@@ -1,7 +1,10 @@
 #include "executor/executor.hpp"
 
 #include <algorithm>
+#include <string>
 #include <thread>
+
+#include "wbc/error.hpp"
 
 namespace wbc {
 
@@ -9,6 +12,8 @@ using Clock = std::chrono::steady_clock;
 
 Executor::Executor(Graph& graph, ExecutorOptions options)
     : graph_(graph), options_(options), rate_hz_(graph.rate_hz) {
+  if (options_.threads != 1 && options_.threads != 2)
+    throw ConfigError(SourceLoc{"", 0, "--threads"}, "expects 1 or 2, got " + std::to_string(options_.threads));
   entries_.reserve(graph.instances.size());
   for (auto& inst : graph.instances) {
     entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, inst->io.is_plant(), false,
@@ -27,7 +32,20 @@ void Executor::start() {
     }
     ++started_;
   }
+  if (options_.threads == 2) prepare_thread_ = std::make_unique<PrepareThread>();
   wall_start_ = Clock::now();
+}
+
+void Executor::finish_prepare() {
+  if (!preparing_) return;
+  Entry& e = *preparing_;
+  preparing_ = nullptr;
+  try {
+    prepare_thread_->wait();
+  } catch (const std::exception& ex) {
+    throw RunError("component '" + e.instance->name + "' (" + e.instance->type->name +
+                   ") failed in prepare_next_update: " + ex.what());
+  }
 }
 
 bool Executor::step() {
@@ -41,8 +59,9 @@ bool Executor::step() {
       e.countdown = e.divider;
       e.tick.index = tick_;
       e.tick.time = time;
-      e.prepared = false;
       current = &e;
+      if (preparing_ == &e) finish_prepare();  // its prepare, on the other thread, is done first
+      e.prepared = false;
       if (options_.profile) {
         const auto a = Clock::now();
         e.component->update(e.tick);
@@ -53,7 +72,15 @@ bool Executor::step() {
       } else {
         e.component->update(e.tick);
       }
+      if (prepare_thread_ && e.plant) {  // its next update's prepare, while the others compute
+        finish_prepare();
+        e.prepared = true;
+        preparing_ = &e;
+        prepare_thread_->post(e.component);
+      }
     }
+  } catch (const RunError&) {
+    throw;
   } catch (const std::exception& ex) {
     throw RunError("component '" + current->instance->name + "' (" + current->instance->type->name +
                    ") failed in update at t=" + Summary::number(time) + " s: " + ex.what());
@@ -98,6 +125,11 @@ void Executor::run(std::uint64_t max_ticks) {
 
 std::string Executor::stop() {
   std::string first;
+  try {
+    finish_prepare();
+  } catch (const std::exception& ex) {
+    first = ex.what();
+  }
   while (started_ > 0) {
     Entry& e = entries_[--started_];
     try {

@@ -7,8 +7,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "executor/prepare_thread.hpp"
 #include "executor/timing_histogram.hpp"
 #include "graph/graph.hpp"
 #include "log/port_logger.hpp"
@@ -18,6 +20,9 @@ namespace wbc {
 struct ExecutorOptions {
   bool realtime = false;  // pace ticks to the wall clock
   bool profile = true;    // time every update (two clock reads per component per tick)
+  // 2: a plant's prepare_next_update() runs on a second thread (PrepareThread) from the end of
+  // its update while the components after it update, until its next update; the same bits as 1.
+  int threads = 1;
   PortLogger* logger = nullptr;
   const std::atomic<bool>* interrupt = nullptr;  // set from a signal handler to stop cleanly
 };
@@ -33,7 +38,8 @@ class Executor : public TickHost {
   // Runs up to max_ticks (0: until a stop is requested).
   void run(std::uint64_t max_ticks);
   void set_logger(PortLogger* logger) { options_.logger = logger; }
-  // Calls stop() in reverse order on the components that were started; never throws.
+  // Calls stop() in reverse order on the components that were started (after a prepare in
+  // flight is done); never throws.
   // Returns the first error message, if any.
   std::string stop();
 
@@ -69,6 +75,9 @@ class Executor : public TickHost {
   TimingHistogram tick_hist_, control_hist_;
   std::chrono::steady_clock::time_point wall_start_;
   std::atomic<std::uint64_t> progress_{0};
+  std::unique_ptr<PrepareThread> prepare_thread_;  // threads == 2
+  Entry* preparing_ = nullptr;                     // its job in flight, if any
+  void finish_prepare();                           // waits for that job; RunError if it threw
 };
 
 }  // namespace wbc

@@ -116,6 +116,103 @@ TEST(Executor, WithoutAWaitNothingIsPrepared) {
   EXPECT_EQ(channel(g, "early", "out")[1], 0.0);
 }
 
+// The plant first, the components after it reading it: with --threads 2 its prepare runs on the
+// second thread while they update.
+const char* kPlantGraph = R"(<graph>
+  <component name="p" type="PlantPreparer"/>
+  <component name="a" type="Adder"/>
+  <component name="b" type="Adder"/>
+  <connect from="p.out" to="a.in"/>
+  <connect from="a.out" to="b.in"/>
+  <connect from="b.out" to="p.in" delay="1"/>
+</graph>)";
+
+TEST(Executor, TwoThreadsPrepareThePlantOnTheOtherThreadWithTheSameBits) {
+  std::vector<double> states[2];
+  for (int threads : {1, 2}) {
+    Graph g = build_text(kPlantGraph);
+    ExecutorOptions o;
+    o.threads = threads;
+    Executor ex(g, o);
+    ex.start();
+    for (int k = 0; k < 300; ++k) {
+      ex.step();
+      states[threads - 1].push_back(channel(g, "p", "out")[4]);
+    }
+    const double* out = channel(g, "p", "out");
+    EXPECT_EQ(out[0], 300.0);
+    // Each update but the first was prepared for, on the other thread, never while it ran.
+    EXPECT_EQ(out[1], threads == 2 ? 299.0 : 0.0);
+    EXPECT_EQ(out[2], threads == 2 ? 299.0 : 0.0);
+    EXPECT_EQ(out[3], 0.0);
+    EXPECT_EQ(ex.stop(), "");
+  }
+  ASSERT_EQ(states[0].size(), 300u);
+  EXPECT_TRUE(states[0] == states[1]);  // bit for bit
+  EXPECT_NE(states[0][299], states[0][298]);
+}
+
+TEST(Executor, TwoThreadsAndAWaitPrepareOncePerUpdate) {
+  // A link waiting on I/O after the plant (about_to_wait) finds its prepare already under way.
+  Graph g = build_text(R"(<graph>
+  <component name="p" type="PlantPreparer"/>
+  <component name="w" type="Waiter"><param name="calls" value="2"/></component>
+  <connect from="p.out" to="w.in"/>
+</graph>)");
+  ExecutorOptions o;
+  o.threads = 2;
+  Executor ex(g, o);
+  ex.start();
+  ex.run(50);
+  EXPECT_EQ(channel(g, "p", "out")[1], 49.0);
+  EXPECT_EQ(channel(g, "p", "out")[2], 49.0);
+  EXPECT_EQ(ex.stop(), "");
+}
+
+TEST(Executor, APrepareFailureOnTheOtherThreadNamesTheInstance) {
+  Graph g = build_text(R"(<graph>
+  <component name="p" type="PlantPreparer"><param name="fail_prepare_at" value="5"/></component>
+  <component name="a" type="Adder"/>
+  <connect from="p.out" to="a.in"/>
+</graph>)");
+  ExecutorOptions o;
+  o.threads = 2;
+  Executor ex(g, o);
+  ex.start();
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(ex.step());
+  // The prepare after the 5th update threw on the helper; the 6th tick reports it.
+  try {
+    ex.step();
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_STREQ(e.what(), "component 'p' (PlantPreparer) failed in prepare_next_update: prepare failed on purpose");
+  }
+  EXPECT_EQ(ex.stop(), "");
+  ExecutorOptions bad;
+  bad.threads = 3;
+  try {
+    Executor ex3(g, bad);
+    FAIL() << "threads=3 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "--threads: expects 1 or 2, got 3");
+  }
+}
+
+TEST(Executor, TwoThreadsNoHeapAllocationPerTick) {
+  Graph g = build_text(kPlantGraph);
+  ExecutorOptions o;
+  o.threads = 2;
+  Executor ex(g, o);
+  ex.start();
+  ex.step();
+  g_allocs = 0;
+  g_count_allocs = true;
+  for (int i = 0; i < 5000; ++i) ex.step();
+  g_count_allocs = false;
+  EXPECT_EQ(g_allocs.load(), 0) << "heap allocations during 5000 ticks";
+  EXPECT_EQ(ex.stop(), "");
+}
+
 TEST(Executor, StopRequestEndsRun) {
   Graph g = build_text(R"(<graph>
   <component name="c" type="Counter"/>

@@ -163,6 +163,9 @@ TEST(HostCli, BadOptions) {
   r = run_command(host(fixture("counter_top.xml") + " --log"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--log: needs a value\n");
+  r = run_command(host(fixture("counter_top.xml") + " --threads 4"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--threads: expects 1 or 2, got '4'\n");
 }
 
 TEST(HostCli, GraphErrorIsOneLineWithFileAndLine) {

@@ -2,9 +2,11 @@
 // Small components for framework tests: they make ordering, rates, delays and failures visible.
 // Registered in-process (register_test_types) or loaded as the plugin wbc_plugin_test_components.
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "loader/plugin_loader.hpp"
@@ -197,6 +199,62 @@ class Preparer : public Component {
   bool prepared_ = false;
 };
 
+// A plant whose next update needs work no input changes (as a simulator's next physics step):
+// prepare_next_update() does it (a few µs of arithmetic), update() uses it, or does it itself if
+// it was not prepared. out = [updates, prepares, prepares on a thread other than update()'s,
+// updates entered while a prepare ran, the state]. The state is the same whichever way it went.
+// Param fail_prepare_at: the update count after which the prepare throws (-1: never).
+class PlantPreparer : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.plant();
+    io.input("in", in_).optional();
+    io.output("out", out_);
+    io.param("fail_prepare_at", fail_at_, -1).range(-1, 1000000);
+  }
+  void configure() override { out_->size = 5; }
+  void update(const Tick&) override {
+    if (preparing_.load()) ++overlaps_;
+    if (!prepared_) next_ = advance(state_);
+    state_ = next_ + (in_.connected() ? in_->v[0] : 0.0) * 1e-9;
+    prepared_ = false;
+    ++updates_;
+    out_->v[0] = static_cast<double>(updates_);
+    out_->v[1] = static_cast<double>(prepares_.load());
+    out_->v[2] = static_cast<double>(other_thread_.load());
+    out_->v[3] = static_cast<double>(overlaps_);
+    out_->v[4] = state_;
+    update_thread_ = std::this_thread::get_id();
+  }
+  void prepare_next_update() override {
+    preparing_.store(true);
+    if (fail_at_ >= 0 && updates_ >= fail_at_) {
+      preparing_.store(false);
+      throw std::runtime_error("prepare failed on purpose");
+    }
+    next_ = advance(state_);
+    prepared_ = true;
+    prepares_.fetch_add(1);
+    if (std::this_thread::get_id() != update_thread_) other_thread_.fetch_add(1);
+    preparing_.store(false);
+  }
+
+ private:
+  static double advance(double x) {
+    for (int i = 0; i < 2000; ++i) x = x * 0.999999 + std::sin(x) * 1e-6;
+    return x + 1.0;
+  }
+  Input<Signal> in_;
+  Output<Signal> out_;
+  int fail_at_ = -1;
+  double state_ = 0.25, next_ = 0;
+  bool prepared_ = false;
+  long long updates_ = 0, overlaps_ = 0;
+  std::atomic<bool> preparing_{false};
+  std::atomic<long long> prepares_{0}, other_thread_{0};
+  std::thread::id update_thread_;
+};
+
 // Calls Tick::about_to_wait() `calls` times in each update, as a link waiting on I/O would.
 class Waiter : public Component {
  public:
@@ -229,6 +287,7 @@ inline void register_test_types(TypeRegistry& r) {
   add("ConstantTorque", []() -> Component* { return new ConstantTorque; });
   add("Preparer", []() -> Component* { return new Preparer; });
   add("Waiter", []() -> Component* { return new Waiter; });
+  add("PlantPreparer", []() -> Component* { return new PlantPreparer; });
 }
 
 }  // namespace wbc::test

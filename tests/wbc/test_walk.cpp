@@ -291,6 +291,27 @@ TEST(Walk, Deterministic) {
   EXPECT_TRUE(sa == read_file(b.log / "sim.state.csv"));
 }
 
+TEST(Walk, TwoThreadsSameTrajectoryBitForBit) {
+  // --threads 2: MuJoCo's mj_step1 of the next tick on the second thread while the controller
+  // computes. The paper's controller over the 4 cm box: every logged port equal to --threads 1's.
+  const std::string box = "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0.04";
+  Walk one = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "walk_threads1", box, true);
+  Walk two = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "walk_threads2", box + " --threads 2", true);
+  ASSERT_EQ(one.r.exit_code, 0) << one.r.err;
+  ASSERT_EQ(two.r.exit_code, 0) << two.r.err;
+  EXPECT_EQ(summary_number(one.summary, "threads"), 1);
+  EXPECT_EQ(summary_number(two.summary, "threads"), 2);
+  EXPECT_THAT(two.summary, HasSubstr("\"success\": true"));
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(one.log)) {
+    if (f.path().extension() != ".csv") continue;
+    ++files;
+    EXPECT_TRUE(read_file(f.path()) == read_file(two.log / f.path().filename())) << f.path().filename();
+  }
+  EXPECT_GE(files, 8);
+  EXPECT_GT(read_file(two.log / "sim.state.csv").size(), 1000000u);
+}
+
 // Preview gains by a plain Riccati iteration, independent of the doubling algorithm.
 TEST(Planner, PreviewGainsMatchAnIndependentRiccatiSolution) {
   const double dt = 0.005, zc = 0.8, g = 9.81;
