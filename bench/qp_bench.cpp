@@ -1,9 +1,11 @@
 // The whole-body QP on real problems: the bench first runs configs/graphs/stand.xml (CoM sine,
 // MuJoCo) in process for 1 s with qp.record, then times Goldfarb–Idnani cold and warm on those
 // recorded problems, the task set's QP build, and the whole controller tick (all components but
-// the simulator), on the graph's last state.
+// the simulator), on the graph's last state; and the tail on recorded walking QPs (BM_WalkingQpTail).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "executor/executor.hpp"
@@ -87,6 +89,123 @@ void BM_QpWarm(benchmark::State& state) {
   state.counters["iterations"] = static_cast<double>(iters) / state.iterations();
 }
 BENCHMARK(BM_QpWarm);
+
+// Walking QPs, the tail: walk_impedance over the 4 cm box (MuJoCo), every QP recorded at bench
+// time, then each solved in recorded order by each configuration, 5 passes; a QP's time is its
+// median over the passes. Reported: median, p99 and max over all QPs and over the hard ones (those
+// the equality-only fast path does not solve: touchdowns, weight shifts, the start), the hard
+// ones' iterations, and every figure as a ratio to pure Goldfarb–Idnani (cold, no fast path) of
+// the same passes in this process.
+struct WalkingQps {
+  std::vector<wbc::RecordedQp> qps;
+  std::vector<char> hard;
+  WalkingQps() {
+    const std::string file = (std::filesystem::temp_directory_path() / "wbc_bench_walk_qp.txt").string();
+    wbc::TypeRegistry reg;
+    wbc::PluginLoader loader(reg);
+    loader.load_dir(WBC_BENCH_PLUGIN_DIR, true);
+    std::filesystem::current_path(WBC_BENCH_SOURCE_DIR);
+    wbc::GraphSpec spec = wbc::load_graph_file("configs/graphs/walk_impedance.xml");
+    wbc::apply_override(spec, "sim.scene=configs/scenes/step_obstacle.xml");
+    wbc::apply_override(spec, "sim.scene.obstacle.height=0.04");
+    wbc::apply_override(spec, "qp.record=" + file);
+    wbc::Graph g = wbc::build_graph(spec, reg);
+    wbc::configure_graph(g);
+    wbc::Executor ex(g, {});
+    ex.start();
+    ex.run(0);
+    ex.stop();
+    g.instances.clear();  // closes the record
+    qps = wbc::read_qp_records(file);
+    std::filesystem::remove(file);
+    wbc::GoldfarbIdnani s;
+    s.resize(qps[0].problem.n(), qps[0].problem.b.size(), qps[0].problem.d.size());
+    Eigen::VectorXd x(qps[0].problem.n());
+    for (const auto& q : qps) {
+      s.solve(q.problem, x, false);
+      hard.push_back(!s.fast_path());
+    }
+  }
+};
+
+struct Tail {
+  double median = 0, p99 = 0, max = 0;
+};
+Tail tail(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v[std::min(v.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(v.size())))], v.back()};
+}
+
+enum class Config { PureGi, Cold, Warm };
+
+wbc::GoldfarbIdnani make_solver(const WalkingQps& w, Config c) {
+  wbc::GoldfarbIdnani s;
+  s.use_fast_path = c != Config::PureGi;
+  const auto& p0 = w.qps[0].problem;
+  s.resize(p0.n(), p0.b.size(), p0.d.size());
+  return s;
+}
+
+// Per-QP median time (µs) over `passes` in recorded order for the config and, interleaved QP by
+// QP (the same moments of the machine), for pure Goldfarb–Idnani; per-QP iterations.
+void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[2], std::vector<double> iters[2]) {
+  wbc::GoldfarbIdnani s[2] = {make_solver(w, Config::PureGi), make_solver(w, c)};
+  const bool warm[2] = {false, c == Config::Warm};
+  Eigen::VectorXd x(w.qps[0].problem.n());
+  std::vector<std::vector<double>> t[2];
+  for (int j = 0; j < 2; ++j) {
+    t[j].assign(w.qps.size(), {});
+    iters[j].assign(w.qps.size(), 0);
+  }
+  for (int pass = 0; pass < passes; ++pass)
+    for (size_t k = 0; k < w.qps.size(); ++k)
+      for (int i = 0; i < 2; ++i) {
+        const int j = (k + pass) % 2 ? i : 1 - i;  // who goes first alternates: the second finds the QP in cache
+        const auto a = std::chrono::steady_clock::now();
+        s[j].solve(w.qps[k].problem, x, warm[j]);
+        t[j][k].push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+        iters[j][k] = s[j].iterations();
+        benchmark::DoNotOptimize(x.data());
+      }
+  for (int j = 0; j < 2; ++j) {
+    us[j].resize(w.qps.size());
+    for (size_t k = 0; k < w.qps.size(); ++k) us[j][k] = tail(t[j][k]).median;
+  }
+}
+
+void BM_WalkingQpTail(benchmark::State& state) {
+  static WalkingQps w;
+  const Config c = static_cast<Config>(state.range(0));
+  std::vector<double> us[2], iters[2];
+  for (auto _ : state) time_qps(w, c, 5, us, iters);
+  auto pick = [&](const std::vector<double>& v, bool hard_only) {
+    std::vector<double> out;
+    for (size_t k = 0; k < v.size(); ++k)
+      if (!hard_only || w.hard[k]) out.push_back(v[k]);
+    return out;
+  };
+  const Tail all = tail(pick(us[1], false)), hard = tail(pick(us[1], true));
+  const Tail ball = tail(pick(us[0], false)), bhard = tail(pick(us[0], true));
+  state.counters["qps"] = static_cast<double>(w.qps.size());
+  state.counters["hard_qps"] = static_cast<double>(pick(us[1], true).size());
+  state.counters["median_us"] = all.median;
+  state.counters["p99_us"] = all.p99;
+  state.counters["max_us"] = all.max;
+  state.counters["hard_median_us"] = hard.median;
+  state.counters["hard_p99_us"] = hard.p99;
+  state.counters["hard_iterations_median"] = tail(pick(iters[1], true)).median;
+  state.counters["pure_gi_median_us"] = ball.median;
+  state.counters["pure_gi_p99_us"] = ball.p99;
+  state.counters["pure_gi_hard_median_us"] = bhard.median;
+  state.counters["vs_pure_gi_median"] = all.median / ball.median;
+  state.counters["vs_pure_gi_p99"] = all.p99 / ball.p99;
+  state.counters["vs_pure_gi_hard_median"] = hard.median / bhard.median;
+  state.SetLabel(c == Config::PureGi ? "pure Goldfarb-Idnani"
+                 : c == Config::Cold ? "cold, fast path"
+                                     : "warm (as in the controller)");
+}
+BENCHMARK(BM_WalkingQpTail)->ArgName("config")->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
 
 void run_components(benchmark::State& state, bool only_tasks) {
   auto& g = *recorded().graph;
