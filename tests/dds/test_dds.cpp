@@ -405,6 +405,27 @@ TEST(Distributed, PauseAndResumeKeepTheTrajectory) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+TEST(Distributed, StabilisedWalkPushedSameTrajectoryAsInProcess) {
+  // walk_stabilized.xml pushed to the side (the stabiliser moves a footstep and the planner re-makes
+  // its ZMP reference through it) in one process, and split: dist_sim.xml with the same push,
+  // dist_controller_stabilized.xml. The same trajectory, bit for bit.
+  const std::string push = "--set sim.push.force=0,160,0 --set sim.push.start=2.54 --set sim.push.duration=0.1";
+  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "dds_stab_inproc", push, true);
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  EXPECT_GE(summary_number(in.summary, "footstep_moves"), 1);  // the push moved a footstep
+  Pair p{temp_dir("dds_stab")};
+  p.sim = start_sim(p.dir, 64, push + " --log " + (p.dir / "log").string());
+  p.ctrl = std::make_unique<Process>(host_cmd("dist_controller_stabilized.xml", "--set dds.domain=64 --summary " +
+                                                                                   (p.dir / "ctrl.json").string()),
+                                     p.dir / "ctrl.txt", kRoot);
+  ASSERT_TRUE(p.ended_cleanly());
+  const std::string a = trajectory(in), b = p.trajectory();
+  ASSERT_GT(a.size(), 1000000u);
+  EXPECT_TRUE(a == b) << "the distributed trajectory differs from the in-process one";
+  EXPECT_EQ(summary_number(p.sim_summary(), "footstep_moves"), summary_number(in.summary, "footstep_moves"));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"success\": true"));
+}
+
 TEST(Distributed, WalkCtlSteersTheControllerOverDds) {
   // dist_controller_command.xml: the robot stands until wbc_walkctl's first command to walk, walks
   // and turns by the commands sent over PREFIX/walk_command, stops and stands at --stop, walks
