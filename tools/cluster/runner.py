@@ -145,7 +145,9 @@ class Progress:
             skipped = f", {self.skipped} already in the CSV" if self.skipped else ""
             unit = f"{self.units}/{self.total} {self.unit}, " if self.unit != "runs" else ""
             runs = f"{self.units}/{self.total} runs" if self.unit == "runs" else f"{self.runs} runs"
-            return (f"[{self.what}] {unit}{runs} done, {self.running()} running, {self.failed} failed{skipped}, "
+            filled = int(20 * self.units / self.total) if self.total else 20
+            bar = "#" * filled + "-" * (20 - filled)
+            return (f"[{self.what}] [{bar}] {unit}{runs} done, {self.running()} running, {self.failed} failed{skipped}, "
                     f"{_duration(el)} elapsed, ETA {eta}")
 
     def _loop(self):
