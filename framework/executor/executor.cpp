@@ -10,6 +10,13 @@ namespace wbc {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+// A prepare's failure, already naming its instance: passed through, not named again as an update's.
+struct PrepareError : RunError {
+  using RunError::RunError;
+};
+}  // namespace
+
 Executor::Executor(Graph& graph, ExecutorOptions options)
     : graph_(graph), options_(options), rate_hz_(graph.rate_hz) {
   if (options_.threads != 1 && options_.threads != 2)
@@ -43,8 +50,8 @@ void Executor::finish_prepare() {
   try {
     prepare_thread_->wait();
   } catch (const std::exception& ex) {
-    throw RunError("component '" + e.instance->name + "' (" + e.instance->type->name +
-                   ") failed in prepare_next_update: " + ex.what());
+    throw PrepareError("component '" + e.instance->name + "' (" + e.instance->type->name +
+                       ") failed in prepare_next_update: " + ex.what());
   }
 }
 
@@ -79,7 +86,7 @@ bool Executor::step() {
         prepare_thread_->post(e.component);
       }
     }
-  } catch (const RunError&) {
+  } catch (const PrepareError&) {
     throw;
   } catch (const std::exception& ex) {
     throw RunError("component '" + current->instance->name + "' (" + current->instance->type->name +
