@@ -8,10 +8,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include "graph/graph.hpp"
 #include "test_components.hpp"
@@ -45,12 +47,32 @@ inline std::string config_error(const std::string& xml, const std::string& name 
   return "";
 }
 
+// The directories temp_dir() made in this test program. When every test of the program passed,
+// they are removed at its end (a whole suite leaves ~1 GB of logs otherwise); after a failure
+// they stay for a look, and WBC_KEEP_TEST_DIRS=1 keeps them always.
+inline std::vector<std::filesystem::path>& temp_dirs_made() {
+  static std::vector<std::filesystem::path> dirs;
+  return dirs;
+}
+class RemoveTempDirsWhenAllPassed : public ::testing::EmptyTestEventListener {
+  void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
+    if (!unit.Passed() || std::getenv("WBC_KEEP_TEST_DIRS")) return;
+    std::error_code ec;
+    for (const auto& d : temp_dirs_made()) std::filesystem::remove_all(d, ec);
+  }
+};
+inline const bool kRemoveTempDirsWhenAllPassed = [] {
+  ::testing::UnitTest::GetInstance()->listeners().Append(new RemoveTempDirsWhenAllPassed);
+  return true;
+}();
+
 // A fresh directory under the test's temp dir.
 inline std::filesystem::path temp_dir(const std::string& name) {
   auto p = std::filesystem::temp_directory_path() /
            ("wbc_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  temp_dirs_made().push_back(p);
   return p;
 }
 
