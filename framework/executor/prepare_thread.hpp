@@ -24,8 +24,6 @@ class PrepareThread {
   void post(Component* c);
   // Returns once no job is in flight. If the last job threw, rethrows its exception here.
   void wait();
-  // The component of the job in flight or last done (null before the first).
-  Component* current() const { return job_; }
 
  private:
   enum State : int { Idle, Posted, Quit };

@@ -33,8 +33,6 @@ FIGURES = ["success", "fell", "fall_time_s", "steps_completed", "steps_planned",
            "landing_contact_losses_total", "landing_slip_max_m", "realtime_factor"]
 # What says how the run went when it did not end in a summary, and which build ran it.
 STATUS = ["exit_code", "error", "stderr_tail", "version"]
-# Columns that measure the machine, not the run: they differ between two runs of the same spec.
-TIMING = ["realtime_factor"]
 STDERR_TAIL_LINES = 5
 
 
