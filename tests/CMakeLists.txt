@@ -60,7 +60,7 @@ set_tests_properties(sdk.install_build_run PROPERTIES LABELS "sdk;slow" TIMEOUT 
 foreach(case the_local_cluster_script_gives_the_local_rows a_worker_killed_while_it_holds_runs_loses_nothing
              an_interrupted_sweep_resumes_without_running_its_done_runs_again a_worker_of_another_build_is_refused
              a_run_that_hangs_or_crashes_is_a_row_with_its_error_and_stderr an_installed_prefix_is_a_workers_build
-             a_row_cut_short_by_a_killed_sweep_is_run_again)
+             a_row_cut_short_by_a_killed_sweep_is_run_again a_push_sweep_and_a_monte_carlo_give_the_local_reports)
   add_test(NAME sweep.${case}
     COMMAND /usr/bin/python3 -m unittest test_sweep_cluster.SweepOnACluster.test_${case}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sweep)

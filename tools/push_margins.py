@@ -97,7 +97,8 @@ def report(a, margins, directions, phases):
     groups = sorted({(c, b) for c, b, _, _ in margins})
     for c, b in groups:
         vals = {(d, p): m for (cc, bb, d, p), m in margins.items() if (cc, bb) == (c, b)}
-        worst = min(vals.items(), key=lambda kv: (kv[1] if not math.isnan(kv[1]) else -1))
+        # Ties go to the first direction and phase, whichever order the cells finished in.
+        worst = min(sorted(vals.items()), key=lambda kv: (kv[1] if not math.isnan(kv[1]) else -1))
         lines.append(f"**{c} / {b}**: worst {fmt(a, worst[1])} N·s (direction {worst[0][0]:g}°, phase {worst[0][1]:g})\n")
         lines.append("| direction (deg) | " + " | ".join(f"phase {p:g}" for p in phases) + " |")
         lines.append("|---|" + "---|" * len(phases))

@@ -155,6 +155,32 @@ class SweepOnACluster(unittest.TestCase):
             os.killpg(cl.pid, signal.SIGTERM)
             cl.wait(30)
 
+    def test_a_push_sweep_and_a_monte_carlo_give_the_local_reports(self):
+        # Bisection cells (one trial at a time each) and courses carried inside their tasks: the
+        # same rows and the same reports as locally, whichever order the cells finish in (at this
+        # coarse resolution directions 90 and 270 tie for the worst cell).
+        push = ["--pushes", "--push-directions", "90,270", "--push-phases", "0.4", "--push-resolution", "8",
+                "--controllers", "impedance"]
+        mc = ["--courses", "2", "--course-steps", "8", "--controllers", "qp_only,impedance"]
+        c = Cluster(self.tmp, 2)
+        try:
+            for name, args, csv_name, md in (("push", push, "push_sweep.csv", "push_margins.md"),
+                                             ("mc", mc, "monte_carlo.csv", "monte_carlo.md")):
+                out = {}
+                for mode, extra in (("local", ["--jobs", "2"]), ("dask", ["--scheduler", c.address])):
+                    out[mode] = os.path.join(self.tmp, name + mode)
+                    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools/sweep.py"), "--host", HOST] + args +
+                                       extra + ["--out", out[mode]], capture_output=True, text=True, cwd=ROOT,
+                                       timeout=600)
+                    self.assertEqual(r.returncode, 0, r.stderr)
+                rows = [read_rows(os.path.join(out[m], csv_name)) for m in ("local", "dask")]
+                self.assertGreaterEqual(len(rows[0]), 4)
+                self.assertEqual(without_timing(rows[1]), without_timing(rows[0]))
+                with open(os.path.join(out["local"], md)) as a, open(os.path.join(out["dask"], md)) as b:
+                    self.assertEqual(a.read(), b.read())
+        finally:
+            c.close()
+
     def test_a_worker_killed_while_it_holds_runs_loses_nothing(self):
         local = self.local_rows()
         c = Cluster(self.tmp, 2)
