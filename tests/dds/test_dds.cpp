@@ -491,8 +491,10 @@ TEST(DistributedFaults, ControllerKilledMidWalkSimulatorEntersSafeMode) {
   EXPECT_THAT(s, HasSubstr("\"safe_mode_ticks\": 1"));
   const double lost_at = summary_number(s, "first_loss_s");
   // Lost after the moment the progress line reported and within the 50 ms timeout, the test's
-  // polling and a loaded machine's delay of it; and while walking.
-  EXPECT_GE(lost_at, progress_sim);
+  // polling and a loaded machine's delay of it; and while walking. The controller's tick count
+  // (the progress line) runs up to a few ticks ahead of the state times the simulator stamps
+  // (CI: a loss at 2.008 s after a progress line at 2.010 s): 10 ms of slack below.
+  EXPECT_GE(lost_at, progress_sim - 0.01);
   EXPECT_LT(lost_at, progress_sim + 0.5);
   EXPECT_GT(lost_at, 1.0);
   EXPECT_LT(lost_at, 5.2);
