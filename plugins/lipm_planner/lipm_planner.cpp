@@ -65,6 +65,8 @@ void LipmPlanner::declare(Interface& io) {
   io.param("max_yaw_rate", max_yaw_rate_deg_, 30.0).unit("deg/s").range(0, 180).doc("online: |yaw rate| limit");
   io.param("max_acceleration", max_acceleration_, 0.5).unit("m/s^2").range(0.01, 10)
       .doc("online: change of vx, vy from one footstep to the next, over its step time");
+  io.param("replan_from_state", replan_from_state_, true)
+      .doc("a footstep a stabiliser moved: the LIPM plan starts again from the measured CoM");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
       .doc("LIPM and walking CoM height above the soles (reached over the initial double support); 0: the standing CoM's");
 }
@@ -496,6 +498,19 @@ Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
   return zmp_[std::min(i, static_cast<long>(filled_) - 1)];
 }
 
+// The LIPM state from the measured CoM (its acceleration so that the model's ZMP is the reference
+// at tick k), the ZMP error integral from zero: the plan goes on from where the robot is.
+void LipmPlanner::restart_lipm_from_state(const RobotState& s, long k) {
+  state_to_configuration(model_.description, s, q_, &v_);
+  compute_all(model_, *data_, q_, v_);
+  const Eigen::Vector3d c = data_->com, cd = com_velocity(model_, *data_);
+  const Eigen::Vector2d p = zmp_at(k);
+  const double w2 = -model_.gravity.z() / zc_;
+  lipm_x_ << c.x(), cd.x(), w2 * (c.x() - p.x());
+  lipm_y_ << c.y(), cd.y(), w2 * (c.y() - p.y());
+  err_x_ = err_y_ = 0;
+}
+
 // One step of the preview servo from tick k to k + 1 (both axes).
 void LipmPlanner::preview_step(long k) {
   const Eigen::Vector2d pk = zmp_at(k);
@@ -612,6 +627,7 @@ void LipmPlanner::update(const Tick& tick) {
       moved_[a.step] = Eigen::Vector2d(a.offset[0], a.offset[1]);
       fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
       ++footstep_moves_;
+      if (replan_from_state_) restart_lipm_from_state(s, std::max<long>(k, 0));
     }
   }
   if (online_ && !closed_ && step >= 0 && step < steps_ && step > sampled_step_) {

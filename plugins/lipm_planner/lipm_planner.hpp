@@ -82,6 +82,7 @@ class LipmPlanner : public Component {
   // Standing after a stop, a command to walk: a new run of footsteps from plan tick k, its first
   // a preview horizon and a double support later (false: no room left in the plan's capacity).
   bool restart_walk(long k);
+  void restart_lipm_from_state(const RobotState& s, long k);
   // The planned pose of `foot` before footstep j: its last footstep, or where it stood.
   void pose_before(int foot, int j, Eigen::Vector2d& p, double& yaw) const;
   void unwrap_yaw(int j);             // yaw_before_[j + 1] from footstep j
@@ -195,6 +196,7 @@ class LipmPlanner : public Component {
   std::vector<Eigen::Vector3d> mid_;
   Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();  // vx, vy, yaw rate in force (limited)
   bool walk_ = false;
+  bool replan_from_state_ = true;
   double half_width_ = 0.09;
   long long commands_limited_ = 0;
   std::atomic<const char*> phase_text_{"not started"};
