@@ -22,8 +22,11 @@ void DcmStabilizer::declare(Interface& io) {
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml");
   io.param("dcm_gain", gain_, 10.0).unit("1/s").range(0, 100).doc("k: the DCM error decays as exp(−k t)");
   io.param("zmp_margin", margin_, 0.015).unit("m").range(0, 0.05).doc("the ZMP stays this far inside the soles");
-  io.param("clamp_zmp", clamp_zmp_, false)
-      .doc("the CoM acceleration from the clamped ZMP (false: the unclamped one; the QP's contact limits and the angular momentum take the rest)");
+  io.param("clamp_zmp", clamp_zmp_name_, "while_stepping")
+      .choices({"while_stepping", "always", "never"})
+      .doc("the CoM acceleration from the ZMP clamped to the support polygon: while the swing foot's move can take "
+           "the rest of the DCM error (within its limits and before the freeze), always, or never (the QP's "
+           "contact limits and the angular momentum take the rest)");
   io.param("step_adjustment", step_adjustment_, true).doc("move the swing foot's footstep by the DCM error");
   io.param("step_deadband", deadband_, 0.01).unit("m").range(0, 0.2)
       .doc("predicted DCM offsets up to this are left to the ZMP (a nominal walk keeps its footsteps)");
@@ -37,6 +40,9 @@ void DcmStabilizer::declare(Interface& io) {
 }
 
 void DcmStabilizer::configure() {
+  clamp_ = clamp_zmp_name_ == "always"  ? ZmpClamp::Always
+           : clamp_zmp_name_ == "never" ? ZmpClamp::Never
+                                        : ZmpClamp::WhileStepping;
   model_ = build_model(load_robot_parameter(robot_file_));
   data_ = std::make_unique<Data>(model_);
   q_.setZero(model_.nq);
@@ -95,7 +101,7 @@ void DcmStabilizer::update(const Tick& tick) {
   const Eigen::Vector2d xi = c + cdot / w, xid = cd + vd / w, e = xi - xid;
   const Eigen::Vector2d p = pd + (1 + gain_ / w) * e;
   const Eigen::Vector2d ps = clamp_to_polygon(support_polygon(sup), p);
-  const Eigen::Vector2d acc = w * w * (c - (clamp_zmp_ ? ps : p));
+  const Eigen::Vector2d acc = w * w * (c - (clamp_ == ZmpClamp::Always ? ps : p));
   CentroidalReference& out = *com_ref_;
   for (int i = 0; i < 2; ++i) {
     out.com[i] = c[i];
@@ -137,11 +143,16 @@ void DcmStabilizer::update(const Tick& tick) {
   const FootstepPlan::Step& step = footsteps_->steps[sup.step];
   const Eigen::Vector2d planned(step.pos[0], step.pos[1]);
   if (left > freeze_time_) {
+    bool reachable = true;  // the move its limits leave is the one wanted (to the deadband)
     const double E = std::exp(w * left);
     const Eigen::Vector2d raw = (ps + (xi - ps) * E) - (pd + (xid - pd) * E);
     const double n = raw.norm();
     Eigen::Vector2d want = n > deadband_ ? Eigen::Vector2d(raw * (1 - deadband_ / n)) : Eigen::Vector2d::Zero();
-    if (want.norm() > max_adjust_) want *= max_adjust_ / want.norm();
+    const Eigen::Vector2d wanted = want;
+    if (want.norm() > max_adjust_) {
+      want *= max_adjust_ / want.norm();
+      reachable = false;
+    }
     if (want.squaredNorm() > 0) {
       // Within reach of the stance foot and on the swing foot's own side of it (never narrower
       // than the plan or min_width, never wider than the plan or max_width).
@@ -159,7 +170,13 @@ void DcmStabilizer::update(const Tick& tick) {
         const double xmax = std::sqrt(std::max(reach * reach - r.y() * r.y(), 0.0));
         r.x() = std::clamp(r.x(), -xmax, xmax);
       }
-      want = stance + to_world * r - planned;
+      const Eigen::Vector2d limited = stance + to_world * r - planned;
+      reachable = reachable && (limited - wanted).norm() <= deadband_;
+      want = limited;
+    }
+    if (reachable && clamp_ == ZmpClamp::WhileStepping) {  // the move takes what the polygon cannot
+      const Eigen::Vector2d clamped = w * w * (c - ps);
+      for (int i = 0; i < 2; ++i) out.com_acc[i] = clamped[i];
     }
     Eigen::Vector2d move = want - offset_;
     const double most = max_rate_ * tick.dt;

@@ -50,7 +50,9 @@ class DcmStabilizer : public Component {
   std::string robot_file_;
   double gain_ = 10.0, margin_ = 0.015, deadband_ = 0.01, max_adjust_ = 0.25, max_rate_ = 2.0;
   double min_width_ = 0.14, max_width_ = 0.4, max_reach_ = 0.55, freeze_time_ = 0.05;
-  bool step_adjustment_ = true, clamp_zmp_ = false;
+  bool step_adjustment_ = true;
+  std::string clamp_zmp_name_ = "while_stepping";
+  enum class ZmpClamp { WhileStepping, Always, Never } clamp_ = ZmpClamp::WhileStepping;
 
   Model model_;
   std::unique_ptr<Data> data_;

@@ -77,6 +77,46 @@ TEST(Stabilized, APushToTheSideOfTheSwingFootMovesItsFootstep) {
     ASSERT_GT(st.at("left_y")[i] - st.at("right_y")[i], 0.13) << st.at("time")[i];
 }
 
+TEST(Stabilized, AMovedFootstepRestartsThePlanFromTheMeasuredCom) {
+  // When the stabiliser's move reaches the planner (at the swing's end), the LIPM plan starts
+  // again from the measured CoM (planner.replan_from_state): its CoM and velocity at that tick are
+  // the measured ones, which the stabiliser's com_ref carries in x and y. Without it the plan goes
+  // on from its own state and, with the ZMP reference re-made through the moved footstep, leads the
+  // robot's DCM by centimetres (the stabiliser then chases the plan's jump, not the push).
+  const std::string push = "--set sim.push.force=0,210,0 --set sim.push.start=2.68 --set sim.push.duration=0.1";
+  double gap[2] = {0, 0};
+  for (int replan = 1; replan >= 0; --replan) {
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "replan_" + std::to_string(replan),
+                           push + " --set planner.replan_from_state=" + (replan ? "true" : "false"), true);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    const Columns adj = read_csv((g.log / "stabilizer.step_adjustment.csv").string());
+    const Columns plan = read_csv((g.log / "planner.com_ref.csv").string());
+    const Columns meas = read_csv((g.log / "stabilizer.com_ref.csv").string());
+    size_t move = 0;  // the first tick the planner sees a move (the adjustment is wired with delay 1)
+    for (size_t i = 1; i + 1 < adj.at("time").size() && move == 0; ++i)
+      if (std::hypot(adj.at("dx")[i], adj.at("dy")[i]) > 1e-3 &&
+          (adj.at("dx")[i] != adj.at("dx")[i - 1] || adj.at("dy")[i] != adj.at("dy")[i - 1]))
+        move = i + 1;
+    ASSERT_GT(move, 0u) << "no footstep moved";
+    ASSERT_NEAR(plan.at("time")[move], meas.at("time")[move], 1e-9);
+    const double w = std::sqrt(9.81 / summary_number(g.summary, "lipm_com_height_m"));
+    for (const char* axis : {"x", "y"}) {
+      const std::string c = std::string("com_") + axis, v = std::string("vel_") + axis;
+      const double dcm_gap = std::fabs(plan.at(c)[move] + plan.at(v)[move] / w - meas.at(c)[move] - meas.at(v)[move] / w);
+      gap[replan] = std::max(gap[replan], dcm_gap);
+      if (replan) {
+        EXPECT_NEAR(plan.at(c)[move], meas.at(c)[move], 1e-9) << axis;
+        EXPECT_NEAR(plan.at(v)[move], meas.at(v)[move], 1e-9) << axis;
+      }
+    }
+    if (replan) {
+      EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+    }
+  }
+  EXPECT_GT(gap[0], 0.02) << "without the restart the plan's DCM should be off the measured one";
+  std::printf("plan DCM - measured DCM at the move: %.2g m with the restart, %.3f m without\n", gap[1], gap[0]);
+}
+
 TEST(Stabilized, ThePushSweepReportsMarginsPerDirectionAndPhase) {
   const auto out = temp_dir("push_sweep");
   RunResult r = run_command("cd " + kRoot + " && /usr/bin/python3 tools/sweep.py --pushes --controllers stabilized "
@@ -91,4 +131,48 @@ TEST(Stabilized, ThePushSweepReportsMarginsPerDirectionAndPhase) {
 }
 
 }  // namespace
+TEST(Stabilized, TheZmpStaysInTheSupportPolygonWhileTheStepCanTakeTheRest) {
+  // stabilizer.clamp_zmp=while_stepping (the default): while the swing foot's move, within its
+  // limits, can carry the rest of the DCM error, the CoM acceleration comes from the ZMP clamped to
+  // the support polygon; otherwise (or with "never") from the unclamped one, and the QP turns the
+  // excess into angular momentum (the body rolls over the stance foot's edge).
+  auto zmp_off_sole = [](const GraphRun& g, double t0, double t1) {  // the largest |y| of ZMP − right sole
+    const Columns ref = read_csv((g.log / "stabilizer.com_ref.csv").string());
+    const Columns sup = read_csv((g.log / "planner.support.csv").string());
+    const double w2 = 9.81 / summary_number(g.summary, "lipm_com_height_m");
+    double most = 0;
+    for (size_t i = 0; i < ref.at("time").size(); ++i) {
+      const double t = ref.at("time")[i];
+      if (t < t0 || t > t1) continue;
+      EXPECT_EQ(sup.at("left_support")[i], 0) << t;  // the left foot swings, the right one stands
+      most = std::max(most, std::fabs(ref.at("com_y")[i] - ref.at("acc_y")[i] / w2 + 0.09));
+    }
+    return most;
+  };
+  // 12 N·s to the left in the left foot's swing (step 2, t = 2.68 s): the move stays within its
+  // limits; over the swing after the push, before the freeze, the commanded ZMP c − c̈/ω² is on
+  // the right sole (within its half width, 5 cm) with the clamp, off it without.
+  const std::string small = "--set sim.push.force=0,120,0 --set sim.push.start=2.68 --set sim.push.duration=0.1";
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "clamp_small", small, true);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_LE(zmp_off_sole(g, 2.69, 2.90), 0.05);
+  GraphRun n = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "clamp_small_never",
+                         small + " --set stabilizer.clamp_zmp=never", true);
+  ASSERT_EQ(n.r.exit_code, 0) << n.r.err;
+  EXPECT_GT(zmp_off_sole(n, 2.69, 2.90), 0.06);
+  // 23 N·s early in the same swing (t = 2.435 s): the robot steps out of it with the clamp and falls
+  // without (the margins at this cell: ~26 and ~20 N·s; README "DCM stabiliser").
+  const std::string big = "--set sim.push.force=0,230,0 --set sim.push.start=2.435 --set sim.push.duration=0.1";
+  GraphRun b = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "clamp_big", big, false);
+  ASSERT_EQ(b.r.exit_code, 0) << b.r.err;
+  EXPECT_THAT(b.summary, HasSubstr("\"success\": true"));
+  GraphRun bn = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "clamp_big_never",
+                          big + " --set stabilizer.clamp_zmp=never", false);
+  ASSERT_EQ(bn.r.exit_code, 0) << bn.r.err;
+  EXPECT_THAT(bn.summary, HasSubstr("\"fell\": true"));
+  std::printf("ZMP off the stance sole at 12 N·s: %.3f m with the clamp, %.3f m without\n", zmp_off_sole(g, 2.69, 2.90),
+              zmp_off_sole(n, 2.69, 2.90));
+}
+
 }  // namespace wbc::test
