@@ -36,20 +36,29 @@ def bisect(runner, spec, a, ctrl, backend, direction, phase):
         key = {"direction_deg": direction, "phase": phase, "push_start_s": round(start, 6), "impulse_ns": round(j, 6)}
         row = runner.run(spec(a, key, ctrl, backend, push_sets(direction, j, start, a.push_duration)))
         rows.append(row)
+        if row.get("error"):  # not a fall: the run did not run (a crash, a timeout, another build)
+            raise RunFailed()
         return bool(row.get("success"))
 
     lo, hi = 0.0, a.push_max_impulse
-    if trial(hi):
-        return hi, rows
-    if not trial(lo):
-        return float("nan"), rows
-    while hi - lo > a.push_resolution:
-        mid = 0.5 * (lo + hi)
-        if trial(mid):
-            lo = mid
-        else:
-            hi = mid
+    try:
+        if trial(hi):
+            return hi, rows
+        if not trial(lo):
+            return float("nan"), rows
+        while hi - lo > a.push_resolution:
+            mid = 0.5 * (lo + hi)
+            if trial(mid):
+                lo = mid
+            else:
+                hi = mid
+    except RunFailed:
+        return None, rows  # the cell has no margin; the sweep names the run and exits 1
     return lo, rows
+
+
+class RunFailed(Exception):
+    """A bisection trial whose run ended in an error rather than a walk's outcome."""
 
 
 def sweep(a, ctrls, spec, cluster):
@@ -98,8 +107,14 @@ def report(a, margins, directions, phases):
     for c, b in groups:
         vals = {(d, p): m for (cc, bb, d, p), m in margins.items() if (cc, bb) == (c, b)}
         # Ties go to the first direction and phase, whichever order the cells finished in.
-        worst = min(sorted(vals.items()), key=lambda kv: (kv[1] if not math.isnan(kv[1]) else -1))
-        lines.append(f"**{c} / {b}**: worst {fmt(a, worst[1])} N·s (direction {worst[0][0]:g}°, phase {worst[0][1]:g})\n")
+        measured = [kv for kv in sorted(vals.items()) if kv[1] is not None]
+        if measured:
+            worst = min(measured, key=lambda kv: (kv[1] if not math.isnan(kv[1]) else -1))
+            missing = len(vals) - len(measured)
+            lines.append(f"**{c} / {b}**: worst {fmt(a, worst[1])} N·s (direction {worst[0][0]:g}°, phase {worst[0][1]:g})"
+                         + (f" of the measured cells; {missing} not measured (run errors)" if missing else "") + "\n")
+        else:
+            lines.append(f"**{c} / {b}**: no cell measured (run errors)\n")
         lines.append("| direction (deg) | " + " | ".join(f"phase {p:g}" for p in phases) + " |")
         lines.append("|---|" + "---|" * len(phases))
         for d in directions:
@@ -109,6 +124,8 @@ def report(a, margins, directions, phases):
 
 
 def fmt(a, m):
+    if m is None:
+        return "run error"
     if math.isnan(m):
         return "falls unpushed"
     return f"≥ {m:.1f}" if m >= a.push_max_impulse else f"{m:.1f}"
@@ -125,7 +142,7 @@ def plot(a, margins, directions, phases, path):
         ax = axes[0][gi]
         for p in phases:
             th = [math.radians(d) for d in directions] + [math.radians(directions[0])]
-            r = [margins[(c, b, d, p)] for d in directions]
+            r = [margins[(c, b, d, p)] if margins[(c, b, d, p)] is not None else float("nan") for d in directions]
             ax.plot(th, r + r[:1], marker="o", ms=3, label=f"phase {p:g}")
         ax.set_title(f"{c} / {b}", fontsize=10)
         ax.set_rlim(0, a.push_max_impulse)

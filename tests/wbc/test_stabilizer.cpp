@@ -15,6 +15,7 @@ namespace wbc::test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kRoot = WBC_TEST_SOURCE_DIR;
 const std::string kHost = WBC_TEST_HOST;
@@ -173,6 +174,23 @@ TEST(Stabilized, TheZmpStaysInTheSupportPolygonWhileTheStepCanTakeTheRest) {
   EXPECT_THAT(bn.summary, HasSubstr("\"fell\": true"));
   std::printf("ZMP off the stance sole at 12 N·s: %.3f m with the clamp, %.3f m without\n", zmp_off_sole(g, 2.69, 2.90),
               zmp_off_sole(n, 2.69, 2.90));
+}
+
+TEST(Stabilized, APushSweepWhoseRunsCrashSaysSoRatherThanFalls) {
+  // A trial that did not run (here a build whose wbc_host dies of SIGSEGV) is no fall: the cell
+  // says "run error" (not "falls unpushed" or a margin from half a bisection) and the sweep exits 1.
+  const auto dir = temp_dir("push_crash");
+  write_file(dir / "wbc_host", "#!/bin/sh\n[ \"$1\" = --version ] && exec " + kHost + " --version\nkill -SEGV $$\n");
+  std::filesystem::permissions(dir / "wbc_host", std::filesystem::perms::owner_all);
+  RunResult r = run_command("cd " + kRoot + " && /usr/bin/python3 tools/sweep.py --pushes --controllers stabilized "
+                            "--push-directions 0,90 --push-phases 0.2 --jobs 2 --host " + (dir / "wbc_host").string() +
+                            " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const std::string md = read_file(dir / "out" / "push_margins.md");
+  EXPECT_THAT(md, HasSubstr("| 0 | run error |"));
+  EXPECT_THAT(md, HasSubstr("| 90 | run error |"));
+  EXPECT_THAT(md, Not(HasSubstr("falls unpushed")));
+  EXPECT_THAT(r.err, HasSubstr("crashed: SIGSEGV"));
 }
 
 }  // namespace wbc::test
