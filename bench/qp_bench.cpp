@@ -137,11 +137,12 @@ Tail tail(std::vector<double> v) {
   return {v[v.size() / 2], v[std::min(v.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(v.size())))], v.back()};
 }
 
-enum class Config { PureGi, Cold, Warm };
+enum class Config { PureGi, Cold, Warm, WarmBlock };
 
 wbc::GoldfarbIdnani make_solver(const WalkingQps& w, Config c) {
   wbc::GoldfarbIdnani s;
   s.use_fast_path = c != Config::PureGi;
+  s.warm_block = c == Config::WarmBlock;
   const auto& p0 = w.qps[0].problem;
   s.resize(p0.n(), p0.b.size(), p0.d.size());
   return s;
@@ -151,7 +152,7 @@ wbc::GoldfarbIdnani make_solver(const WalkingQps& w, Config c) {
 // QP (the same moments of the machine), for pure Goldfarb–Idnani; per-QP iterations.
 void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[2], std::vector<double> iters[2]) {
   wbc::GoldfarbIdnani s[2] = {make_solver(w, Config::PureGi), make_solver(w, c)};
-  const bool warm[2] = {false, c == Config::Warm};
+  const bool warm[2] = {false, c == Config::Warm || c == Config::WarmBlock};
   Eigen::VectorXd x(w.qps[0].problem.n());
   std::vector<std::vector<double>> t[2];
   for (int j = 0; j < 2; ++j) {
@@ -203,9 +204,10 @@ void BM_WalkingQpTail(benchmark::State& state) {
   state.counters["vs_pure_gi_hard_median"] = hard.median / bhard.median;
   state.SetLabel(c == Config::PureGi ? "pure Goldfarb-Idnani"
                  : c == Config::Cold ? "cold, fast path"
-                                     : "warm (as in the controller)");
+                 : c == Config::Warm ? "warm (as in the controller)"
+                                     : "warm as a block (qp.warm_block=true)");
 }
-BENCHMARK(BM_WalkingQpTail)->ArgName("config")->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_WalkingQpTail)->ArgName("config")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Iterations(1)->Unit(benchmark::kSecond);
 
 void run_components(benchmark::State& state, bool only_tasks) {
   auto& g = *recorded().graph;

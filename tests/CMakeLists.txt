@@ -102,6 +102,8 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 add_executable(qp_tests qp/test_goldfarb_idnani.cpp)
 target_link_libraries(qp_tests PRIVATE wbc_qp GTest::gtest GTest::gtest_main)
 target_include_directories(qp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(qp_tests PRIVATE WBC_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WBC_TEST_HOST="$<TARGET_FILE:wbc_host>")
+add_dependencies(qp_tests wbc_runtime)
 gtest_discover_tests(qp_tests DISCOVERY_TIMEOUT 30)
 
 # Everything wbc_host may load at run time; the tests that start the host depend on all of it.

@@ -26,15 +26,20 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   r_.setZero(n);
   u_.setZero(n + 1);
   work_.setZero(n);
-  res_.setZero(std::max(meq, 1));
+  res_.setZero(std::max(meq, n) + 1);
   ineq_.setZero(std::max(mineq, 1));
-  D_.setZero(n, std::max(meq, 1));
+  D_.setZero(n, std::max(meq, n) + 1);
   eq_rows_.reserve(meq);
+  guess_.reserve(n);
   active_.assign(n + 1, 0);
   is_active_.assign(mi_, 0);
   excluded_.assign(mi_, 0);
   warm_.clear();
   warm_.reserve(n);
+  Sbuf_.setZero(n, n);
+  xeq_.setZero(n);
+  ueq_.setZero(n + 1);
+  bres_.setZero(n + 1);
   lambda_eq_.setZero(meq);
   mu_.setZero(mineq);
   mu_lb_.setZero(n);
@@ -237,7 +242,7 @@ bool GoldfarbIdnani::add_equalities_block(const View& p, Eigen::Ref<Eigen::Vecto
 }
 
 bool GoldfarbIdnani::solve_equalities_only(const View& p, const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>& llt,
-                                           Eigen::Ref<Eigen::VectorXd> x) {
+                                           Eigen::Ref<Eigen::VectorXd> x, bool with_warm) {
   eq_rows_.clear();
   if (meq_ > 0) {
     auto rowmax = res_.head(meq_);
@@ -247,65 +252,162 @@ bool GoldfarbIdnani::solve_equalities_only(const View& p, const Eigen::LLT<Eigen
       else if (p.b[i] != 0.0) return false;
     }
   }
-  const int k = static_cast<int>(eq_rows_.size());
-  if (k > n_) return false;
+  const int ke = static_cast<int>(eq_rows_.size());
+  if (ke > n_) return false;
   const int nd = dense_;
-  // With H = blockdiag(L Lᵀ, diag h): W = L⁻¹ A₁ᵀ, S = A H⁻¹ Aᵀ = WᵀW + A₂ diag(h)⁻¹ A₂ᵀ,
-  // Y = H⁻¹ Aᵀ = [L⁻ᵀ W; diag(h)⁻¹ A₂ᵀ] — two triangular solves and a rank-k update on blocks.
-  auto At = D_.topLeftCorner(n_, k);  // becomes Y
-  for (int j = 0; j < k; ++j) At.col(j) = p.A.row(eq_rows_[j]).transpose();
-  auto S = R_.topLeftCorner(k, k);
-  auto W = At.topRows(nd);
-  if (nd > 0) {
-    llt.matrixL().solveInPlace(W);
-    S.noalias() = W.transpose() * W;
-    llt.matrixU().solveInPlace(W);  // now L⁻ᵀ L⁻¹ A₁ᵀ = H₁⁻¹ A₁ᵀ
-  } else {
-    S.setZero();
-  }
-  if (nd < n_) {
-    auto A2 = At.bottomRows(n_ - nd);
-    auto hs = work_.head(n_ - nd);
-    hs = p.H.diagonal().tail(n_ - nd).cwiseSqrt();
-    A2.array().colwise() /= hs.array();
-    S.noalias() += A2.transpose() * A2;
-    A2.array().colwise() /= hs.array();  // diag(h)⁻¹ A₂ᵀ
-  }
-  auto Y = At;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> sllt(S);
-  if (k > 0 && sllt.info() != Eigen::Success) return false;
-  auto lam = res_.head(k);
-  for (int j = 0; j < k; ++j) lam[j] = p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x);
-  if (k > 0) {
-    sllt.solveInPlace(lam);
-    // A dependent set (S near singular) is left to the general path.
-    const double dmin = S.diagonal().cwiseAbs().minCoeff(), dmax = S.diagonal().cwiseAbs().maxCoeff();
-    if (!(dmin > 1e-7 * dmax)) return false;
-  }
+  // Columns j0..j1 of D_ hold constraint normals; they become Y = H⁻¹ N (H = blockdiag(L Lᵀ,
+  // diag h): L⁻ᵀ L⁻¹ on the dense rows, diag(h)⁻¹ on the rest), and S gets N H⁻¹ Nᵀ's block of
+  // those columns with themselves: W = L⁻¹ N₁, S = WᵀW + N₂ᵀ diag(h)⁻¹ N₂.
+  auto to_y = [&](int j0, int j1) {
+    auto N = D_.block(0, j0, n_, j1 - j0);
+    auto S = Sbuf_.block(j0, j0, j1 - j0, j1 - j0);
+    auto W = N.topRows(nd);
+    if (nd > 0) {
+      llt.matrixL().solveInPlace(W);
+      S.noalias() = W.transpose() * W;
+      llt.matrixU().solveInPlace(W);
+    } else {
+      S.setZero();
+    }
+    if (nd < n_) {
+      auto N2 = N.bottomRows(n_ - nd);
+      auto hs = work_.head(n_ - nd);
+      hs = p.H.diagonal().tail(n_ - nd).cwiseSqrt();
+      N2.array().colwise() /= hs.array();
+      S.noalias() += N2.transpose() * N2;
+      N2.array().colwise() /= hs.array();
+    }
+  };
+  // λ = S⁻¹ (rhs − N x₀) for the first k columns, x = x₀ + Y λ; false when S is (near) singular
+  // or x not finite. S's factor goes to R_ (Sbuf_ keeps S for a later extension).
   auto xe = xr_.head(n_);  // candidate, kept apart so x still holds x0 if it fails
-  xe = x;
-  if (k > 0) xe.noalias() += Y * lam;
-  if (!xe.allFinite()) return false;
-  auto cx = ineq_.head(mineq_);
-  cx.noalias() = p.C * xe;
-  for (int c = 0; c < mineq_; ++c)
-    if (cx[c] - p.d[c] < -1e-12 * (1.0 + std::fabs(p.d[c]))) return false;
-  for (int i = 0; i < n_; ++i) {
-    if (xe[i] - p.lb[i] < -1e-12 * (1.0 + std::fabs(p.lb[i]))) return false;  // -inf passes
-    if (p.ub[i] - xe[i] < -1e-12 * (1.0 + std::fabs(p.ub[i]))) return false;
+  auto solve_set = [&](int k) {
+    auto lam = res_.head(k);
+    for (int j = 0; j < k; ++j)
+      lam[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x) : -slack(p, guess_[j - ke], x);
+    xe = x;
+    if (k == 0) return true;
+    auto F = R_.topLeftCorner(k, k);
+    F.triangularView<Eigen::Lower>() = Sbuf_.topLeftCorner(k, k).triangularView<Eigen::Lower>();
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> sllt(F);
+    if (sllt.info() != Eigen::Success) return false;
+    // A dependent set (S near singular) is left to the general path.
+    const double dmin = F.diagonal().cwiseAbs().minCoeff(), dmax = F.diagonal().cwiseAbs().maxCoeff();
+    if (!(dmin > 1e-7 * dmax)) return false;
+    sllt.solveInPlace(lam);
+    xe.noalias() += D_.topLeftCorner(n_, k) * lam;
+    return xe.allFinite();
+  };
+  auto feasible = [&]() {
+    auto cx = ineq_.head(mineq_);
+    cx.noalias() = p.C * xe;
+    for (int c = 0; c < mineq_; ++c)
+      if (cx[c] - p.d[c] < -1e-12 * (1.0 + std::fabs(p.d[c]))) return false;
+    for (int i = 0; i < n_; ++i) {
+      if (xe[i] - p.lb[i] < -1e-12 * (1.0 + std::fabs(p.lb[i]))) return false;  // -inf passes
+      if (p.ub[i] - xe[i] < -1e-12 * (1.0 + std::fabs(p.ub[i]))) return false;
+    }
+    return true;
+  };
+  guess_.clear();
+  for (int j = 0; j < ke; ++j) D_.col(j).head(n_) = p.A.row(eq_rows_[j]).transpose();
+  to_y(0, ke);
+  if (!solve_set(ke)) return false;
+  int k = ke;
+  if (!feasible()) {
+    // The equality optimum violates an inequality. The previous full solve's active inequalities
+    // taken as equalities too (a walk's hard ticks mostly repeat the last hard tick's active set):
+    // their columns extend the same system; when their multipliers come out ≥ 0 and nothing else
+    // is violated, that is the optimum. Else the dual method takes over.
+    if (!with_warm) return false;
+    for (const int c : warm_) {
+      if (c >= mi_) continue;
+      if (c >= mineq_ + n_ ? !std::isfinite(p.ub[c - mineq_ - n_]) : c >= mineq_ && !std::isfinite(p.lb[c - mineq_])) continue;
+      guess_.push_back(c);
+    }
+    k = ke + static_cast<int>(guess_.size());
+    if (k == ke || k > n_) return false;
+    for (int j = ke; j < k; ++j) {
+      auto col = D_.col(j).head(n_);
+      const int c = guess_[j - ke];
+      if (c < mineq_) {
+        col = p.C.row(c).transpose();
+      } else {
+        col.setZero();
+        col[c < mineq_ + n_ ? c - mineq_ : c - mineq_ - n_] = c < mineq_ + n_ ? 1.0 : -1.0;
+      }
+    }
+    // S's new off-diagonal block before the new columns become Y: Y_eᵀ N_g.
+    Sbuf_.block(ke, 0, k - ke, ke).noalias() = D_.block(0, ke, n_, k - ke).transpose() * D_.block(0, 0, n_, ke);
+    to_y(ke, k);
+    if (!solve_set(k)) return false;
+    for (int j = ke; j < k; ++j)
+      if (res_[j] < 0.0) return false;  // a guessed constraint would pull: not this active set
+    if (!feasible()) return false;
   }
   x = xe;
   q_ = k;
   for (int j = 0; j < k; ++j) {
-    active_[j] = -1 - eq_rows_[j];
-    u_[j] = lam[j];
+    active_[j] = j < ke ? -1 - eq_rows_[j] : guess_[j - ke];
+    u_[j] = res_[j];
   }
   z_.head(n_).noalias() = p.H * x;
   f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
   fast_ = true;
-  warm_.clear();
+  // With the block warm start the last active set of a full solve stays the warm start: on a
+  // walk, ticks the fast path solves alternate with ticks it does not, whose active sets are each
+  // other's.
+  if (!warm_block || warm_n_ != n_) warm_.clear();
   warm_n_ = n_;
   return true;
+}
+
+void GoldfarbIdnani::add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x) {
+  const int qeq = q_;
+  for (const int k : warm_) {
+    if (k >= mi_ || is_active_[k] || excluded_[k]) continue;
+    if (k >= mineq_ + n_ ? !std::isfinite(p.ub[k - mineq_ - n_]) : k >= mineq_ && !std::isfinite(p.lb[k - mineq_])) continue;
+    if (q_ >= n_) break;
+    normal_times_J(p, k);
+    if (!add_constraint()) {  // depends on the set so far: left to the dual method
+      --q_;
+      continue;
+    }
+    active_[q_ - 1] = k;
+    is_active_[k] = 1;
+  }
+  warm_added_ = q_ - qeq;
+  if (warm_added_ == 0) return;
+  xeq_.head(n_) = x;
+  ueq_.head(qeq) = u_.head(qeq);
+  while (true) {
+    // r = rhs − Nᵀ x_eq; x = x_eq + J₁ R⁻ᵀ r, u = [u_eq; 0] + R⁻¹ R⁻ᵀ r.
+    auto r = bres_.head(q_);
+    for (int j = 0; j < q_; ++j) {
+      const int a = active_[j];
+      r[j] = a < 0 ? p.b[-1 - a] - p.A.row(-1 - a).dot(xeq_.head(n_)) : -slack(p, a, xeq_.head(n_));
+    }
+    const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
+    R.transpose().solveInPlace(r);
+    x = xeq_.head(n_);
+    x.noalias() += J_.topLeftCorner(n_, q_) * r;
+    R.solveInPlace(r);
+    u_.head(q_) = r;
+    u_.head(qeq) += ueq_.head(qeq);
+    int worst = -1;
+    double most = 0.0;
+    for (int j = qeq; j < q_; ++j)
+      if (u_[j] < most) {
+        most = u_[j];
+        worst = active_[j];
+      }
+    if (worst < 0) break;
+    is_active_[worst] = 0;
+    delete_constraint(worst);
+    --warm_added_;
+  }
+  z_.head(n_).noalias() = p.H * x;
+  f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
 }
 
 void GoldfarbIdnani::collect_multipliers() {
@@ -437,7 +539,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   // solution (all inequality multipliers zero satisfy the KKT conditions); standing and most
   // walking ticks end here.
   fast_ = false;
-  if (use_fast_path && solve_equalities_only(p, llt, x)) {
+  if (use_fast_path && solve_equalities_only(p, llt, x, warm && warm_block && warm_n_ == n_)) {
     x_out = x;
     return QpStatus::Optimal;
   }
@@ -484,6 +586,11 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;
   if (!warm || warm_n_ != n_) warm_set.clear();
+  warm_added_ = 0;
+  if (warm_block && !warm_set.empty()) {
+    add_warm_block(p, x);
+    warm_next = warm_set.size();  // taken, or left to the dual method's own choice
+  }
 
   while (true) {
     if (iterations_ > max_iterations) return QpStatus::IterationLimit;

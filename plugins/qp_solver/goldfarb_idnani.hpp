@@ -33,6 +33,12 @@ class GoldfarbIdnani : public DenseQpSolver {
   bool fast_path() const { return fast_; }
   int max_iterations = 1000;
   bool use_fast_path = true;  // try the equality-only optimum first (off: pure Goldfarb–Idnani)
+  // Warm start as a block (off by default): the last full solve's active set is guessed by the
+  // fast path and, failing that, enters the dual method's factorisation at once; off, its
+  // constraints are only tried first by the dual method.
+  bool warm_block = false;
+  // Inequalities the last solve took from the previous active set as a block.
+  int warm_block_size() const { return warm_added_; }
 
  private:
   // The problem the core works on: the caller's, or the free variables' when some are fixed.
@@ -54,11 +60,16 @@ class GoldfarbIdnani : public DenseQpSolver {
   // The equality-constrained optimum by a Schur complement on H's factor; true (and x set) when
   // it satisfies every inequality.
   bool solve_equalities_only(const View& p, const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>& llt,
-                             Eigen::Ref<Eigen::VectorXd> x);
+                             Eigen::Ref<Eigen::VectorXd> x, bool with_warm);
   // All equalities at once: QR of Jᵀ Aᵀ by Householder reflections (J follows); false when they
   // are rank deficient, and the caller falls back to adding them one by one.
   bool add_equalities_block(const View& p, Eigen::Ref<Eigen::VectorXd> x);
   void delete_constraint(int constraint);
+  // The previous active inequalities appended at once to the equalities' factorisation, x and the
+  // multipliers solved on that set from the equality optimum x; those whose multiplier comes out
+  // negative dropped, most negative first, until the set is dual feasible: the dual method goes
+  // on from there (a start it accepts from any active set with x optimal on it and μ ≥ 0).
+  void add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x);
   void collect_multipliers();
 
   int cap_ = 0, n_ = 0, meq_ = 0, mineq_ = 0, mi_ = 0;  // n_: variables of the current view
@@ -71,11 +82,14 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_;
   Eigen::MatrixXd D_;  // n x meq: Jᵀ Aᵀ, then its QR
   std::vector<int> eq_rows_;
+  std::vector<int> guess_;  // the fast path's inequalities taken as active (the warm set)
   std::vector<int> active_;       // active set, in order; equality i is -1 - i
   std::vector<char> is_active_, excluded_;
   std::vector<int> warm_;         // the previous optimal active set (inequalities)
   Eigen::VectorXd lambda_eq_, mu_, mu_lb_, mu_ub_;
-  int q_ = 0, iterations_ = 0, dense_ = 0;
+  Eigen::MatrixXd Sbuf_;  // the fast path's N H⁻¹ Nᵀ (lower triangle)
+  Eigen::VectorXd xeq_, ueq_, bres_;  // the warm block's equality optimum, its multipliers, residuals
+  int q_ = 0, iterations_ = 0, dense_ = 0, warm_added_ = 0;
   double f_ = 0, r_norm_ = 1;
 };
 

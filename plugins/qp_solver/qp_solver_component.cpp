@@ -20,6 +20,9 @@ void QpSolver::declare(Interface& io) {
   io.param("max_iterations", max_iterations_, 500).range(1, 100000).doc("per solve");
   io.param("fast_path", fast_path_, true)
       .doc("try the equality-constrained optimum first; false: pure Goldfarb-Idnani");
+  io.param("warm_block", warm_block_, false)
+      .doc("warm start as a block: the last full solve's active set guessed by the fast path, else the dual "
+           "method's start; false: its constraints are only tried first (README: why it is off)");
   io.param("record", record_, "").doc("file to write every QP and its solution to (qp_record.hpp)");
 }
 
@@ -28,6 +31,7 @@ void QpSolver::configure() {
   solver_.resize(p.n(), static_cast<int>(p.b.size()), static_cast<int>(p.d.size()));
   solver_.max_iterations = max_iterations_;
   solver_.use_fast_path = fast_path_;
+  solver_.warm_block = warm_block_;
   solution_->x.setZero(p.n());
   if (!record_.empty()) {
     record_file_ = std::fopen(record_.c_str(), "w");

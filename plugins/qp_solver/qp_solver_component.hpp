@@ -24,7 +24,7 @@ class QpSolver : public Component {
  private:
   Input<QpProblem> problem_;
   Output<QpSolution> solution_;
-  bool warm_start_ = true, fast_path_ = true;
+  bool warm_start_ = true, fast_path_ = true, warm_block_ = false;
   int max_iterations_ = 500;
   std::string record_;
   GoldfarbIdnani solver_;

@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <random>
 
 #include "goldfarb_idnani.hpp"
+#include "qp_record.hpp"
 
 #include "support/counting_new.hpp"
 
@@ -309,6 +311,79 @@ TEST(GoldfarbIdnani, WarmStartSameSolutionFewerIterations) {
   EXPECT_GE(warm_not_worse, trials * 9 / 10);
 }
 
+TEST(GoldfarbIdnani, WarmBlockSameSolutionAsPureGoldfarbIdnani) {
+  // warm_block: sequences of slowly changing QPs, each solved warm from the last; every solution
+  // and multiplier as pure Goldfarb–Idnani's (cold, no fast path) to 1e-9, and the block taken
+  // (the fast path ending on the guessed active set) on most of those with active inequalities.
+  Random r(91);
+  int with_active = 0, guessed = 0;
+  for (int seq = 0; seq < 40; ++seq) {
+    const int n = r.i(20, 60);
+    QpProblem p = random_qp(r, n, n / 5, n);
+    GoldfarbIdnani block, pure;
+    block.warm_block = true;
+    pure.use_fast_path = false;
+    block.resize(n, n / 5, n);
+    pure.resize(n, n / 5, n);
+    Eigen::VectorXd xb(n), xp(n);
+    const Eigen::VectorXd g0 = p.g;
+    for (int tick = 0; tick < 20; ++tick) {
+      p.g = g0 + 0.002 * tick * Eigen::VectorXd::Ones(n);
+      ASSERT_EQ(block.solve(p, xb, tick > 0), QpStatus::Optimal);
+      ASSERT_EQ(pure.solve(p, xp, false), QpStatus::Optimal);
+      ASSERT_LT((xb - xp).cwiseAbs().maxCoeff(), 1e-9) << seq << " " << tick;
+      ASSERT_LT((block.ineq_multipliers() - pure.ineq_multipliers()).cwiseAbs().maxCoeff(), 1e-7) << seq << " " << tick;
+      const bool active = pure.ineq_multipliers().maxCoeff() > 0 || pure.lower_multipliers().maxCoeff() > 0 ||
+                          pure.upper_multipliers().maxCoeff() > 0;
+      if (tick > 0 && active) {
+        ++with_active;
+        guessed += block.fast_path();
+      }
+    }
+  }
+  std::printf("ticks with active inequalities: %d, solved on the guessed set: %d\n", with_active, guessed);
+  EXPECT_GT(with_active, 300);
+  EXPECT_GT(guessed, with_active / 2);
+}
+
+TEST(GoldfarbIdnani, WarmBlockOnRecordedWalkingQps) {
+  // The QPs of walk_impedance over a 4 cm box (2.6 s: the walk's start, steps, the box landing),
+  // recorded by qp.record, solved in order warm with warm_block: the solutions of pure
+  // Goldfarb–Idnani to 1e-9, and most hard ones (the equality optimum violates an inequality) end
+  // on the fast path's guess.
+  const std::string file = (std::filesystem::temp_directory_path() / "wbc_test_qp_record.txt").string();
+  const std::string cmd = std::string("cd ") + WBC_TEST_SOURCE_DIR + " && " + WBC_TEST_HOST +
+                          " configs/graphs/walk_impedance.xml --set sim.scene=configs/scenes/step_obstacle.xml"
+                          " --set qp.record=" + file + " --duration 2.6 --quiet > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::vector<RecordedQp> qps = read_qp_records(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(qps.size(), 2600u);
+  const QpProblem& p0 = qps[0].problem;
+  GoldfarbIdnani block, pure, eq;
+  block.warm_block = true;
+  pure.use_fast_path = false;
+  for (GoldfarbIdnani* s : {&block, &pure, &eq}) s->resize(p0.n(), p0.b.size(), p0.d.size());
+  Eigen::VectorXd xb(p0.n()), xp(p0.n()), xe(p0.n());
+  int hard = 0, guessed = 0;
+  double worst = 0;
+  for (size_t k = 0; k < qps.size(); ++k) {
+    ASSERT_EQ(block.solve(qps[k].problem, xb, true), QpStatus::Optimal) << k;
+    ASSERT_EQ(pure.solve(qps[k].problem, xp, false), QpStatus::Optimal) << k;
+    eq.solve(qps[k].problem, xe, false);
+    worst = std::max(worst, (xb - xp).cwiseAbs().maxCoeff() / (1.0 + xp.cwiseAbs().maxCoeff()));
+    if (!eq.fast_path()) {
+      ++hard;
+      guessed += block.fast_path();
+    }
+  }
+  std::printf("recorded QPs: %zu, hard %d, solved on the guessed active set %d; largest difference %.2g\n", qps.size(), hard,
+              guessed, worst);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(hard, 500);
+  EXPECT_GT(guessed, hard / 2);
+}
+
 TEST(GoldfarbIdnani, NoAllocationPerSolve) {
   Random r(9);
   QpProblem p = random_qp(r, 60, 18, 44);
@@ -320,9 +395,15 @@ TEST(GoldfarbIdnani, NoAllocationPerSolve) {
   g_count_allocs = true;
   QpStatus a = s.solve(p, x, true);
   QpStatus b = s.solve(p, x, false);
+  s.warm_block = true;  // the guessed active set and the block start
+  QpStatus c = s.solve(p, x, true);
+  p.g *= 1.01;
+  QpStatus d = s.solve(p, x, true);
   g_count_allocs = false;
   EXPECT_EQ(a, QpStatus::Optimal);
   EXPECT_EQ(b, QpStatus::Optimal);
+  EXPECT_EQ(c, QpStatus::Optimal);
+  EXPECT_EQ(d, QpStatus::Optimal);
   EXPECT_EQ(g_allocs.load(), 0);
 }
 
