@@ -73,6 +73,12 @@ double GoldfarbIdnani::slack(const View& p, int k, const V& x) const {
   return p.ub[k - mineq_ - n_] - x[k - mineq_ - n_];
 }
 
+bool GoldfarbIdnani::finite_rhs(const View& p, int k) const {
+  if (k >= mineq_ + n_) return std::isfinite(p.ub[k - mineq_ - n_]);
+  if (k >= mineq_) return std::isfinite(p.lb[k - mineq_]);
+  return true;
+}
+
 void GoldfarbIdnani::normal_times_J(const View& p, int k) {
   auto J = J_.topLeftCorner(n_, n_);
   auto d = d_.head(n_);
@@ -322,7 +328,7 @@ bool GoldfarbIdnani::solve_equalities_only(const View& p, const Eigen::LLT<Eigen
     if (!with_warm) return false;
     for (const int c : warm_) {
       if (c >= mi_) continue;
-      if (c >= mineq_ + n_ ? !std::isfinite(p.ub[c - mineq_ - n_]) : c >= mineq_ && !std::isfinite(p.lb[c - mineq_])) continue;
+      if (!finite_rhs(p, c)) continue;
       guess_.push_back(c);
     }
     k = ke + static_cast<int>(guess_.size());
@@ -366,7 +372,7 @@ void GoldfarbIdnani::add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x
   const int qeq = q_;
   for (const int k : warm_) {
     if (k >= mi_ || is_active_[k] || excluded_[k]) continue;
-    if (k >= mineq_ + n_ ? !std::isfinite(p.ub[k - mineq_ - n_]) : k >= mineq_ && !std::isfinite(p.lb[k - mineq_])) continue;
+    if (!finite_rhs(p, k)) continue;
     if (q_ >= n_) break;
     normal_times_J(p, k);
     if (!add_constraint()) {  // depends on the set so far: left to the dual method
@@ -578,10 +584,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
     return 1e-12 * (1.0 + std::fabs(rhs));
   };
   auto considered = [&](int k) {
-    if (is_active_[k] || excluded_[k]) return false;
-    if (k >= mineq_ + n_) return std::isfinite(p.ub[k - mineq_ - n_]);
-    if (k >= mineq_) return std::isfinite(p.lb[k - mineq_]);
-    return true;
+    return !is_active_[k] && !excluded_[k] && finite_rhs(p, k);
   };
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;

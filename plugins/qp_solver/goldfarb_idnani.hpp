@@ -55,6 +55,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   template <class V>
   double normal_dot(const View& p, int k, const V& v) const;
   void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
+  bool finite_rhs(const View& p, int k) const;  // a bound at ±inf is no constraint
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
   bool add_constraint();
   // The equality-constrained optimum by a Schur complement on H's factor; true (and x set) when
