@@ -382,8 +382,7 @@ void GoldfarbIdnani::add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x
     active_[q_ - 1] = k;
     is_active_[k] = 1;
   }
-  warm_added_ = q_ - qeq;
-  if (warm_added_ == 0) return;
+  if (q_ == qeq) return;
   xeq_.head(n_) = x;
   ueq_.head(qeq) = u_.head(qeq);
   while (true) {
@@ -410,7 +409,6 @@ void GoldfarbIdnani::add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x
     if (worst < 0) break;
     is_active_[worst] = 0;
     delete_constraint(worst);
-    --warm_added_;
   }
   z_.head(n_).noalias() = p.H * x;
   f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
@@ -589,7 +587,6 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;
   if (!warm || warm_n_ != n_) warm_set.clear();
-  warm_added_ = 0;
   if (warm_block && !warm_set.empty()) {
     add_warm_block(p, x);
     warm_next = warm_set.size();  // taken, or left to the dual method's own choice

@@ -37,8 +37,6 @@ class GoldfarbIdnani : public DenseQpSolver {
   // fast path and, failing that, enters the dual method's factorisation at once; off, its
   // constraints are only tried first by the dual method.
   bool warm_block = false;
-  // Inequalities the last solve took from the previous active set as a block.
-  int warm_block_size() const { return warm_added_; }
 
  private:
   // The problem the core works on: the caller's, or the free variables' when some are fixed.
@@ -81,7 +79,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   std::vector<int> free_of_, index_of_free_;
   Eigen::MatrixXd L_, J_, R_;
   Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_;
-  Eigen::MatrixXd D_;  // n x meq: Jᵀ Aᵀ, then its QR
+  Eigen::MatrixXd D_;  // n x (max(meq, n) + 1): Jᵀ Aᵀ, then its QR; in the fast path H⁻¹ Nᵀ of its set
   std::vector<int> eq_rows_;
   std::vector<int> guess_;  // the fast path's inequalities taken as active (the warm set)
   std::vector<int> active_;       // active set, in order; equality i is -1 - i
@@ -90,7 +88,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::VectorXd lambda_eq_, mu_, mu_lb_, mu_ub_;
   Eigen::MatrixXd Sbuf_;  // the fast path's N H⁻¹ Nᵀ (lower triangle)
   Eigen::VectorXd xeq_, ueq_, bres_;  // the warm block's equality optimum, its multipliers, residuals
-  int q_ = 0, iterations_ = 0, dense_ = 0, warm_added_ = 0;
+  int q_ = 0, iterations_ = 0, dense_ = 0;
   double f_ = 0, r_norm_ = 1;
 };
 
