@@ -23,7 +23,8 @@ wbc_add_plugin(command_timeline SOURCES command_timeline/command_timeline.cpp co
   LIBRARIES tinyxml2::tinyxml2)
 
 wbc_add_plugin(impedance_compensator SOURCES impedance_compensator/impedance_filter.cpp
-  impedance_compensator/impedance_compensator.cpp impedance_compensator/plugin.cpp LIBRARIES wbc_model)
+  impedance_compensator/trip_reflex.cpp impedance_compensator/impedance_compensator.cpp
+  impedance_compensator/plugin.cpp LIBRARIES wbc_model wbc_lipm)
 target_include_directories(wbc_plugin_impedance_compensator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/impedance_compensator)
 
 wbc_add_plugin(contact_estimator SOURCES contact_estimator/contact_estimator.cpp contact_estimator/plugin.cpp

@@ -146,11 +146,12 @@ wbc_host_test(stabilizer_tests SOURCES wbc/test_stabilizer.cpp ${CMAKE_SOURCE_DI
   LIBRARIES Eigen3::Eigen LABEL closed_loop)
 target_include_directories(stabilizer_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dcm_stabilizer)
 
-add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_contact_estimator.cpp
-  ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp)
+add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_contact_estimator.cpp wbc/test_trip_reflex.cpp
+  ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp
+  ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/trip_reflex.cpp)
 target_include_directories(impedance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator)
-target_link_libraries(impedance_tests PRIVATE wbc_host_core wbc_model Eigen3::Eigen GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(impedance_tests PRIVATE wbc_host_core wbc_model wbc_lipm Eigen3::Eigen GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_contact_estimator)
 gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)

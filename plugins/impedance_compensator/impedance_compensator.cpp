@@ -32,6 +32,13 @@ void ImpedanceCompensator::declare(Interface& io) {
   io.param("hold_force_rate", hold_force_rate_, 10000.0).unit("N/s").range(0, 1e7)
       .doc("a held foot's normal force is bounded by hold_force + this × the time since its contact, through the double support after it (0: no bound)");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
+  io.param("trip_lift", trip_params_.lift, 0.05).unit("m").range(0, 0.3)
+      .doc("a swing foot that meets something on its way up (a contact before detect_after, once off the ground) "
+           "rises by this much more, its horizontal motion held meanwhile (0: no trip reflex)");
+  io.param("trip_time", trip_params_.time, 0.08).unit("s").range(0.005, 1)
+      .doc("how long a tripped foot holds its horizontal reference while it rises");
+  io.param("trip_catch_up", trip_params_.catch_up, 0.12).unit("s").range(0.005, 1)
+      .doc("over how long it then catches up with the plan");
 }
 
 void ImpedanceCompensator::configure() {
@@ -39,12 +46,14 @@ void ImpedanceCompensator::configure() {
   filter_[0].configure(m_z_, b_z_, k_z_, period());
   filter_[1].configure(m_rot_, b_rot_, k_rot_, period());
   filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
+  trip_.configure(trip_params_);
 }
 
 void ImpedanceCompensator::reset_landing(int foot) {
   for (auto& f : filter_) f.reset();
   mode_ = Mode::Free;
   swing_foot_ = foot;
+  trip_.reset();
 }
 
 // The bound on a landed foot's normal force at `time` (infinite without a ramp).
@@ -83,6 +92,9 @@ void ImpedanceCompensator::update(const Tick& tick) {
   // λ: the ground's wrench on the foot in its contact frame, torques about the sole centre.
   const FootContactEstimate& c = contact_->foot[k];
   const double lambda[3] = {c.force[2], c.torque[0], c.torque[1]};
+  const bool tripped = trip_.tripped();
+  trip_.update(tick.time, tick.dt, plan, contact_->valid && c.contact, detect_after_, out);
+  if (trip_.tripped() && !tripped) ++trips_;
   if (mode_ == Mode::Free && plan.phase >= detect_after_ && contact_->valid && c.contact) {
     mode_ = hold_ ? Mode::Held : Mode::Engaged;
     contact_time_ = tick.time;
@@ -142,6 +154,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
 void ImpedanceCompensator::summarize(Summary& s) const {
   s.set("impedance_contacts_detected", contacts_detected_);
   s.set("impedance_holds_released", holds_released_);
+  s.set("impedance_trips", trips_);
 }
 
 }  // namespace wbc::plugins

@@ -17,6 +17,9 @@
 // support that follows, the foot that landed keeps `hold_force`. A held foot that turns away from
 // the orientation it was to land with (more than `hold_tilt`) is on the edge of a tilted surface:
 // it is let go, and the roll and pitch impedance turns it onto the surface as in the paper.
+//
+// A contact earlier in the swing, once the foot is off the ground, is a trip (trip_reflex.hpp):
+// the foot stops moving across while it rises by `trip_lift`, then goes on.
 
 // Why δ = x_m − x_d and not the paper's e = x_d − x (measured): the filter then depends only on
 // λ, not on the QP's tracking error, which eq. 3 already feeds back; using the measured x would
@@ -26,6 +29,7 @@
 #include <string>
 
 #include "impedance_filter.hpp"
+#include "trip_reflex.hpp"
 #include "wbc/component.hpp"
 #include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
@@ -55,6 +59,8 @@ class ImpedanceCompensator : public Component {
   bool hold_ = true;
   bool landed_touched_ = false;  // the landing foot has touched (at contact_time_): its force bound ramps from there
   ImpedanceFilter filter_[3];  // z, roll, pitch
+  TripReflexParams trip_params_;
+  TripReflex trip_;
 
   // The landing of the current swing foot: Free (no contact yet), Held (in support for the task
   // set), Engaged (the paper's impedance-modified swing: hold off, or let go on an edge).
@@ -62,7 +68,7 @@ class ImpedanceCompensator : public Component {
   Mode mode_ = Mode::Free;
   int swing_foot_ = -1;
   int landed_foot_ = -1;  // the foot of the last swing, through the double support after it
-  long long contacts_detected_ = 0, holds_released_ = 0;
+  long long contacts_detected_ = 0, holds_released_ = 0, trips_ = 0;
 };
 
 }  // namespace wbc::plugins

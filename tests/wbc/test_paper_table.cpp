@@ -75,6 +75,40 @@ TEST(PAPER_TABLE, ImpedanceOvercomesFiveCentimetresFlatAndTiltedTwentyDegrees) {
   }
 }
 
+TEST(PAPER_TABLE, TheTwentyDegreeBoxHoldsUnderRoundingLevelChangesOfTheQp) {
+  // 5 cm tilted +20° about x: the box's raised side reaches into the left foot's path, whose toe
+  // meets it early in the next swing. Before the trip reflex that walk fell in Bullet under QP
+  // variants whose solutions agree to 1e-11 (README "The paper's table"); it holds under all.
+  for (const char* variant : {"", " --set qp.warm_block=true", " --set qp.warm_start=false", " --set qp.fast_path=false"}) {
+    GraphRun g = on_box("walk_impedance", Box{0.05, 20, 0}, variant);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << "variant:" << variant;
+  }
+}
+
+TEST(PAPER_TABLE, ATrippedSwingFootIsLiftedOverAKerb) {
+  // configs/scenes/kerb.xml: an 8 cm kerb across the left foot's path, unknown to the controller.
+  // The foot's toe meets its face a fifth into the swing; the trip reflex holds the foot back
+  // while it rises 5 cm, and it lands on its footstep. Without it the foot drags over the kerb.
+  auto kerb = [](const std::string& name, const std::string& extra) {
+    return run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", name + "_" + kBackend,
+                     "--set sim.backend=" + kBackend + " --set sim.scene=configs/scenes/kerb.xml" + extra, false);
+  };
+  GraphRun with = kerb("kerb", ""), without = kerb("kerb_no_reflex", " --set impedance.trip_lift=0");
+  ASSERT_EQ(with.r.exit_code, 0) << with.r.err;
+  ASSERT_EQ(without.r.exit_code, 0) << without.r.err;
+  EXPECT_TRUE(succeeded(with));
+  EXPECT_GE(summary_number(with.summary, "impedance_trips"), 1);
+  EXPECT_LE(summary_number(with.summary, "position_max_m"), 0.02);  // footstep_error: every footprint
+  EXPECT_LE(summary_number(with.summary, "landing_peak_over_weight_max"), kPeakLimit);
+  EXPECT_EQ(summary_number(without.summary, "impedance_trips"), 0);
+  EXPECT_FALSE(succeeded(without) && summary_number(without.summary, "position_max_m") <= 0.02)
+      << "without the reflex: " << summary_number(without.summary, "position_max_m");
+  std::printf("%s kerb: footstep error %.1f mm with the trip reflex, %s %.1f mm without\n", kBackend.c_str(),
+              1000 * summary_number(with.summary, "position_max_m"), succeeded(without) ? "walked," : "fell,",
+              1000 * summary_number(without.summary, "position_max_m"));
+}
+
 TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
   // The foot meets the box early, heel first (planner.heel_pitch), and is held in support
   // (impedance.hold): every landing of the walk stays under the peak target.

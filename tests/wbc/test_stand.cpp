@@ -184,6 +184,25 @@ TEST(Walk, NoAllocationWhileSeekingTheGround) {
   EXPECT_EQ(*sum.raw("late_contacts"), "1");  // the pit's late contact happened in those ticks
 }
 
+TEST(Walk, NoAllocationWhileATrippedFootIsLiftedOverAKerb) {
+  // walk_impedance.xml over configs/scenes/kerb.xml: the left foot trips on the kerb at about
+  // t = 2.5 s, is held, lifted and catches up (the compensator's trip reflex), t = 2.3 ... 3.1 s.
+  InProcessGraph w("configs/graphs/walk_impedance.xml", [](GraphSpec& spec) {
+    for (auto& c : spec.components)
+      if (c.name == "sim") c.params["scene"].value = "configs/scenes/kerb.xml";
+  });
+  Executor ex(w.g, ExecutorOptions{});
+  ex.start();
+  EXPECT_EQ(allocations_while_ticking(ex, 2300, 800), 0) << "allocations in 800 ticks around a trip";
+  EXPECT_EQ(ex.stop_reason(), nullptr);
+  ex.stop();
+  Summary sum;
+  for (auto& inst : w.g.instances)
+    if (inst->name == "impedance") inst->component->summarize(sum);
+  ASSERT_NE(sum.raw("impedance_trips"), nullptr);
+  EXPECT_EQ(*sum.raw("impedance_trips"), "1");  // the trip happened in those ticks
+}
+
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
