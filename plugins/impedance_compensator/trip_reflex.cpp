@@ -1,6 +1,7 @@
 #include "trip_reflex.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace wbc {
 
@@ -27,8 +28,10 @@ void TripReflex::update(double time, double dt, const SwingFootReference& plan, 
     // rise, wherever the trip happened).
     tripped_ = true;
     t_trip_ = time;
-    hold_[0] = plan.pos[0];
-    hold_[1] = plan.pos[1];
+    // Held a little back from where it met the obstacle, against the way it was going.
+    const double vx = plan.vel[0], vy = plan.vel[1], v = std::hypot(vx, vy);
+    hold_[0] = plan.pos[0] - (v > 0 ? kBackOff * vx / v : 0.0);
+    hold_[1] = plan.pos[1] - (v > 0 ? kBackOff * vy / v : 0.0);
     rise_ = Quintic::make(0, 0, 0, p_.lift, 0, 0, p_.time);
     const double swing_time = 1 / phase_rate_;  // s per unit of swing phase
     t_fade_ = std::max(time + (kFadeStart - plan.phase) * swing_time, time + p_.time);
@@ -37,27 +40,28 @@ void TripReflex::update(double time, double dt, const SwingFootReference& plan, 
     fade_ = Quintic::make(p_.lift, 0, 0, 0, 0, 0, fade_time_);
   }
   // Times from the trip compared to half a tick, so that a hold of `time` is that many ticks.
-  const double t = time - t_trip_, held = p_.time - 0.5 * dt;
+  const double t = time - t_trip_, rising = p_.time - 0.5 * dt;
+  // Held while rising, and on while the foot still touches what it met (until the fade).
+  if (!released_ && !(t < rising || (contact && plan.phase < kFadeStart))) {
+    released_ = true;
+    t_release_ = time;
+    for (int i = 0; i < 2; ++i)  // offset hold − plan, its rate and acceleration, to 0
+      catch_[i] = Quintic::make(hold_[i] - plan.pos[i], -plan.vel[i], -plan.acc[i], 0, 0, 0, p_.catch_up);
+  }
   double z, vz, az;
-  if (t < held) rise_.eval(t, z, vz, az);
+  if (t < rising) rise_.eval(t, z, vz, az);
   else if (time < t_fade_) z = p_.lift, vz = az = 0;
   else if (time - t_fade_ < fade_time_ - 0.5 * dt) fade_.eval(time - t_fade_, z, vz, az);
   else z = vz = az = 0;
   out.pos[2] += z;
   out.vel[2] += vz;
   out.acc[2] += az;
-  if (t < held) {  // held
+  if (!released_) {
     for (int i = 0; i < 2; ++i) {
       out.pos[i] = hold_[i];
       out.vel[i] = out.acc[i] = 0;
     }
     return;
-  }
-  if (!released_) {  // catch up from the hold: offset hold − plan, its rate and acceleration to 0
-    released_ = true;
-    t_release_ = time;
-    for (int i = 0; i < 2; ++i)
-      catch_[i] = Quintic::make(hold_[i] - plan.pos[i], -plan.vel[i], -plan.acc[i], 0, 0, 0, p_.catch_up);
   }
   const double tc = time - t_release_;
   if (tc >= p_.catch_up - 0.5 * dt) return;

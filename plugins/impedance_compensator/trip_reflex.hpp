@@ -4,8 +4,9 @@
 // compensator's landing checks start (`detect_after` of the swing), after the foot has been off
 // the ground and its reference has risen kArmHeight above where it lifted off (a foot chattering
 // on the surface it leaves is not a trip). A foot that pushed on would press itself against what
-// it met, and the friction there would hold it down: so its horizontal reference stops where it
-// was for `time` while the foot rises by `lift`; then it catches up with the plan over `catch_up`
+// it met, and the friction there would hold it down: so its horizontal reference stops, kBackOff
+// back from where it was, for `time` while the foot rises by `lift`, and as long after that as the
+// foot still touches (until the fade); then it catches up with the plan over `catch_up`
 // (a quintic continuous in position, velocity and acceleration), and the lift fades out over the
 // descent (swing phase kFadeStart to kFadeEnd), so that the foot lands where and when the plan puts
 // it down. Once per swing. Late in the swing a contact is a landing: the compensator's.
@@ -32,6 +33,7 @@ class TripReflex {
   bool tripped() const { return tripped_; }
 
   static constexpr double kArmHeight = 0.01;  // m above the lift-off reference
+  static constexpr double kBackOff = 0.01;    // m: held this far back from where it met the obstacle
   static constexpr double kFadeStart = 0.6, kFadeEnd = 0.9;  // swing phases
 
  private:

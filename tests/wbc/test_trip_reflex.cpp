@@ -1,7 +1,7 @@
 // The compensator's trip reflex alone (plugins/impedance_compensator/trip_reflex.hpp) on a planned
 // swing: nothing without a trip; a contact while the foot leaves the ground, or after detect_after,
-// is no trip; a trip holds x, y, lifts the foot by `lift`, catches up with the plan continuously
-// and lands where and when the plan does.
+// is no trip; a trip holds x, y (a little back, and while the foot still touches), lifts the foot
+// by `lift`, catches up with the plan continuously and lands where and when the plan does.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,12 +99,14 @@ TEST(TripReflex, ATrippedFootStopsRisesCatchesUpAndLandsAsPlanned) {
   const SwingFootReference at_trip = s.at(trip);
   const int hold = static_cast<int>(std::lround(p.time / kDt)), catch_up = static_cast<int>(std::lround(p.catch_up / kDt));
   for (int k = 0; k < trip; ++k) ASSERT_TRUE(same(out[k], s.at(k))) << k;
-  // Held across while it rises: x, y where the plan was at the trip, at rest.
+  // Held across while it rises: x, y kBackOff behind where the plan was at the trip (it was moving
+  // along +x), at rest.
   for (int k = trip; k < trip + hold; ++k) {
-    EXPECT_EQ(out[k].pos[0], at_trip.pos[0]) << k;
-    EXPECT_EQ(out[k].pos[1], at_trip.pos[1]) << k;
+    EXPECT_NEAR(out[k].pos[0], at_trip.pos[0] - TripReflex::kBackOff, 1e-12) << k;
+    EXPECT_NEAR(out[k].pos[1], at_trip.pos[1], 1e-12) << k;
     EXPECT_EQ(out[k].vel[0], 0.0) << k;
   }
+  EXPECT_GT(out[trip + hold + 1].vel[0], 0.0);  // and then goes on (from rest: continuous)
   // Risen by `lift` once the hold is over, and still until the descent's fade.
   const SwingFootReference after = s.at(trip + hold);
   EXPECT_NEAR(out[trip + hold].pos[2] - after.pos[2], p.lift, 1e-12);
@@ -120,7 +122,8 @@ TEST(TripReflex, ATrippedFootStopsRisesCatchesUpAndLandsAsPlanned) {
     EXPECT_NEAR(out[k].vel[2], s.at(k).vel[2], 1e-12) << k;
   }
   // Continuous: each tick's move is the mean velocity times dt (to second order), velocity
-  // changes by the mean acceleration, except at the trip itself, where the foot is stopped.
+  // changes by the mean acceleration, except at the trip itself, where the foot is stopped (and
+  // set kBackOff back).
   for (int k = 1; k <= ticks(); ++k) {
     if (k == trip) continue;
     for (int i = 0; i < 3; ++i) {
@@ -129,6 +132,15 @@ TEST(TripReflex, ATrippedFootStopsRisesCatchesUpAndLandsAsPlanned) {
         EXPECT_NEAR(out[k].vel[i] - out[k - 1].vel[i], 0.5 * (out[k].acc[i] + out[k - 1].acc[i]) * kDt, 2e-3) << k << " " << i;
     }
   }
+  // Still touching when the rise is over: held on until the contact ends (here 40 ms later), then
+  // the same catch-up from there.
+  TripReflex stuck;
+  stuck.configure(p);
+  const int touching = hold + 40;
+  const auto st = run(stuck, [&](int k, const SwingFootReference&) { return k >= trip && k < trip + touching; });
+  for (int k = trip; k < trip + touching; ++k) ASSERT_NEAR(st[k].pos[0], at_trip.pos[0] - TripReflex::kBackOff, 1e-12) << k;
+  EXPECT_GT(st[trip + touching + 1].vel[0], 0.0);
+  for (int k = trip + touching + catch_up; k <= ticks(); ++k) ASSERT_NEAR(st[k].pos[0], s.at(k).pos[0], 1e-12) << k;
   // Once per swing: a second contact later in the first half does not trip again; a new swing
   // (reset) re-arms.
   TripReflex twice;
