@@ -6,7 +6,7 @@
 namespace wbc {
 
 void TripReflex::reset() {
-  started_ = airborne_ = armed_ = tripped_ = released_ = false;
+  started_ = armed_ = tripped_ = released_ = false;
   phase_rate_ = 0;
 }
 
@@ -21,14 +21,15 @@ void TripReflex::update(double time, double dt, const SwingFootReference& plan, 
   if (plan.phase > last_phase_) phase_rate_ = (plan.phase - last_phase_) / dt;
   last_phase_ = plan.phase;
   if (!tripped_) {
-    airborne_ = airborne_ || !contact;
-    armed_ = armed_ || (airborne_ && plan.pos[2] >= z0_ + kArmHeight);
+    // Armed once the foot is free, kArmHeight up: a trip is a contact that begins after that, not
+    // one the foot carried from its lift-off.
+    armed_ = armed_ || (!contact && plan.pos[2] >= z0_ + kArmHeight);
     if (!(armed_ && contact && plan.phase < detect_after && phase_rate_ > 0)) return;
-    // A trip: hold x, y where the plan is now; rise; fade the lift over the descent (after the
-    // rise, wherever the trip happened).
+    // A trip. x, y are held a little back from where the foot met the obstacle, against the way it
+    // was going; the lift rises over `time` and fades over the descent (after the rise, wherever
+    // the trip happened).
     tripped_ = true;
     t_trip_ = time;
-    // Held a little back from where it met the obstacle, against the way it was going.
     const double vx = plan.vel[0], vy = plan.vel[1], v = std::hypot(vx, vy);
     hold_[0] = plan.pos[0] - (v > 0 ? kBackOff * vx / v : 0.0);
     hold_[1] = plan.pos[1] - (v > 0 ? kBackOff * vy / v : 0.0);

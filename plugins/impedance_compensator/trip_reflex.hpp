@@ -1,9 +1,10 @@
 #pragma once
 // A swing foot that meets something on its way up (beyond the paper; the elevating strategy of
 // human gait after a trip early in the swing). A trip: the contact flag comes on before the
-// compensator's landing checks start (`detect_after` of the swing), after the foot has been off
-// the ground and its reference has risen kArmHeight above where it lifted off (a foot chattering
-// on the surface it leaves is not a trip). A foot that pushed on would press itself against what
+// compensator's landing checks start (`detect_after` of the swing), after the foot has been free
+// with its reference kArmHeight above where it lifted off (a sole on a surface tilted 15° spans
+// ±2.8 cm: a foot chattering on, or dragging over, the surface it leaves is not a trip; nor is a
+// contact it carried from its lift-off). A foot that pushed on would press itself against what
 // it met, and the friction there would hold it down: so its horizontal reference stops, kBackOff
 // back from where it was, for `time` while the foot rises by `lift`, and as long after that as the
 // foot still touches (until the fade); then it catches up with the plan over `catch_up`
@@ -32,13 +33,13 @@ class TripReflex {
               SwingFootReference& out);
   bool tripped() const { return tripped_; }
 
-  static constexpr double kArmHeight = 0.01;  // m above the lift-off reference
+  static constexpr double kArmHeight = 0.03;  // m above the lift-off reference
   static constexpr double kBackOff = 0.01;    // m: held this far back from where it met the obstacle
   static constexpr double kFadeStart = 0.6, kFadeEnd = 0.9;  // swing phases
 
  private:
   TripReflexParams p_;
-  bool started_ = false, airborne_ = false, armed_ = false, tripped_ = false, released_ = false;
+  bool started_ = false, armed_ = false, tripped_ = false, released_ = false;
   double z0_ = 0, last_phase_ = 0, phase_rate_ = 0;
   double t_trip_ = 0, t_release_ = 0, t_fade_ = 0, fade_time_ = 0;
   double hold_[2] = {0, 0};

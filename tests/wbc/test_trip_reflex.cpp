@@ -74,12 +74,16 @@ TEST(TripReflex, ContactsWhileLeavingTheGroundOrLateInTheSwingAreNoTrips) {
     return (k < 10 || k > 15) && p.pos[2] < TripReflex::kArmHeight;
   });
   EXPECT_FALSE(reflex.tripped());
+  // A contact carried from the lift-off past kArmHeight (a foot dragging over what it leaves).
+  auto dragged = run(reflex, [](int, const SwingFootReference& p) { return p.pos[2] < 2 * TripReflex::kArmHeight; });
+  EXPECT_FALSE(reflex.tripped());
   // A contact from detect_after on: a landing, the compensator's.
   auto late = run(reflex, [](int, const SwingFootReference& p) { return p.phase >= kDetectAfter; });
   EXPECT_FALSE(reflex.tripped());
   Swing s;
   for (int k = 0; k <= ticks(); ++k) {
     ASSERT_TRUE(same(chatter[k], s.at(k))) << k;
+    ASSERT_TRUE(same(dragged[k], s.at(k))) << k;
     ASSERT_TRUE(same(late[k], s.at(k))) << k;
   }
   // Off (trip_lift = 0): a trip contact changes nothing.
