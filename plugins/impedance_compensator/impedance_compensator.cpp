@@ -33,8 +33,8 @@ void ImpedanceCompensator::declare(Interface& io) {
       .doc("a held foot's normal force is bounded by hold_force + this × the time since its contact, through the double support after it (0: no bound)");
   io.param("detect_after", detect_after_, 0.5).range(0, 1).doc("fraction of the swing before contact checks start");
   io.param("trip_lift", trip_params_.lift, 0.05).unit("m").range(0, 0.3)
-      .doc("a swing foot that meets something on its way up (a contact before detect_after, once off the ground) "
-           "rises by this much more, its horizontal motion held meanwhile (0: no trip reflex)");
+      .doc("a swing foot that meets something on its way up (a contact that begins before detect_after, after the "
+           "foot was free 3 cm up) rises by this much more, its horizontal motion held meanwhile (0: no trip reflex)");
   io.param("trip_time", trip_params_.time, 0.08).unit("s").range(0.005, 1)
       .doc("how long a tripped foot holds its horizontal reference while it rises");
   io.param("trip_catch_up", trip_params_.catch_up, 0.12).unit("s").range(0.005, 1)

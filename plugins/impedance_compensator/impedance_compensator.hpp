@@ -18,8 +18,8 @@
 // the orientation it was to land with (more than `hold_tilt`) is on the edge of a tilted surface:
 // it is let go, and the roll and pitch impedance turns it onto the surface as in the paper.
 //
-// A contact earlier in the swing, once the foot is off the ground, is a trip (trip_reflex.hpp):
-// the foot stops moving across while it rises by `trip_lift`, then goes on.
+// A contact that begins earlier in the swing, after the foot was free 3 cm up, is a trip
+// (trip_reflex.hpp): the foot stops moving across while it rises by `trip_lift`, then goes on.
 
 // Why δ = x_m − x_d and not the paper's e = x_d − x (measured): the filter then depends only on
 // λ, not on the QP's tracking error, which eq. 3 already feeds back; using the measured x would

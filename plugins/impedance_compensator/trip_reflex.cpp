@@ -5,6 +5,11 @@
 
 namespace wbc {
 
+void TripReflex::configure(const TripReflexParams& p) {
+  p_ = p;
+  rise_ = Quintic::make(0, 0, 0, p_.lift, 0, 0, p_.time);
+}
+
 void TripReflex::reset() {
   started_ = armed_ = tripped_ = released_ = false;
   phase_rate_ = 0;
@@ -33,7 +38,6 @@ void TripReflex::update(double time, double dt, const SwingFootReference& plan, 
     const double vx = plan.vel[0], vy = plan.vel[1], v = std::hypot(vx, vy);
     hold_[0] = plan.pos[0] - (v > 0 ? kBackOff * vx / v : 0.0);
     hold_[1] = plan.pos[1] - (v > 0 ? kBackOff * vy / v : 0.0);
-    rise_ = Quintic::make(0, 0, 0, p_.lift, 0, 0, p_.time);
     const double swing_time = 1 / phase_rate_;  // s per unit of swing phase
     t_fade_ = std::max(time + (kFadeStart - plan.phase) * swing_time, time + p_.time);
     const double t_end = std::max(time + (kFadeEnd - plan.phase) * swing_time, t_fade_ + p_.time);

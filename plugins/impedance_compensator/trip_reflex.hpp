@@ -25,7 +25,7 @@ struct TripReflexParams {
 
 class TripReflex {
  public:
-  void configure(const TripReflexParams& p) { p_ = p; }
+  void configure(const TripReflexParams& p);
   void reset();  // a new swing (or none)
   // One tick of a swing: `plan` is the reference coming in, `out` the one going out (the same on
   // entry; the reflex adds to it only after a trip). `contact`: the foot's confirmed contact flag.
@@ -43,7 +43,8 @@ class TripReflex {
   double z0_ = 0, last_phase_ = 0, phase_rate_ = 0;
   double t_trip_ = 0, t_release_ = 0, t_fade_ = 0, fade_time_ = 0;
   double hold_[2] = {0, 0};
-  Quintic rise_, fade_, catch_[2];
+  Quintic rise_;  // 0 to lift over time: the same for every trip
+  Quintic fade_, catch_[2];
 };
 
 }  // namespace wbc
