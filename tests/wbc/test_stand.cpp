@@ -12,6 +12,8 @@
 
 #include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "goldfarb_idnani.hpp"
 
@@ -56,6 +58,25 @@ struct InProcessGraph {
     return built;
   }
 };
+
+// An edit for InProcessGraph: parameters of one component set, as --set NAME.PARAM=VALUE does.
+std::function<void(GraphSpec&)> set_params(const std::string& component,
+                                           std::vector<std::pair<std::string, std::string>> params) {
+  return [component, params](GraphSpec& spec) {
+    for (auto& c : spec.components)
+      if (c.name == component)
+        for (const auto& [name, value] : params) c.params[name].value = value;
+  };
+}
+
+// A component's summary entry after ticking, as text ("" when it has none).
+std::string summary_entry(const InProcessGraph& w, const std::string& component, const std::string& key) {
+  Summary sum;
+  for (const auto& inst : w.g.instances)
+    if (inst->name == component) inst->component->summarize(sum);
+  const std::string* v = sum.raw(key);
+  return v ? *v : "";
+}
 
 // Allocations in `ticks` steps after `warmup` steps.
 long long allocations_while_ticking(Executor& ex, int warmup, int ticks) {
@@ -165,52 +186,33 @@ TEST(Walk, NoAllocationWhileWalking) {
 TEST(Walk, NoAllocationWhileSeekingTheGround) {
   // walk_touchdown.xml over a 3 cm pit: the right foot's late contact (watched, sought, found;
   // the plan waits, the CoM goes down) from t = 2.0 to 3.0 s.
-  InProcessGraph w("configs/graphs/walk_touchdown.xml", [](GraphSpec& spec) {
-    for (auto& c : spec.components)
-      if (c.name == "sim") {
-        c.params["scene"].value = "configs/scenes/step_down.xml";
-        c.params["scene.ground_z"].value = "-0.03";
-      }
-  });
+  InProcessGraph w("configs/graphs/walk_touchdown.xml",
+                   set_params("sim", {{"scene", "configs/scenes/step_down.xml"}, {"scene.ground_z", "-0.03"}}));
   Executor ex(w.g, ExecutorOptions{});
   ex.start();
   EXPECT_EQ(allocations_while_ticking(ex, 2000, 1000), 0) << "allocations in 1000 ticks around a late contact";
   EXPECT_EQ(ex.stop_reason(), nullptr);
   ex.stop();
-  Summary sum;
-  for (auto& inst : w.g.instances)
-    if (inst->name == "planner") inst->component->summarize(sum);
-  ASSERT_NE(sum.raw("late_contacts"), nullptr);
-  EXPECT_EQ(*sum.raw("late_contacts"), "1");  // the pit's late contact happened in those ticks
+  EXPECT_EQ(summary_entry(w, "planner", "late_contacts"), "1");  // the pit's late contact happened in those ticks
 }
 
 TEST(Walk, NoAllocationWhileATrippedFootIsLiftedOverAKerb) {
   // walk_impedance.xml over configs/scenes/kerb.xml: the left foot trips on the kerb at about
   // t = 2.5 s, is held, lifted and catches up (the compensator's trip reflex), t = 2.3 ... 3.1 s.
-  InProcessGraph w("configs/graphs/walk_impedance.xml", [](GraphSpec& spec) {
-    for (auto& c : spec.components)
-      if (c.name == "sim") c.params["scene"].value = "configs/scenes/kerb.xml";
-  });
+  InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("sim", {{"scene", "configs/scenes/kerb.xml"}}));
   Executor ex(w.g, ExecutorOptions{});
   ex.start();
   EXPECT_EQ(allocations_while_ticking(ex, 2300, 800), 0) << "allocations in 800 ticks around a trip";
   EXPECT_EQ(ex.stop_reason(), nullptr);
   ex.stop();
-  Summary sum;
-  for (auto& inst : w.g.instances)
-    if (inst->name == "impedance") inst->component->summarize(sum);
-  ASSERT_NE(sum.raw("impedance_trips"), nullptr);
-  EXPECT_EQ(*sum.raw("impedance_trips"), "1");  // the trip happened in those ticks
+  EXPECT_EQ(summary_entry(w, "impedance", "impedance_trips"), "1");  // the trip happened in those ticks
 }
 
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
   // ... 7 s) and the stop (t = 10.5 ... 13 s: the closing steps); a walk after a stop; a stabilised push.
-  InProcessGraph turn("configs/graphs/walk_impedance.xml", [](GraphSpec& spec) {
-    for (auto& c : spec.components)
-      if (c.name == "planner") c.params["footsteps"].value = "configs/footsteps/turn90.xml";
-  });
+  InProcessGraph turn("configs/graphs/walk_impedance.xml", set_params("planner", {{"footsteps", "configs/footsteps/turn90.xml"}}));
   Executor ex(turn.g, ExecutorOptions{});
   ex.start();
   EXPECT_EQ(allocations_while_ticking(ex, 900, 2000), 0) << "allocations in 2000 ticks of turn90";
@@ -224,10 +226,8 @@ TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   ec.stop();
   // Walking again after a stop (tests/fixtures/commands/restart.xml: the walk at t = 7 s, the
   // first footstep at 8.74 s): a new run of footsteps and the ZMP reference made again.
-  InProcessGraph restart("configs/graphs/walk_command.xml", [](GraphSpec& spec) {
-    for (auto& c : spec.components)
-      if (c.name == "commands") c.params["file"].value = "tests/fixtures/commands/restart.xml";
-  });
+  InProcessGraph restart("configs/graphs/walk_command.xml",
+                         set_params("commands", {{"file", "tests/fixtures/commands/restart.xml"}}));
   Executor er(restart.g, ExecutorOptions{});
   er.start();
   EXPECT_EQ(allocations_while_ticking(er, 6500, 3000), 0) << "allocations in 3000 ticks around the walk after a stop";
@@ -235,14 +235,8 @@ TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   er.stop();
   // The DCM stabiliser moving a footstep after a side push (t = 2.54 s) and the planner re-making
   // its ZMP reference through it.
-  InProcessGraph pushed("configs/graphs/walk_stabilized.xml", [](GraphSpec& spec) {
-    for (auto& c : spec.components)
-      if (c.name == "sim") {
-        c.params["push.force"].value = "0,160,0";
-        c.params["push.start"].value = "2.54";
-        c.params["push.duration"].value = "0.1";
-      }
-  });
+  InProcessGraph pushed("configs/graphs/walk_stabilized.xml",
+                        set_params("sim", {{"push.force", "0,160,0"}, {"push.start", "2.54"}, {"push.duration", "0.1"}}));
   Executor es(pushed.g, ExecutorOptions{});
   es.start();
   EXPECT_EQ(allocations_while_ticking(es, 2400, 2000), 0) << "allocations in 2000 ticks of a stabilised push";
