@@ -56,6 +56,11 @@ void TaskSet::declare(Interface& io) {
       .doc("add the joints' viscous damping (robot description) to the torques: the model the QP plans with is the robot's");
   io.param("contact_damping", contact_damping_, 20.0).unit("1/s").min(0)
       .doc("support feet: J ξ̈ + J̇ ξ̇ = −k J ξ̇, a rocking or sliding foot's velocity decays (0: the paper's constraint)");
+  io.param("knees", knees_, "left_knee,right_knee").doc("the left and the right knee joint (straight at their lower limit)");
+  io.param("swing_knee_bend", swing_knee_.bend, 0.2).unit("rad").range(0, 1.5)
+      .doc("while the swing reference rises, a knee bent less than this is bent toward it: a straight swing knee "
+           "cannot lift the foot, the foot drags (swing_knee.hpp; 0: off)");
+  io.param("w_swing_knee", swing_knee_.weight, 4.0).min(0).doc("that task's weight at the straight knee");
 }
 
 void TaskSet::configure() {
@@ -76,6 +81,15 @@ void TaskSet::configure() {
     sole_[k] = model_.frame(r.sites[f.sole_site].name);
     ft_[k] = model_.frame(r.sites[f.ft_site].name);
     for (int c = 0; c < 4; ++c) corner_[k][c] = FrameRef{f.body, f.contacts[c], Eigen::Matrix3d::Identity()};
+  }
+  const auto comma = knees_.find(',');
+  const std::string knee_names[2] = {knees_.substr(0, comma), comma == std::string::npos ? "" : knees_.substr(comma + 1)};
+  for (int k = 0; k < 2; ++k) {
+    knee_[k] = -1;
+    for (int j = 0; j < nj_; ++j)
+      if (r.joints[j].name == knee_names[k]) knee_[k] = j;
+    if (knee_[k] < 0 || !std::isfinite(r.joints[knee_[k]].lower))
+      throw ParamError("knees", "'" + knee_names[k] + "' is not a joint of the robot with a lower limit (expected LEFT,RIGHT)");
   }
   q_.setZero(model_.nq);
   v_.setZero(nv_);
@@ -252,6 +266,18 @@ void TaskSet::update(const Tick& tick) {
     add_task(J6_, bvec_, w_swing_);
   }
 
+  // A rising swing leg's knee kept off its straight, singular pose (swing_knee.hpp).
+  if (sw.foot >= 0 && sw.foot < 2 && !supported[sw.foot] && sw.vel[2] > 0) {
+    const JointDesc& jd = m.description.joints[knee_[sw.foot]];
+    double wk, acc;
+    swing_knee_.evaluate(s.q[knee_[sw.foot]] - jd.lower, s.qd[knee_[sw.foot]], wk, acc);
+    if (wk > 0) {
+      p.H(jd.vadr, jd.vadr) += wk;
+      p.g[jd.vadr] -= wk * acc;
+      ++swing_knee_ticks_;
+    }
+  }
+
   // Joint posture: ξ̈_j = K_P (q_ref − q) − K_D q̇, and the W3 / W4 regularisation.
   for (int j = 0; j < nj_; ++j) {
     const int r = m.description.joints[j].vadr;
@@ -314,5 +340,7 @@ void TaskSet::update(const Tick& tick) {
   }
   started_hold_ = true;
 }
+
+void TaskSet::summarize(Summary& s) const { s.set("swing_knee_ticks", swing_knee_ticks_); }
 
 }  // namespace wbc::plugins

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "swing_knee.hpp"
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
 #include "wbc/types/contact.hpp"
@@ -28,6 +29,7 @@ class TaskSet : public Component {
   void declare(Interface& io) override;
   void configure() override;
   void update(const Tick& tick) override;
+  void summarize(Summary& s) const override;
 
  private:
   void add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi, const Eigen::Ref<const Eigen::VectorXd>& b,
@@ -56,6 +58,8 @@ class TaskSet : public Component {
   double contact_damping_ = 20;
   bool damping_compensation_ = true;
   double limit_horizon_ = 0.1;
+  std::string knees_ = "left_knee,right_knee";
+  SwingKnee swing_knee_;
 
   // model and workspace, sized in configure
   Model model_;
@@ -74,6 +78,8 @@ class TaskSet : public Component {
   bool started_ = false, started_hold_ = false;
   Eigen::Vector3d foot_hold_[2];
   bool held_swing_[2] = {false, false};
+  int knee_[2] = {-1, -1};  // each leg's knee (joint index)
+  long long swing_knee_ticks_ = 0;
 };
 
 }  // namespace wbc::plugins

@@ -135,14 +135,17 @@ TEST(STEERING, StepsOfTheirOwnTimingLandWhenPlanned) {
 TEST(STEERING, AWiderGait) {
   // The cases: stride 0.45 m at 0.7 s, 0.5 s steps with 0.1 s double support, 0.2 m
   // backwards (the straight line); side steps of 0.15 m and a walking turn of 20° per step
-  // (plans). At 0.45 m from the standing height the trailing knee reaches its limit (0 rad) at
-  // lift-off, the foot drags and lands 2.3 cm off; with the CoM walking at 0.83 m
-  // (planner.com_height) every footstep is on its plan.
+  // (plans). At 0.45 m the trailing leg lifts off nearly straight; without the swing-knee task
+  // (tasks.swing_knee_bend, swing_knee.hpp) its knee straightens fully in the swing, the foot
+  // drags (28–120 mm of slip at the landings, contact losses) and lands 2.1–2.3 cm off; with it
+  // the foot rises and every footstep is within 2 cm. A lower CoM (planner.com_height 0.83) puts
+  // them within 1.1 mm.
   struct Case {
     const char* args;
     bool on_plan;
   };
-  for (const Case& c : {Case{"--set planner.stride=0.45", false}, Case{"--set planner.stride=0.45 --set planner.com_height=0.83", true},
+  for (const Case& c : {Case{"--set planner.stride=0.45", true}, Case{"--set planner.stride=0.45 --set tasks.swing_knee_bend=0", false},
+                        Case{"--set planner.stride=0.45 --set planner.com_height=0.83", true},
                         Case{"--set planner.step_time=0.5 --set planner.double_support_time=0.1", true},
                         Case{"--set planner.stride=-0.2 --set planner.steps=8", true}}) {
     GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "gait_" + kBackend,
@@ -155,9 +158,13 @@ TEST(STEERING, AWiderGait) {
     if (c.on_plan) {
       EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << c.args;
       EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0) << c.args;
+      EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.01) << c.args;  // no foot dragged
+    } else {
+      EXPECT_GT(summary_number(g.summary, "landing_slip_max_m"), 0.02) << c.args;  // the dragging foot
     }
-    std::printf("%s %s: footstep error max %.1f mm %.2f°\n", kBackend.c_str(), c.args,
-                1000 * summary_number(g.summary, "position_max_m"), summary_number(g.summary, "yaw_max_deg"));
+    std::printf("%s %s: footstep error max %.1f mm %.2f°, slip max %.1f mm, swing-knee ticks %.0f\n", kBackend.c_str(), c.args,
+                1000 * summary_number(g.summary, "position_max_m"), summary_number(g.summary, "yaw_max_deg"),
+                1000 * summary_number(g.summary, "landing_slip_max_m"), summary_number(g.summary, "swing_knee_ticks"));
   }
   // A walking turn: the feet's mid-point advances 0.15 m per step along a heading that turns 20°
   // per step, 9 steps (180°), then the other foot closes beside the last.

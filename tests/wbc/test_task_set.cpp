@@ -129,3 +129,67 @@ TEST(TaskSet, ASupportFootsNormalForceIsBoundedAboveWhenAsked) {
   EXPECT_EQ(p.C.row(2 * nj + 3).norm(), 0);
   EXPECT_EQ(p.C.row(2 * nj + 1).norm(), 0);
 }
+
+TEST(TaskSet, AStraightSwingKneeIsBentWhileTheFootRises) {
+  // tasks.swing_knee_bend (swing_knee.hpp): the right foot swinging, its reference rising, its
+  // knee nearly straight and still extending. The task adds w to the knee's diagonal and
+  // −w (kp (bend − b) − kd ḃ) to the gradient, w = 4 · (bend − b) / bend; nothing when off.
+  TaskSetRig on, off("swing_knee_bend=0");
+  const int knee = on.joint("right_knee");
+  ASSERT_GE(knee, 0);
+  const int r = on.robot.joints[knee].vadr;
+  ASSERT_EQ(on.robot.joints[knee].lower, 0);
+  const auto tick = [&](double q, double qd, double vz, bool right_in_support, int t) {
+    for (TaskSetRig* rig : {&on, &off}) {
+      rig->support.valid = true;
+      rig->support.in_support = {true, right_in_support};
+      rig->swing.foot = 1;
+      rig->swing.phase = 0.2;
+      rig->swing.vel = {0.5, 0, vz};
+      rig->state.q[knee] = q;
+      rig->state.qd[knee] = qd;
+      rig->tick(t);
+    }
+  };
+  tick(0.05, -0.5, 0.3, false, 0);
+  const double w = 4 * (0.2 - 0.05) / 0.2;
+  EXPECT_NEAR(on.problem().H(r, r) - off.problem().H(r, r), w, 1e-9);
+  EXPECT_NEAR(on.problem().g[r] - off.problem().g[r], -w * (200 * 0.15 - 20 * -0.5), 1e-9);
+  EXPECT_EQ(on.problem().H(r + 1, r + 1), off.problem().H(r + 1, r + 1));  // the ankle: untouched
+  // Bending already: no damping of the bending, the pull toward the bend only.
+  tick(0.05, 0.5, 0.3, false, 1);
+  EXPECT_NEAR(on.problem().g[r] - off.problem().g[r], -w * (200 * 0.15), 1e-9);
+  // At the bend the weight is 0: the task fades out continuously.
+  tick(0.2, 0.0, 0.3, false, 2);
+  EXPECT_EQ(on.problem().H(r, r), off.problem().H(r, r));
+  EXPECT_EQ(on.problem().g[r], off.problem().g[r]);
+  // A falling reference (the descent: the leg may reach down straight), or the foot in support: nothing.
+  tick(0.05, -0.5, -0.3, false, 3);
+  EXPECT_EQ(on.problem().H(r, r), off.problem().H(r, r));
+  tick(0.05, -0.5, 0.3, true, 4);
+  EXPECT_EQ(on.problem().H(r, r), off.problem().H(r, r));
+}
+
+TEST(TaskSet, KneesMustNameJointsOfTheRobot) {
+  ComponentHarness h("TaskSet", WBC_TEST_PLUGIN_DIR);
+  EXPECT_EQ(assign_param(*h.io.find_param("robot"), "robot", kRoot + "/configs/robots/humanoid28.xml"), "");
+  EXPECT_EQ(assign_param(*h.io.find_param("knees"), "knees", "left_knee,right_kne"), "");
+  RobotState state;
+  state.nj = 22;
+  CentroidalReference com_ref;
+  Support support;
+  SwingFootReference swing;
+  ContactWrenches contact;
+  h.wire("state", &state);
+  h.wire("com_ref", &com_ref);
+  h.wire("support", &support);
+  h.wire("swing_ref", &swing);
+  h.wire("contact", &contact);
+  try {
+    h.component->configure();
+    ADD_FAILURE() << "no error";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(e.param(), "knees");
+    EXPECT_STREQ(e.what(), "'right_kne' is not a joint of the robot with a lower limit (expected LEFT,RIGHT)");
+  }
+}
