@@ -208,6 +208,20 @@ TEST(Walk, NoAllocationWhileATrippedFootIsLiftedOverAKerb) {
   EXPECT_EQ(summary_entry(w, "impedance", "impedance_trips"), "1");  // the trip happened in those ticks
 }
 
+TEST(Walk, NoAllocationWhileTheSwingKneeIsBent) {
+  // Stride 0.45 m: the right foot lifts off at t = 1.70 s with its knee nearly straight and the
+  // task set's swing-knee task bends it (swing_knee.hpp), t = 1.6 ... 2.4 s.
+  InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("planner", {{"stride", "0.45"}}));
+  Executor ex(w.g, ExecutorOptions{});
+  ex.start();
+  EXPECT_EQ(allocations_while_ticking(ex, 1600, 800), 0) << "allocations in 800 ticks of a bent swing knee";
+  EXPECT_EQ(ex.stop_reason(), nullptr);
+  ex.stop();
+  const std::string acted = summary_entry(w, "tasks", "swing_knee_ticks");
+  ASSERT_FALSE(acted.empty());
+  EXPECT_GT(std::stoll(acted), 0);  // it acted in those ticks
+}
+
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
