@@ -88,6 +88,17 @@ long long allocations_while_ticking(Executor& ex, int warmup, int ticks) {
   return g_allocs.load();
 }
 
+// Allocations in `ticks` steps after `warmup` steps of a fresh run of `w`, which must not end in
+// them; the run is stopped after, its components (and summaries) kept.
+long long allocations_in_run(InProcessGraph& w, int warmup, int ticks) {
+  Executor ex(w.g, ExecutorOptions{});
+  ex.start();
+  const long long n = allocations_while_ticking(ex, warmup, ticks);
+  EXPECT_EQ(ex.stop_reason(), nullptr);
+  ex.stop();
+  return n;
+}
+
 TEST(Stand, TwentySecondsOnFlatGround) {
   HostRun h = run_stand("20s", "");
   ASSERT_EQ(h.r.exit_code, 0) << h.r.err;
@@ -176,11 +187,7 @@ TEST(Walk, NoAllocationWhileWalking) {
   // Through lift-offs, single and double support, touchdowns: walk_impedance (which includes
   // walk_qp_only) from the first swing to the third step.
   InProcessGraph w("configs/graphs/walk_impedance.xml");
-  Executor ex(w.g, ExecutorOptions{});
-  ex.start();
-  EXPECT_EQ(allocations_while_ticking(ex, 900, 2000), 0) << "allocations in 2000 walking ticks, t = 0.9 ... 2.9 s";
-  EXPECT_EQ(ex.stop_reason(), nullptr);
-  ex.stop();
+  EXPECT_EQ(allocations_in_run(w, 900, 2000), 0) << "allocations in 2000 walking ticks, t = 0.9 ... 2.9 s";
 }
 
 TEST(Walk, NoAllocationWhileSeekingTheGround) {
@@ -188,11 +195,7 @@ TEST(Walk, NoAllocationWhileSeekingTheGround) {
   // the plan waits, the CoM goes down) from t = 2.0 to 3.0 s.
   InProcessGraph w("configs/graphs/walk_touchdown.xml",
                    set_params("sim", {{"scene", "configs/scenes/step_down.xml"}, {"scene.ground_z", "-0.03"}}));
-  Executor ex(w.g, ExecutorOptions{});
-  ex.start();
-  EXPECT_EQ(allocations_while_ticking(ex, 2000, 1000), 0) << "allocations in 1000 ticks around a late contact";
-  EXPECT_EQ(ex.stop_reason(), nullptr);
-  ex.stop();
+  EXPECT_EQ(allocations_in_run(w, 2000, 1000), 0) << "allocations in 1000 ticks around a late contact";
   EXPECT_EQ(summary_entry(w, "planner", "late_contacts"), "1");  // the pit's late contact happened in those ticks
 }
 
@@ -200,11 +203,7 @@ TEST(Walk, NoAllocationWhileATrippedFootIsLiftedOverAKerb) {
   // walk_impedance.xml over configs/scenes/kerb.xml: the left foot trips on the kerb at about
   // t = 2.5 s, is held, lifted and catches up (the compensator's trip reflex), t = 2.3 ... 3.1 s.
   InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("sim", {{"scene", "configs/scenes/kerb.xml"}}));
-  Executor ex(w.g, ExecutorOptions{});
-  ex.start();
-  EXPECT_EQ(allocations_while_ticking(ex, 2300, 800), 0) << "allocations in 800 ticks around a trip";
-  EXPECT_EQ(ex.stop_reason(), nullptr);
-  ex.stop();
+  EXPECT_EQ(allocations_in_run(w, 2300, 800), 0) << "allocations in 800 ticks around a trip";
   EXPECT_EQ(summary_entry(w, "impedance", "impedance_trips"), "1");  // the trip happened in those ticks
 }
 
@@ -212,11 +211,7 @@ TEST(Walk, NoAllocationWhileTheSwingKneeIsBent) {
   // Stride 0.45 m: the right foot lifts off at t = 1.70 s with its knee nearly straight and the
   // task set's swing-knee task bends it (swing_knee.hpp), t = 1.6 ... 2.4 s.
   InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("planner", {{"stride", "0.45"}}));
-  Executor ex(w.g, ExecutorOptions{});
-  ex.start();
-  EXPECT_EQ(allocations_while_ticking(ex, 1600, 800), 0) << "allocations in 800 ticks of a bent swing knee";
-  EXPECT_EQ(ex.stop_reason(), nullptr);
-  ex.stop();
+  EXPECT_EQ(allocations_in_run(w, 1600, 800), 0) << "allocations in 800 ticks of a bent swing knee";
   const std::string acted = summary_entry(w, "tasks", "swing_knee_ticks");
   ASSERT_FALSE(acted.empty());
   EXPECT_GT(std::stoll(acted), 0);  // it acted in those ticks
