@@ -76,7 +76,7 @@ double GoldfarbIdnani::slack(const View& p, int k, const V& x) const {
 bool GoldfarbIdnani::finite_rhs(const View& p, int k) const {
   if (k >= mineq_ + n_) return std::isfinite(p.ub[k - mineq_ - n_]);
   if (k >= mineq_) return std::isfinite(p.lb[k - mineq_]);
-  return true;
+  return std::isfinite(p.d[k]);
 }
 
 void GoldfarbIdnani::normal_times_J(const View& p, int k) {

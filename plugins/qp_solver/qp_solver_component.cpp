@@ -23,6 +23,9 @@ void QpSolver::declare(Interface& io) {
   io.param("warm_block", warm_block_, false)
       .doc("warm start as a block: the last full solve's active set guessed by the fast path, else the dual "
            "method's start; false: its constraints are only tried first (README: why it is off)");
+  io.param("relax", relax_, true)
+      .doc("a problem with no solution whose producer marked rows soft (a landing's damping and force bounds) is "
+           "solved again with those rows softened, counted as relaxed; false: it is a failure (TaskTorque's fallback)");
   io.param("record", record_, "").doc("file to write every QP and its solution to (qp_record.hpp)");
 }
 
@@ -33,6 +36,7 @@ void QpSolver::configure() {
   solver_.use_fast_path = fast_path_;
   solver_.warm_block = warm_block_;
   solution_->x.setZero(p.n());
+  relaxed_problem_ = p;  // sized once: the relaxed retry copies into it without allocating
   if (!record_.empty()) {
     record_file_ = std::fopen(record_.c_str(), "w");
     if (!record_file_) throw ParamError("record", "cannot write '" + record_ + "': " + std::strerror(errno));
@@ -44,9 +48,11 @@ void QpSolver::update(const Tick&) {
   QpSolution& s = *solution_;
   const auto t0 = std::chrono::steady_clock::now();
   s.status = solver_.solve(p, s.x, warm_start_);
+  int iterations = solver_.iterations();
+  if (s.status != QpStatus::Optimal && relax_ && p.relaxable) s.status = solve_relaxed(p, s, iterations);
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
   s.step = p.step;
-  s.iterations = solver_.iterations();
+  s.iterations = iterations;
   s.objective = solver_.objective();
   s.solve_us = static_cast<double>(ns) * 1e-3;
   ++solves_;
@@ -66,6 +72,32 @@ void QpSolver::update(const Tick&) {
   }
 }
 
+// No solution with every row as asked: the rows the producer marked soft are softened and the QP
+// solved again, cold (the failed active set is no guide). First their right-hand side moved
+// halfway, a quarter, an eighth of the way towards the relaxed one (b_relaxed; the inequalities as
+// asked), keeping as much of what was asked as the robot can give; then fully (b_relaxed, d_relaxed).
+QpStatus QpSolver::solve_relaxed(const QpProblem& p, QpSolution& s, int& iterations) {
+  relaxed_problem_ = p;
+  QpStatus status = QpStatus::NotSolved;
+  for (double keep = 0.5; keep > 0.1 && status != QpStatus::Optimal; keep *= 0.5) {
+    relaxed_problem_.b = p.b_relaxed + keep * (p.b - p.b_relaxed);
+    status = solver_.solve(relaxed_problem_, s.x, false);
+    iterations += solver_.iterations();
+  }
+  if (status != QpStatus::Optimal) {
+    relaxed_problem_.b = p.b_relaxed;
+    relaxed_problem_.d = p.d_relaxed;
+    status = solver_.solve(relaxed_problem_, s.x, false);
+    iterations += solver_.iterations();
+    if (status == QpStatus::Optimal) ++relaxed_fully_;
+  }
+  if (status == QpStatus::Optimal) {
+    ++relaxed_;
+    if (first_relaxed_step_ < 0) first_relaxed_step_ = static_cast<long long>(p.step);
+  }
+  return status;
+}
+
 void QpSolver::stop() {
   if (!record_file_) return;
   std::FILE* f = record_file_;
@@ -81,7 +113,9 @@ void QpSolver::summarize(Summary& s) const {
                    ", \"solve_us_median\": " + Summary::number(solve_ns_.quantile_us(0.5)) +
                    ", \"solve_us_p99\": " + Summary::number(solve_ns_.quantile_us(0.99)) +
                    ", \"iterations_median\": " + Summary::number(std::round(iterations_.quantile_us(0.5))) +
+                   ", \"relaxed\": " + std::to_string(relaxed_) + ", \"relaxed_fully\": " + std::to_string(relaxed_fully_) +
                    ", \"warm_start\": " + (warm_start_ ? "true" : "false");
+  if (first_relaxed_step_ >= 0) qp += ", \"first_relaxed_step\": " + std::to_string(first_relaxed_step_);
   if (first_failure_step_ >= 0)
     qp += ", \"first_failure\": {\"step\": " + std::to_string(first_failure_step_) + ", \"status\": " +
           Summary::quote(to_string(first_failure_status_)) + "}";

@@ -147,6 +147,7 @@ void TaskSet::update(const Tick& tick) {
   // Contact model (eq. 8): corner forces f_c = U_c β_c, generalised force Σ J_cᵀ U_c β_c.
   p.C.bottomRows(4).setZero();
   p.d.tail(4).setZero();
+  p.relaxable = false;  // set below where a foot's landing asks for more than the physics
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d Rsole = frame_rotation(m, d, sole_[k]);
     edges_world_.noalias() = Rsole * edges_local_;
@@ -161,6 +162,10 @@ void TaskSet::update(const Tick& tick) {
     }
     if (fmin > 0) p.d[2 * nj_ + k] = fmin;
     if (std::isfinite(fmax)) p.d[2 * nj_ + 2 + k] = -fmax;
+    // Relaxed (QpProblem::relaxable): the landing's force bounds dropped.
+    p.d_relaxed[2 * nj_ + k] = fmin > 0 ? -kInf : 0.0;
+    p.d_relaxed[2 * nj_ + 2 + k] = std::isfinite(fmax) ? -kInf : 0.0;
+    if (fmin > 0 || std::isfinite(fmax)) p.relaxable = true;
     for (int c = 0; c < 4; ++c) {
       frame_jacobian(m, d, corner_[k][c], J6_);
       JcU_.middleCols((4 * k + c) * edges_, edges_).noalias() = J6_.topRows<3>().transpose() * edges_world_;
@@ -175,12 +180,18 @@ void TaskSet::update(const Tick& tick) {
     auto rows = p.A.middleRows(6 + 6 * k, 6);
     rows.setZero();
     p.b.segment<6>(6 + 6 * k).setZero();
+    p.b_relaxed.segment<6>(6 + 6 * k).setZero();
     if (!supported[k]) continue;
-    const double kc = contact_damping_ + (support_->valid ? support_->damping[k] : 0.0);
+    const double extra = support_->valid ? support_->damping[k] : 0.0;
     frame_jacobian(m, d, sole_[k], J6_);
     rows.leftCols(nv_) = J6_;
-    p.b.segment<6>(6 + 6 * k) = -frame_jdot_v(m, d, sole_[k]) - kc * (J6_ * v_);
+    p.b.segment<6>(6 + 6 * k) = -frame_jdot_v(m, d, sole_[k]) - (contact_damping_ + extra) * (J6_ * v_);
+    // Relaxed: the landing's extra damping dropped, the task set's own contact damping kept.
+    p.b_relaxed.segment<6>(6 + 6 * k) =
+        extra > 0 ? Vector6d(p.b.segment<6>(6 + 6 * k) + extra * (J6_ * v_)) : Vector6d(p.b.segment<6>(6 + 6 * k));
+    if (extra > 0) p.relaxable = true;
   }
+  p.b_relaxed.head(6) = p.b.head(6);
   // Torques of eq. 9, τ = M_q ξ̈ + h_q − (JᵀU)_q β, within ±limit.
   for (int j = 0; j < nj_; ++j) {
     const int r = m.description.joints[j].vadr;
@@ -192,6 +203,7 @@ void TaskSet::update(const Tick& tick) {
   p.d.head(nj_) = -p.y_limit - p.t;
   p.C.middleRows(nj_, nj_) = -p.T;
   p.d.segment(nj_, nj_) = -p.y_limit + p.t;
+  p.d_relaxed.head(2 * nj_) = p.d.head(2 * nj_);
   // Joint position limits as bounds on ξ̈_j: the acceleration that brings the joint to rest at its
   // limit within limit_horizon (T), q̈ ≤ 2 (q_max − q − q̇ T) / T² and likewise below; a joint at
   // its stop is not pushed further into it.

@@ -229,6 +229,32 @@ TEST(GoldfarbIdnani, InfeasibleProblemsAreReported) {
   EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure);
 }
 
+TEST(GoldfarbIdnani, AnInequalityAtMinusInfinityIsNoConstraint) {
+  // QpProblem::d_relaxed drops a row by its right-hand side alone (the matrix C is shared with
+  // the unrelaxed problem): C x ≥ −inf never enters the active set, with or without the fast path.
+  QpProblem p;
+  p.resize(2, 0, 2, 0);
+  p.H.setIdentity();
+  p.g << -1, -1;  // unconstrained minimum (1, 1)
+  p.C << -1, 0, 0, -1;
+  p.d << -0.5, -0.25;  // x0 ≤ 0.5, x1 ≤ 0.25
+  for (const bool fast : {true, false}) {
+    GoldfarbIdnani s;
+    s.use_fast_path = fast;
+    s.resize(2, 0, 2);
+    Eigen::VectorXd x(2);
+    ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal);
+    EXPECT_NEAR(x[0], 0.5, 1e-12);
+    EXPECT_NEAR(x[1], 0.25, 1e-12);
+    QpProblem q = p;
+    q.d[1] = -kInf;
+    ASSERT_EQ(s.solve(q, x, true), QpStatus::Optimal);  // warm: the dropped row was active
+    EXPECT_NEAR(x[0], 0.5, 1e-12);
+    EXPECT_NEAR(x[1], 1.0, 1e-12);
+    EXPECT_EQ(s.ineq_multipliers()[1], 0);
+  }
+}
+
 TEST(GoldfarbIdnani, RedundantAndDegenerateConstraints) {
   Random r(11);
   for (int trial = 0; trial < 50; ++trial) {

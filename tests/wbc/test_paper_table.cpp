@@ -72,6 +72,9 @@ TEST(PAPER_TABLE, ImpedanceOvercomesFiveCentimetresFlatAndTiltedTwentyDegrees) {
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
     EXPECT_TRUE(succeeded(g)) << label(b);
     EXPECT_GE(summary_number(g.summary, "impedance_contacts_detected"), 1) << label(b);
+    // No QP without a solution (TaskTorque's fallback): where the held landing asks more than
+    // the robot gives, the solver relaxes its rows (qp.relax; 4-9 fallbacks per tilted box before).
+    EXPECT_EQ(summary_number(g.summary, "qp_fallbacks"), 0) << label(b);
   }
 }
 
@@ -83,6 +86,7 @@ TEST(PAPER_TABLE, TheTwentyDegreeBoxHoldsUnderRoundingLevelChangesOfTheQp) {
     GraphRun g = on_box("walk_impedance", Box{0.05, 20, 0}, variant);
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
     EXPECT_TRUE(succeeded(g)) << "variant:" << variant;
+    EXPECT_EQ(summary_number(g.summary, "qp_fallbacks"), 0) << "variant:" << variant;
   }
 }
 
@@ -181,6 +185,10 @@ TEST(PAPER_TABLE, UnevenCourseWalkedWithImpedanceNotWithTheQpAlone) {
   EXPECT_TRUE(succeeded(imp));
   EXPECT_EQ(summary_number(imp.summary, "steps_completed"), 16);
   EXPECT_GE(summary_number(imp.summary, "impedance_contacts_detected"), 8);  // it met the boxes early
+  // Early landings on tilted boxes asked more than the robot gives (24 / 31 fallbacks in MuJoCo /
+  // Bullet before qp.relax): now each such QP is solved on its relaxed rows.
+  EXPECT_EQ(summary_number(imp.summary, "qp_fallbacks"), 0);
+  EXPECT_GE(summary_number(imp.summary, "relaxed"), 1);
   EXPECT_FALSE(succeeded(qp));
 }
 

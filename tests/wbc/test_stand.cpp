@@ -217,6 +217,20 @@ TEST(Walk, NoAllocationWhileTheSwingKneeIsBent) {
   EXPECT_GT(std::stoll(acted), 0);  // it acted in those ticks
 }
 
+TEST(Walk, NoAllocationWhileALandingIsRelaxed) {
+  // walk_impedance.xml on the 5 cm box tilted 20° about x: the right foot lands on its edge at
+  // t = 2.11 s and is held; the held foot's damping asks more than the robot gives, and the QP
+  // is solved on its relaxed rows (qp.relax), t = 2.0 ... 2.3 s.
+  InProcessGraph w("configs/graphs/walk_impedance.xml",
+                   set_params("sim", {{"scene", "configs/scenes/step_obstacle.xml"}, {"scene.obstacle.height", "0.05"},
+                                      {"scene.obstacle.tilt_x_deg", "20"}}));
+  EXPECT_EQ(allocations_in_run(w, 2000, 300), 0) << "allocations in 300 ticks around a relaxed landing";
+  const std::string qp = summary_entry(w, "qp", "qp");
+  EXPECT_EQ(summary_number(qp, "failures"), 0) << qp;
+  EXPECT_GE(summary_number(qp, "first_relaxed_step"), 2000) << qp;  // a relaxed QP in those ticks
+  EXPECT_LT(summary_number(qp, "first_relaxed_step"), 2300) << qp;
+}
+
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5

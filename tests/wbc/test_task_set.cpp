@@ -1,5 +1,6 @@
 // The task set alone on a hand-made robot state: the joint-limit bounds on ξ̈ and the joints'
-// viscous damping in the torque map τ = T x + t (eq. 9).
+// viscous damping in the torque map τ = T x + t (eq. 9); with the QP solver, a landing's rows
+// relaxed when the QP as asked has no solution.
 #include <cmath>
 #include <limits>
 
@@ -192,4 +193,111 @@ TEST(TaskSet, KneesMustNameJointsOfTheRobot) {
     EXPECT_EQ(e.param(), "knees");
     EXPECT_STREQ(e.what(), "'right_kne' is not a joint of the robot with a lower limit (expected LEFT,RIGHT)");
   }
+}
+
+TEST(TaskSet, ALandingsWishesAreTheRelaxableRows) {
+  // QpProblem::relaxable: a held foot's extra damping (Support::damping) and its force floor and
+  // ceiling (min_force, max_force) are what the solver may soften when the QP has no solution;
+  // the floating-base rows, the contact rows' own damping and the torque limits stay as they are.
+  TaskSetRig rig;
+  for (int j = 0; j < rig.state.nj; ++j) rig.state.qd[j] = 0.3 * std::sin(j);
+  rig.state.base_linvel[2] = -0.4;  // landing: the feet move
+  rig.tick(0);
+  const QpProblem& p = rig.problem();
+  EXPECT_FALSE(p.relaxable);  // nothing asked beyond the physics
+  const Eigen::VectorXd b_plain = p.b;
+  rig.support.valid = true;
+  rig.support.in_support = {true, true};
+  rig.support.damping = {0, 60};
+  rig.support.min_force = {0, 40};
+  rig.support.max_force = {std::numeric_limits<double>::infinity(), 140};
+  rig.tick(1);
+  const int nj = rig.state.nj;
+  ASSERT_TRUE(p.relaxable);
+  // The right foot's rows (6 + 6 .. 17) ask for 60 more damping; relaxed, they are the plain ones.
+  EXPECT_GT((p.b.segment<6>(12) - b_plain.segment<6>(12)).norm(), 1e-3);
+  EXPECT_LT((p.b_relaxed - b_plain).norm(), 1e-9 * (1 + b_plain.norm()));
+  EXPECT_EQ(p.d[2 * nj + 1], 40);
+  EXPECT_EQ(p.d[2 * nj + 3], -140);
+  EXPECT_EQ(p.d_relaxed[2 * nj + 1], -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(p.d_relaxed[2 * nj + 3], -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(p.d_relaxed.head(2 * nj), p.d.head(2 * nj));  // torque limits kept
+  EXPECT_EQ(p.d_relaxed[2 * nj], 0);                       // the left foot asked nothing
+}
+
+TEST(TaskSet, AnInfeasibleLandingIsSolvedOnItsRelaxedRows) {
+  // The real task set and the real solver: a right foot held on the ground with a ceiling of 5 N
+  // while the left swings. Nothing else can carry the robot's weight, so the QP as asked has no
+  // solution; QpSolver solves it again without the landing's wishes (counted as relaxed, not as a
+  // failure), and the forces it finds are those of the relaxed rows.
+  TaskSetRig rig;
+  ComponentHarness qp("QpSolver", WBC_TEST_PLUGIN_DIR);
+  qp.wire("problem", &rig.problem());
+  qp.component->configure();
+  rig.support.valid = true;
+  rig.support.in_support = {false, true};
+  rig.support.phase = SupportPhase::RightSupport;
+  rig.support.damping = {0, 60};
+  rig.support.min_force = {0, 40};
+  rig.support.max_force = {std::numeric_limits<double>::infinity(), 5};
+  rig.tick(0);
+  qp.tick(0);
+  const QpSolution& s = qp.output<QpSolution>("solution");
+  EXPECT_EQ(s.status, QpStatus::Optimal);
+  const QpProblem& p = rig.problem();
+  const int nj = rig.state.nj;
+  const double fz = -(p.C.row(2 * nj + 3).dot(s.x));  // the right foot's normal force
+  EXPECT_GT(fz, 300);  // the weight, far above the 5 N asked
+  EXPECT_LT((p.A * s.x - p.b_relaxed).norm(), 1e-6 * (1 + p.b_relaxed.norm()));
+  Summary sum;
+  qp.component->summarize(sum);
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 1, \"relaxed_fully\": 1"));
+
+  // Not relaxable (the same ceiling, but nothing marked soft: QpProblem::relaxable false): a failure.
+  QpProblem hard = p;
+  hard.relaxable = false;
+  ComponentHarness qp2("QpSolver", WBC_TEST_PLUGIN_DIR);
+  qp2.wire("problem", &hard);
+  qp2.component->configure();
+  qp2.tick(0);
+  EXPECT_NE(qp2.output<QpSolution>("solution").status, QpStatus::Optimal);
+}
+
+TEST(QpSolver, ARelaxedProblemKeepsAsMuchOfWhatWasAskedAsIsFeasible) {
+  // min ½ x² s.t. x = 2 (relaxed: x = 0), x ≤ 1.5 (relaxed: dropped). As asked, infeasible; the
+  // solver moves the equality halfway to its relaxed value (x = 1) before it drops anything.
+  QpProblem p;
+  p.resize(1, 1, 1, 0);
+  p.H(0, 0) = 1;
+  p.A(0, 0) = 1;
+  p.b[0] = 2;
+  p.C(0, 0) = -1;
+  p.d[0] = -1.5;
+  p.relaxable = true;
+  p.b_relaxed[0] = 0;
+  p.d_relaxed[0] = -std::numeric_limits<double>::infinity();
+  ComponentHarness qp("QpSolver", WBC_TEST_PLUGIN_DIR);
+  qp.wire("problem", &p);
+  qp.component->configure();
+  qp.tick(0);
+  const QpSolution& s = qp.output<QpSolution>("solution");
+  ASSERT_EQ(s.status, QpStatus::Optimal);
+  EXPECT_NEAR(s.x[0], 1.0, 1e-12);
+  // A bound the halved rows cannot meet either (x ≤ −1): the relaxation goes all the way.
+  p.d[0] = 1;
+  qp.tick(1);
+  ASSERT_EQ(s.status, QpStatus::Optimal);
+  EXPECT_NEAR(s.x[0], 0.0, 1e-12);
+  Summary sum;
+  qp.component->summarize(sum);
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0,"));
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 2, \"relaxed_fully\": 1"));
+  // qp.relax=false: the same problem is a failure.
+  ComponentHarness off("QpSolver", WBC_TEST_PLUGIN_DIR);
+  EXPECT_EQ(assign_param(*off.io.find_param("relax"), "relax", "false"), "");
+  off.wire("problem", &p);
+  off.component->configure();
+  off.tick(0);
+  EXPECT_EQ(off.output<QpSolution>("solution").status, QpStatus::Infeasible);
 }

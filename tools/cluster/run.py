@@ -29,7 +29,7 @@ import zipfile
 
 # The summary's figures a row carries, in CSV column order after the run's coordinates.
 FIGURES = ["success", "fell", "fall_time_s", "steps_completed", "steps_planned", "max_base_tilt_deg",
-           "peak_force_over_weight", "qp_failures", "landing_peak_over_weight_max",
+           "peak_force_over_weight", "qp_failures", "qp_relaxed", "landing_peak_over_weight_max",
            "landing_contact_losses_total", "landing_slip_max_m", "realtime_factor"]
 # What says how the run went when it did not end in a summary, and which build ran it.
 STATUS = ["exit_code", "error", "stderr_tail", "version"]
@@ -112,6 +112,7 @@ def figures(s):
         "max_base_tilt_deg": s.get("max_base_tilt_deg"),
         "peak_force_over_weight": max(peak.values()) / w if peak else None,
         "qp_failures": (s.get("qp") or {}).get("failures"),
+        "qp_relaxed": (s.get("qp") or {}).get("relaxed"),
         "landing_peak_over_weight_max": s.get("landing_peak_over_weight_max"),
         "landing_contact_losses_total": s.get("landing_contact_losses_total"),
         "landing_slip_max_m": s.get("landing_slip_max_m"),

@@ -4,6 +4,10 @@
 // plus an affine output map y = T x + t with |y| ≤ y_limit (the joint torques of eq. 9 and their
 // limits, for the task set). Sizes are set once in configure; copies of equal sizes do not
 // allocate.
+//
+// A producer may mark rows it is willing to soften when the QP has no solution: with `relaxable`,
+// (b_relaxed, d_relaxed) are a weaker right-hand side on the same A and C (a d_relaxed of −inf
+// drops its row), which the solver takes only when (b, d) is infeasible.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -17,6 +21,8 @@ struct QpProblem {
   std::uint64_t step = 0;
   Eigen::MatrixXd H, A, C, T;
   Eigen::VectorXd g, b, d, lb, ub, t, y_limit;
+  bool relaxable = false;
+  Eigen::VectorXd b_relaxed, d_relaxed;
   void resize(int n, int meq, int mineq, int nout);
   int n() const { return static_cast<int>(g.size()); }
 };
@@ -40,6 +46,9 @@ inline void QpProblem::resize(int n, int meq, int mineq, int nout) {
   b.setZero(meq);
   C.setZero(mineq, n);
   d.setZero(mineq);
+  relaxable = false;
+  b_relaxed.setZero(meq);
+  d_relaxed.setZero(mineq);
   lb.setConstant(n, -std::numeric_limits<double>::infinity());
   ub.setConstant(n, std::numeric_limits<double>::infinity());
   T.setZero(nout, n);
