@@ -139,7 +139,7 @@ function(wbc_host_test name)
 endfunction()
 
 wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed_loop)
-wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm LABEL closed_loop)
+wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm wbc_model LABEL closed_loop)
 wbc_host_test(task_set_tests SOURCES wbc/test_task_set.cpp LIBRARIES wbc_model)
 wbc_host_test(footstep_tests SOURCES footsteps/test_footsteps.cpp LIBRARIES wbc_footsteps)
 wbc_host_test(stabilizer_tests SOURCES wbc/test_stabilizer.cpp ${CMAKE_SOURCE_DIR}/plugins/dcm_stabilizer/support_polygon.cpp

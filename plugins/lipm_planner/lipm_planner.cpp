@@ -783,13 +783,27 @@ void LipmPlanner::update(const Tick& tick) {
   r.heading = heading;
   r.heading_rate = heading_rate;
   r.heading_acc = heading_acc;
-  // A step is completed when its foot is on the ground at the end of the following double
-  // support.
+  // A step is completed when its foot has landed and holds: judged at the end of the following
+  // double support, in contact for at least half of its last kHeldWindow (a foot rocking on the
+  // edge of a tilted box can lose its contact for a tick or two there and is still the stance).
+  const long window = std::max(1L, std::lround(kHeldWindow / dt_));
+  if (checked_step_ + 1 < steps_ && k != held_k_) {
+    const int j = checked_step_ + 1;
+    const long due = std::llround(step_start(j + 1) / dt_) - 1;
+    if (due != held_due_) {  // a new step, or its plan moved (a late contact, a re-plan)
+      held_due_ = due;
+      held_ticks_ = 0;
+    }
+    if (k > due - window && k <= due && s.foot_contact[plan_[j].foot]) ++held_ticks_;
+    held_k_ = k;
+  }
   for (int j = checked_step_ + 1; j < steps_; ++j) {
     const long due = std::llround(step_start(j + 1) / dt_) - 1;
     if (k < due) break;
     const int f = plan_[j].foot;
-    if (s.foot_contact[f]) {
+    const bool held = due == held_due_ ? 2 * held_ticks_ >= window : s.foot_contact[f];
+    held_due_ = -1;
+    if (held) {
       ++steps_completed_;
       // Where the foot stands against its footstep (ground plane) and its yaw against the plan's.
       state_to_configuration(model_.description, s, q_, nullptr);

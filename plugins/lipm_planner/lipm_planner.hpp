@@ -155,6 +155,10 @@ class LipmPlanner : public Component {
   int swing_step_ = -1;                   // step whose swing is planned
   int steps_completed_ = 0;
   int checked_step_ = -1;
+  // The next step's completion: its foot's contact ticks in the last kHeldWindow before its due
+  // tick (the end of the double support after it), that tick, the last plan tick counted.
+  static constexpr double kHeldWindow = 0.02;  // s
+  long held_ticks_ = 0, held_due_ = -1, held_k_ = -1;
   long long end_tick_ = 0;
   // late contact: plan tick = tick − delay_
   long delay_ = 0;

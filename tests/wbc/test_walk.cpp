@@ -4,9 +4,14 @@
 #include <Eigen/LU>
 
 #include "preview_control.hpp"
+#include "support/component_harness.hpp"
 #include "support/test_util.hpp"
 #include "swing_trajectory.hpp"
 #include "support/walk_log.hpp"
+#include "wbc/model/robot_description.hpp"
+#include "wbc/parameter.hpp"
+#include "wbc/summary.hpp"
+#include "wbc/types/robot_state.hpp"
 
 using namespace wbc;
 using namespace wbc::test;
@@ -654,3 +659,42 @@ TEST(Courses, SeededGeneratorAndMonteCarloSweep) {
 }
 
 }  // namespace
+
+TEST(Planner, AStepCountsWhenItsFootHoldsTheGroundNotOnOneTick) {
+  // The planner alone, fed a standing state. Step 2 (left) is due at the end of the double
+  // support after it, t = 1.0 + 0.7 × 3 − 0.001 s (tick 3099). A foot that loses its contact
+  // for a few ticks of the last 20 ms, the due tick among them (rocking on a tilted box's edge),
+  // still holds the ground: the step counts. One that is off for most of them does not.
+  const std::string robot_file = kRoot + "/configs/robots/humanoid28.xml";
+  const RobotDescription robot = load_robot_description(robot_file);
+  auto completed = [&](const std::vector<int>& off_ticks) {
+    ComponentHarness planner("LipmPlanner", WBC_TEST_PLUGIN_DIR);
+    EXPECT_EQ(assign_param(*planner.io.find_param("robot"), "robot", robot_file), "");
+    RobotState state;
+    state.nj = static_cast<int>(robot.joints.size());
+    for (int i = 0; i < 3; ++i) state.base_pos[i] = robot.q_stand[i];
+    for (int i = 0; i < 4; ++i) state.base_quat[i] = robot.q_stand[3 + i];
+    for (int j = 0; j < state.nj; ++j) state.q[j] = robot.q_stand[robot.joints[j].qadr];
+    planner.wire("state", &state);
+    planner.component->configure();
+    planner.component->start();  // the plan is made from the first state
+    for (int k = 0; k < 6000; ++k) {
+      state.step = static_cast<std::uint64_t>(k);
+      state.foot_contact = {true, true};
+      for (int off : off_ticks)
+        if (k == off) state.foot_contact[0] = false;
+      planner.tick(static_cast<std::uint64_t>(k));
+    }
+    Summary sum;
+    planner.component->summarize(sum);
+    const std::string* v = sum.raw("steps_completed");
+    return v ? std::stoi(*v) : -1;
+  };
+  EXPECT_EQ(completed({}), 6);
+  EXPECT_EQ(completed({3099}), 6);                    // off on the due tick alone
+  EXPECT_EQ(completed({3092, 3095, 3097, 3099}), 6);  // rocking: 4 of the last 20 ticks off
+  std::vector<int> mostly_off;
+  for (int k = 3085; k <= 3099; ++k) mostly_off.push_back(k);
+  EXPECT_EQ(completed(mostly_off), 5);  // off for 15 of the last 20 ticks: not held
+  EXPECT_EQ(completed({3079, 3080, 3081}), 6);  // before the window: not judged
+}
