@@ -784,8 +784,8 @@ void LipmPlanner::update(const Tick& tick) {
   r.heading_rate = heading_rate;
   r.heading_acc = heading_acc;
   // A step is completed when its foot has landed and holds: judged at the end of the following
-  // double support, in contact for at least half of its last kHeldWindow (a foot rocking on the
-  // edge of a tilted box can lose its contact for a tick or two there and is still the stance).
+  // double support, in contact then, or for at least half of its last kHeldWindow (a foot rocking
+  // on the edge of a tilted box can lose its contact for a tick there and is still the stance).
   const long window = std::max(1L, std::lround(kHeldWindow / dt_));
   if (checked_step_ + 1 < steps_ && k != held_k_) {
     const int j = checked_step_ + 1;
@@ -801,7 +801,7 @@ void LipmPlanner::update(const Tick& tick) {
     const long due = std::llround(step_start(j + 1) / dt_) - 1;
     if (k < due) break;
     const int f = plan_[j].foot;
-    const bool held = due == held_due_ ? 2 * held_ticks_ >= window : s.foot_contact[f];
+    const bool held = s.foot_contact[f] || (due == held_due_ && 2 * held_ticks_ >= window);
     held_due_ = -1;
     if (held) {
       ++steps_completed_;

@@ -664,7 +664,8 @@ TEST(Planner, AStepCountsWhenItsFootHoldsTheGroundNotOnOneTick) {
   // The planner alone, fed a standing state. Step 2 (left) is due at the end of the double
   // support after it, t = 1.0 + 0.7 × 3 − 0.001 s (tick 3099). A foot that loses its contact
   // for a few ticks of the last 20 ms, the due tick among them (rocking on a tilted box's edge),
-  // still holds the ground: the step counts. One that is off for most of them does not.
+  // still holds the ground: the step counts. So does one that lands late, in contact on the due
+  // tick. One that is off for most of them and on the due tick does not.
   const std::string robot_file = kRoot + "/configs/robots/humanoid28.xml";
   const RobotDescription robot = load_robot_description(robot_file);
   auto completed = [&](const std::vector<int>& off_ticks) {
@@ -695,6 +696,9 @@ TEST(Planner, AStepCountsWhenItsFootHoldsTheGroundNotOnOneTick) {
   EXPECT_EQ(completed({3092, 3095, 3097, 3099}), 6);  // rocking: 4 of the last 20 ticks off
   std::vector<int> mostly_off;
   for (int k = 3085; k <= 3099; ++k) mostly_off.push_back(k);
-  EXPECT_EQ(completed(mostly_off), 5);  // off for 15 of the last 20 ticks: not held
+  EXPECT_EQ(completed(mostly_off), 5);  // off for 15 of the last 20 ticks and at the end: not held
+  std::vector<int> late;
+  for (int k = 3060; k <= 3096; ++k) late.push_back(k);
+  EXPECT_EQ(completed(late), 6);  // down 3 ms before the end (a late landing): held
   EXPECT_EQ(completed({3079, 3080, 3081}), 6);  // before the window: not judged
 }
