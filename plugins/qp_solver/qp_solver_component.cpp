@@ -25,7 +25,8 @@ void QpSolver::declare(Interface& io) {
            "method's start; false: its constraints are only tried first (README: why it is off)");
   io.param("relax", relax_, true)
       .doc("a problem with no solution whose producer marked rows soft (a landing's damping and force bounds) is "
-           "solved again with those rows softened, counted as relaxed; false: it is a failure (TaskTorque's fallback)");
+           "solved again with those rows softened, then without its soft bounds (joint-limit bounds), counted as relaxed; "
+           "false: it is a failure (TaskTorque's fallback)");
   io.param("record", record_, "").doc("file to write every QP and its solution to (qp_record.hpp)");
 }
 
@@ -49,7 +50,8 @@ void QpSolver::update(const Tick&) {
   const auto t0 = std::chrono::steady_clock::now();
   s.status = solver_.solve(p, s.x, warm_start_);
   int iterations = solver_.iterations();
-  if (s.status != QpStatus::Optimal && relax_ && p.relaxable) s.status = solve_relaxed(p, s, iterations);
+  if (s.status != QpStatus::Optimal && relax_ && (p.relaxable || p.bounds_relaxable))
+    s.status = solve_relaxed(p, s, iterations);
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
   s.step = p.step;
   s.iterations = iterations;
@@ -76,20 +78,31 @@ void QpSolver::update(const Tick&) {
 // solved again, cold (the failed active set is no guide). First their right-hand side moved
 // halfway, a quarter, an eighth of the way towards the relaxed one (b_relaxed; the inequalities as
 // asked), keeping as much of what was asked as the robot can give; then fully (b_relaxed, d_relaxed).
+// Last, if that is not enough either, the bounds too (lb_relaxed, ub_relaxed).
 QpStatus QpSolver::solve_relaxed(const QpProblem& p, QpSolution& s, int& iterations) {
   relaxed_problem_ = p;
   QpStatus status = QpStatus::NotSolved;
-  for (double keep = 0.5; keep > 0.1 && status != QpStatus::Optimal; keep *= 0.5) {
-    relaxed_problem_.b = p.b_relaxed + keep * (p.b - p.b_relaxed);
+  const auto solve = [&] {
     status = solver_.solve(relaxed_problem_, s.x, false);
     iterations += solver_.iterations();
+  };
+  if (p.relaxable) {
+    for (double keep = 0.5; keep > 0.1 && status != QpStatus::Optimal; keep *= 0.5) {
+      relaxed_problem_.b = p.b_relaxed + keep * (p.b - p.b_relaxed);
+      solve();
+    }
+    if (status != QpStatus::Optimal) {
+      relaxed_problem_.b = p.b_relaxed;
+      relaxed_problem_.d = p.d_relaxed;
+      solve();
+      if (status == QpStatus::Optimal) ++relaxed_fully_;
+    }
   }
-  if (status != QpStatus::Optimal) {
-    relaxed_problem_.b = p.b_relaxed;
-    relaxed_problem_.d = p.d_relaxed;
-    status = solver_.solve(relaxed_problem_, s.x, false);
-    iterations += solver_.iterations();
-    if (status == QpStatus::Optimal) ++relaxed_fully_;
+  if (status != QpStatus::Optimal && p.bounds_relaxable) {
+    relaxed_problem_.lb = p.lb_relaxed;
+    relaxed_problem_.ub = p.ub_relaxed;
+    solve();
+    if (status == QpStatus::Optimal) ++relaxed_bounds_;
   }
   if (status == QpStatus::Optimal) {
     ++relaxed_;
@@ -114,6 +127,7 @@ void QpSolver::summarize(Summary& s) const {
                    ", \"solve_us_p99\": " + Summary::number(solve_ns_.quantile_us(0.99)) +
                    ", \"iterations_median\": " + Summary::number(std::round(iterations_.quantile_us(0.5))) +
                    ", \"relaxed\": " + std::to_string(relaxed_) + ", \"relaxed_fully\": " + std::to_string(relaxed_fully_) +
+                   ", \"relaxed_bounds\": " + std::to_string(relaxed_bounds_) +
                    ", \"warm_start\": " + (warm_start_ ? "true" : "false");
   if (first_relaxed_step_ >= 0) qp += ", \"first_relaxed_step\": " + std::to_string(first_relaxed_step_);
   if (first_failure_step_ >= 0)

@@ -3,7 +3,7 @@
 // warm-started from the previous tick's active set. `record` (a file) writes every problem and
 // its solution (qp_record.hpp) for offline comparisons; recording does I/O in the loop. A problem
 // with no solution that its producer marked relaxable is solved again on its relaxed right-hand
-// side (`relax`; counted as `relaxed`, not as a failure).
+// side, then bounds (`relax`; counted as `relaxed`, not as a failure).
 
 #include <cstdio>
 #include <string>
@@ -34,7 +34,8 @@ class QpSolver : public Component {
   GoldfarbIdnani solver_;
   std::FILE* record_file_ = nullptr;
   long long solves_ = 0, failures_ = 0, recorded_ = 0;
-  long long first_failure_step_ = -1, relaxed_ = 0, relaxed_fully_ = 0, first_relaxed_step_ = -1;
+  long long first_failure_step_ = -1, relaxed_ = 0, relaxed_fully_ = 0, relaxed_bounds_ = 0;
+  long long first_relaxed_step_ = -1;
   QpProblem relaxed_problem_;
   QpStatus first_failure_status_ = QpStatus::Optimal;
   TimingHistogram solve_ns_, iterations_;

@@ -148,6 +148,7 @@ void TaskSet::update(const Tick& tick) {
   p.C.bottomRows(4).setZero();
   p.d.tail(4).setZero();
   p.relaxable = false;  // set below where a foot's landing asks for more than the physics
+  p.bounds_relaxable = false;  // set below with the joint-limit bounds (lb_relaxed, ub_relaxed: ±inf)
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d Rsole = frame_rotation(m, d, sole_[k]);
     edges_world_.noalias() = Rsole * edges_local_;
@@ -214,9 +215,11 @@ void TaskSet::update(const Tick& tick) {
       const int r = jd.vadr;
       const double q = s.q[j], qd = s.qd[j];
       // lb < ub always (the same q̇ T shifts both); a joint racing at a stop may ask for more
-      // deceleration than the torques give: the QP then fails and TaskTorque's fallback acts.
-      p.lb[r] = std::isfinite(jd.lower) ? 2 * (jd.lower - q - qd * T) / (T * T) : -std::numeric_limits<double>::infinity();
-      p.ub[r] = std::isfinite(jd.upper) ? 2 * (jd.upper - q - qd * T) / (T * T) : std::numeric_limits<double>::infinity();
+      // deceleration than the torques give. Relaxed (QpProblem::bounds_relaxable, the last resort
+      // before TaskTorque's fallback): the bound dropped, the joint's mechanical stop then acts.
+      p.lb[r] = std::isfinite(jd.lower) ? 2 * (jd.lower - q - qd * T) / (T * T) : -kInf;
+      p.ub[r] = std::isfinite(jd.upper) ? 2 * (jd.upper - q - qd * T) / (T * T) : kInf;
+      if (std::isfinite(jd.lower) || std::isfinite(jd.upper)) p.bounds_relaxable = true;
     }
   }
   // β ≥ 0 (eq. 8), β = 0 for a foot off support.
@@ -224,6 +227,8 @@ void TaskSet::update(const Tick& tick) {
     p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();
     p.ub.segment(nv_ + 4 * edges_ * k, 4 * edges_)
         .setConstant(supported[k] ? std::numeric_limits<double>::infinity() : 0.0);
+    p.lb_relaxed.segment(nv_ + 4 * edges_ * k, 4 * edges_) = p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_);
+    p.ub_relaxed.segment(nv_ + 4 * edges_ * k, 4 * edges_) = p.ub.segment(nv_ + 4 * edges_ * k, 4 * edges_);
   }
 
   // Centroidal momentum task: ḣ_r = [m (c̈_d + K_h (ċ_d − ċ) + K_I (c_d − c)); −K_h k − K_I ∫k].

@@ -1,6 +1,6 @@
 // The task set alone on a hand-made robot state: the joint-limit bounds on ξ̈ and the joints'
 // viscous damping in the torque map τ = T x + t (eq. 9); with the QP solver, a landing's rows
-// relaxed when the QP as asked has no solution.
+// and the joint-limit bounds relaxed when the QP as asked has no solution.
 #include <cmath>
 #include <limits>
 
@@ -257,6 +257,54 @@ TEST(TaskSet, AnInfeasibleLandingIsSolvedOnItsRelaxedRows) {
   // Not relaxable (the same ceiling, but nothing marked soft: QpProblem::relaxable false): a failure.
   QpProblem hard = p;
   hard.relaxable = false;
+  ComponentHarness qp2("QpSolver", WBC_TEST_PLUGIN_DIR);
+  qp2.wire("problem", &hard);
+  qp2.component->configure();
+  qp2.tick(0);
+  EXPECT_NE(qp2.output<QpSolution>("solution").status, QpStatus::Optimal);
+}
+
+TEST(TaskSet, AJointThatCannotStopBeforeItsLimitIsSolvedWithoutItsBound) {
+  // The real task set and the real solver: the left elbow racing at 150 rad/s towards its stop
+  // (0, straight), 0.05 rad away. Stopping it there within tasks.limit_horizon asks for more
+  // deceleration than its 60 N·m give: as asked the QP has no solution. The joint-limit bounds are
+  // QpProblem's relaxable bounds (dropped: ±inf; β ≥ 0 kept), the last resort of qp.relax: the
+  // joint then meets its mechanical stop, the rest of the QP (torque limits, contacts) holds.
+  TaskSetRig rig;
+  const int elbow = rig.joint("left_elbow");
+  ASSERT_GE(elbow, 0);
+  const int r = rig.robot.joints[elbow].vadr;
+  rig.state.q[elbow] = -0.05;
+  rig.state.qd[elbow] = 150;
+  rig.tick(0);
+  const QpProblem& p = rig.problem();
+  ASSERT_TRUE(p.bounds_relaxable);
+  EXPECT_FALSE(p.relaxable);  // no landing: nothing else is soft
+  EXPECT_LT(p.ub[r], -1000);  // brake hard
+  EXPECT_EQ(p.ub_relaxed[r], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(p.lb_relaxed[r], -std::numeric_limits<double>::infinity());
+  const int nb = p.n() - (6 + rig.state.nj);  // the contact forces β after ξ̈
+  EXPECT_EQ(p.lb_relaxed.tail(nb), p.lb.tail(nb));  // β ≥ 0 kept
+  EXPECT_EQ(p.ub_relaxed.tail(nb), p.ub.tail(nb));
+
+  ComponentHarness qp("QpSolver", WBC_TEST_PLUGIN_DIR);
+  qp.wire("problem", &p);
+  qp.component->configure();
+  qp.tick(0);
+  const QpSolution& s = qp.output<QpSolution>("solution");
+  ASSERT_EQ(s.status, QpStatus::Optimal);
+  EXPECT_GT(s.x[r], p.ub[r]);  // the bound as asked could not be met
+  const Eigen::VectorXd tau = p.T * s.x + p.t;
+  EXPECT_LE(tau.cwiseAbs().maxCoeff() - p.y_limit.maxCoeff(), 1e-6);  // the torque limits held
+  EXPECT_GE(s.x.tail(nb).minCoeff(), -1e-9);                           // β ≥ 0 held
+  Summary sum;
+  qp.component->summarize(sum);
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 1, \"relaxed_fully\": 0, \"relaxed_bounds\": 1"));
+
+  // The bounds not marked soft: a failure (TaskTorque's fallback).
+  QpProblem hard = p;
+  hard.bounds_relaxable = false;
   ComponentHarness qp2("QpSolver", WBC_TEST_PLUGIN_DIR);
   qp2.wire("problem", &hard);
   qp2.component->configure();

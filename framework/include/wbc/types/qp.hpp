@@ -7,7 +7,9 @@
 //
 // A producer may mark rows it is willing to soften when the QP has no solution: with `relaxable`,
 // (b_relaxed, d_relaxed) are a weaker right-hand side on the same A and C (a d_relaxed of −inf
-// drops its row), which the solver takes only when (b, d) is infeasible.
+// drops its row), which the solver takes only when (b, d) is infeasible. Likewise bounds: with
+// `bounds_relaxable`, (lb_relaxed, ub_relaxed) are weaker bounds (±inf drops one), the last resort
+// after the rows' relaxation.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -23,6 +25,8 @@ struct QpProblem {
   Eigen::VectorXd g, b, d, lb, ub, t, y_limit;
   bool relaxable = false;
   Eigen::VectorXd b_relaxed, d_relaxed;
+  bool bounds_relaxable = false;
+  Eigen::VectorXd lb_relaxed, ub_relaxed;
   void resize(int n, int meq, int mineq, int nout);
   int n() const { return static_cast<int>(g.size()); }
 };
@@ -51,6 +55,9 @@ inline void QpProblem::resize(int n, int meq, int mineq, int nout) {
   d_relaxed.setZero(mineq);
   lb.setConstant(n, -std::numeric_limits<double>::infinity());
   ub.setConstant(n, std::numeric_limits<double>::infinity());
+  bounds_relaxable = false;
+  lb_relaxed = lb;
+  ub_relaxed = ub;
   T.setZero(nout, n);
   t.setZero(nout);
   y_limit.setConstant(nout, std::numeric_limits<double>::infinity());
