@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "support/component_harness.hpp"
+#include "support/counting_new.hpp"
 #include "support/test_util.hpp"
 #include "wbc/model/robot_description.hpp"
 #include "wbc/parameter.hpp"
@@ -297,10 +298,17 @@ TEST(TaskSet, AJointThatCannotStopBeforeItsLimitIsSolvedWithoutItsBound) {
   const Eigen::VectorXd tau = p.T * s.x + p.t;
   EXPECT_LE(tau.cwiseAbs().maxCoeff() - p.y_limit.maxCoeff(), 1e-6);  // the torque limits held
   EXPECT_GE(s.x.tail(nb).minCoeff(), -1e-9);                           // β ≥ 0 held
+  // Relaxing allocates nothing (the 1 kHz loop): the same tick again, allocations counted.
+  g_allocs = 0;
+  g_count_allocs = true;
+  qp.tick(1);
+  g_count_allocs = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+  ASSERT_EQ(s.status, QpStatus::Optimal);
   Summary sum;
   qp.component->summarize(sum);
   EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 1, \"relaxed_fully\": 0, \"relaxed_bounds\": 1"));
+  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 2, \"relaxed_fully\": 0, \"relaxed_bounds\": 2"));
 
   // The bounds not marked soft: a failure (TaskTorque's fallback).
   QpProblem hard = p;
