@@ -78,6 +78,19 @@ TEST(Stabilized, APushToTheSideOfTheSwingFootMovesItsFootstep) {
     ASSERT_GT(st.at("left_y")[i] - st.at("right_y")[i], 0.13) << st.at("time")[i];
 }
 
+TEST(Stabilized, AHardPushIsRidOutWithoutQpFallbacks) {
+  // 30 N·s backwards as the left foot lifts off (step 2, t = 2.435 s: the push sweep's 180°, phase
+  // 0.05 cell). Catching it, joints race toward their stops faster than their torques can brake
+  // within tasks.limit_horizon: 35 infeasible QPs, each a TaskTorque fallback, before the
+  // joint-limit bounds were relaxable. Now those QPs are solved with the bounds dropped (qp.relax).
+  const std::string push = "--set sim.push.force=-300,0,0 --set sim.push.start=2.435 --set sim.push.duration=0.1";
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "push_hard", push, false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_EQ(summary_number(g.summary, "qp_fallbacks"), 0) << g.summary;
+  EXPECT_GE(summary_number(g.summary, "relaxed_bounds"), 1) << g.summary;
+}
+
 TEST(Stabilized, AMovedFootstepRestartsThePlanFromTheMeasuredCom) {
   // When the stabiliser's move reaches the planner (at the swing's end), the LIPM plan starts
   // again from the measured CoM (planner.replan_from_state): its CoM and velocity at that tick are
