@@ -2,6 +2,7 @@
 // viscous damping in the torque map τ = T x + t (eq. 9); with the QP solver, a landing's rows
 // and the joint-limit bounds relaxed when the QP as asked has no solution.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "support/component_harness.hpp"
@@ -51,6 +52,28 @@ struct TaskSetRig : ComponentHarness {
     return -1;
   }
   const QpProblem& problem() const { return output<QpProblem>("problem"); }
+};
+
+// The real QP solver on one problem, ticked by hand; `set` is one of its parameters (NAME=VALUE).
+struct SolverRig {
+  ComponentHarness h{"QpSolver", WBC_TEST_PLUGIN_DIR};
+  explicit SolverRig(const QpProblem& p, const std::string& set = "") {
+    if (!set.empty()) {
+      const auto eq = set.find('=');
+      EXPECT_EQ(assign_param(*h.io.find_param(set.substr(0, eq)), set.substr(0, eq), set.substr(eq + 1)), "");
+    }
+    h.wire("problem", &p);
+    h.component->configure();
+  }
+  const QpSolution& tick(std::uint64_t i) {
+    h.tick(i);
+    return h.output<QpSolution>("solution");
+  }
+  std::string summary() const {
+    Summary sum;
+    h.component->summarize(sum);
+    return sum.to_json();
+  }
 };
 
 }  // namespace
@@ -232,9 +255,7 @@ TEST(TaskSet, AnInfeasibleLandingIsSolvedOnItsRelaxedRows) {
   // solution; QpSolver solves it again without the landing's wishes (counted as relaxed, not as a
   // failure), and the forces it finds are those of the relaxed rows.
   TaskSetRig rig;
-  ComponentHarness qp("QpSolver", WBC_TEST_PLUGIN_DIR);
-  qp.wire("problem", &rig.problem());
-  qp.component->configure();
+  SolverRig qp(rig.problem());
   rig.support.valid = true;
   rig.support.in_support = {false, true};
   rig.support.phase = SupportPhase::RightSupport;
@@ -242,27 +263,20 @@ TEST(TaskSet, AnInfeasibleLandingIsSolvedOnItsRelaxedRows) {
   rig.support.min_force = {0, 40};
   rig.support.max_force = {std::numeric_limits<double>::infinity(), 5};
   rig.tick(0);
-  qp.tick(0);
-  const QpSolution& s = qp.output<QpSolution>("solution");
+  const QpSolution& s = qp.tick(0);
   EXPECT_EQ(s.status, QpStatus::Optimal);
   const QpProblem& p = rig.problem();
   const int nj = rig.state.nj;
   const double fz = -(p.C.row(2 * nj + 3).dot(s.x));  // the right foot's normal force
   EXPECT_GT(fz, 300);  // the weight, far above the 5 N asked
   EXPECT_LT((p.A * s.x - p.b_relaxed).norm(), 1e-6 * (1 + p.b_relaxed.norm()));
-  Summary sum;
-  qp.component->summarize(sum);
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 1, \"relaxed_fully\": 1"));
+  EXPECT_THAT(qp.summary(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
+  EXPECT_THAT(qp.summary(), ::testing::HasSubstr("\"relaxed\": 1, \"relaxed_fully\": 1"));
 
   // Not relaxable (the same ceiling, but nothing marked soft: QpProblem::relaxable false): a failure.
   QpProblem hard = p;
   hard.relaxable = false;
-  ComponentHarness qp2("QpSolver", WBC_TEST_PLUGIN_DIR);
-  qp2.wire("problem", &hard);
-  qp2.component->configure();
-  qp2.tick(0);
-  EXPECT_NE(qp2.output<QpSolution>("solution").status, QpStatus::Optimal);
+  EXPECT_NE(SolverRig(hard).tick(0).status, QpStatus::Optimal);
 }
 
 TEST(TaskSet, AJointThatCannotStopBeforeItsLimitIsSolvedWithoutItsBound) {
@@ -288,11 +302,8 @@ TEST(TaskSet, AJointThatCannotStopBeforeItsLimitIsSolvedWithoutItsBound) {
   EXPECT_EQ(p.lb_relaxed.tail(nb), p.lb.tail(nb));  // β ≥ 0 kept
   EXPECT_EQ(p.ub_relaxed.tail(nb), p.ub.tail(nb));
 
-  ComponentHarness qp("QpSolver", WBC_TEST_PLUGIN_DIR);
-  qp.wire("problem", &p);
-  qp.component->configure();
-  qp.tick(0);
-  const QpSolution& s = qp.output<QpSolution>("solution");
+  SolverRig qp(p);
+  const QpSolution& s = qp.tick(0);
   ASSERT_EQ(s.status, QpStatus::Optimal);
   EXPECT_GT(s.x[r], p.ub[r]);  // the bound as asked could not be met
   const Eigen::VectorXd tau = p.T * s.x + p.t;
@@ -305,19 +316,13 @@ TEST(TaskSet, AJointThatCannotStopBeforeItsLimitIsSolvedWithoutItsBound) {
   g_count_allocs = false;
   EXPECT_EQ(g_allocs.load(), 0);
   ASSERT_EQ(s.status, QpStatus::Optimal);
-  Summary sum;
-  qp.component->summarize(sum);
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 2, \"relaxed_fully\": 0, \"relaxed_bounds\": 2"));
+  EXPECT_THAT(qp.summary(), ::testing::HasSubstr("\"failures\": 0, \"solve_us_median\""));
+  EXPECT_THAT(qp.summary(), ::testing::HasSubstr("\"relaxed\": 2, \"relaxed_fully\": 0, \"relaxed_bounds\": 2"));
 
   // The bounds not marked soft: a failure (TaskTorque's fallback).
   QpProblem hard = p;
   hard.bounds_relaxable = false;
-  ComponentHarness qp2("QpSolver", WBC_TEST_PLUGIN_DIR);
-  qp2.wire("problem", &hard);
-  qp2.component->configure();
-  qp2.tick(0);
-  EXPECT_NE(qp2.output<QpSolution>("solution").status, QpStatus::Optimal);
+  EXPECT_NE(SolverRig(hard).tick(0).status, QpStatus::Optimal);
 }
 
 TEST(QpSolver, ARelaxedProblemKeepsAsMuchOfWhatWasAskedAsIsFeasible) {
@@ -333,11 +338,8 @@ TEST(QpSolver, ARelaxedProblemKeepsAsMuchOfWhatWasAskedAsIsFeasible) {
   p.relaxable = true;
   p.b_relaxed[0] = 0;
   p.d_relaxed[0] = -std::numeric_limits<double>::infinity();
-  ComponentHarness qp("QpSolver", WBC_TEST_PLUGIN_DIR);
-  qp.wire("problem", &p);
-  qp.component->configure();
-  qp.tick(0);
-  const QpSolution& s = qp.output<QpSolution>("solution");
+  SolverRig qp(p);
+  const QpSolution& s = qp.tick(0);
   ASSERT_EQ(s.status, QpStatus::Optimal);
   EXPECT_NEAR(s.x[0], 1.0, 1e-12);
   // A bound the halved rows cannot meet either (x ≤ −1): the relaxation goes all the way.
@@ -345,15 +347,8 @@ TEST(QpSolver, ARelaxedProblemKeepsAsMuchOfWhatWasAskedAsIsFeasible) {
   qp.tick(1);
   ASSERT_EQ(s.status, QpStatus::Optimal);
   EXPECT_NEAR(s.x[0], 0.0, 1e-12);
-  Summary sum;
-  qp.component->summarize(sum);
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"failures\": 0,"));
-  EXPECT_THAT(sum.to_json(), ::testing::HasSubstr("\"relaxed\": 2, \"relaxed_fully\": 1"));
+  EXPECT_THAT(qp.summary(), ::testing::HasSubstr("\"failures\": 0,"));
+  EXPECT_THAT(qp.summary(), ::testing::HasSubstr("\"relaxed\": 2, \"relaxed_fully\": 1"));
   // qp.relax=false: the same problem is a failure.
-  ComponentHarness off("QpSolver", WBC_TEST_PLUGIN_DIR);
-  EXPECT_EQ(assign_param(*off.io.find_param("relax"), "relax", "false"), "");
-  off.wire("problem", &p);
-  off.component->configure();
-  off.tick(0);
-  EXPECT_EQ(off.output<QpSolution>("solution").status, QpStatus::Infeasible);
+  EXPECT_EQ(SolverRig(p, "relax=false").tick(0).status, QpStatus::Infeasible);
 }
