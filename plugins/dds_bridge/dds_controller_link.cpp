@@ -22,8 +22,9 @@ void DdsControllerLink::declare(Interface& io) {
 
 DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
   auto deadline = steady_clock::now() + timeout;
+  bool looked = false;  // past the deadline, once more at what has arrived
   for (;;) {
-    if (link_->take(control_msg_, nanoseconds(0))) {
+    while (link_->take(control_msg_, nanoseconds(0))) {
       if (control_msg_.command() == msg::SIM_END) return Got::Ended;
       // A paused simulator sends nothing: no timeout until it resumes.
       if (control_msg_.command() == msg::SIM_PAUSE) paused_ = true;
@@ -35,8 +36,14 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
     }
     if (paused_) deadline = steady_clock::now() + timeout;
     if (interrupted()) return Got::Interrupted;  // checked every millisecond at most
-    const auto left = deadline - steady_clock::now();
-    if (left <= nanoseconds(0)) return Got::Nothing;
+    auto left = deadline - steady_clock::now();
+    if (left <= nanoseconds(0)) {
+      // A process that got no CPU for a while wakes past its deadline with a pause or a state
+      // already queued: one look without waiting before the simulator is called lost.
+      if (looked) return Got::Nothing;
+      looked = true;
+      left = nanoseconds(0);
+    }
     // Wake on a state at once; look at the control topic at least every millisecond.
     if (!link_->take(state_msg_, std::min<nanoseconds>(duration_cast<nanoseconds>(left), milliseconds(1)))) continue;
     switch (from_message(state_msg_, nj_, incoming_)) {
