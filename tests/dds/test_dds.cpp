@@ -18,6 +18,7 @@
 #include "dds_link.hpp"
 #include "message_convert.hpp"
 #include "support/process.hpp"
+#include "support/standing_state.hpp"
 #include "support/test_util.hpp"
 #include "support/walk_log.hpp"
 #include "wbc/model/robot_description.hpp"
@@ -244,13 +245,7 @@ void say_goodbye(DdsLink& link) {
 
 // The robot standing as its description says: the state a fake simulator sends.
 RobotState standing_state() {
-  const RobotDescription robot = load_robot_description(kRoot + "/configs/robots/humanoid28.xml");
-  RobotState rs;
-  rs.nj = static_cast<int>(robot.joints.size());
-  for (int i = 0; i < 3; ++i) rs.base_pos[i] = robot.q_stand[i];
-  for (int i = 0; i < 4; ++i) rs.base_quat[i] = robot.q_stand[3 + i];
-  for (int j = 0; j < rs.nj; ++j) rs.q[j] = robot.q_stand[robot.joints[j].qadr];
-  return rs;
+  return wbc::test::standing_state(load_robot_description(kRoot + "/configs/robots/humanoid28.xml"));
 }
 
 // Starts the simulator and, at real time, the controller; returns once the controller's first

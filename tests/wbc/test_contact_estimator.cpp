@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "support/component_harness.hpp"
+#include "support/standing_state.hpp"
 #include "wbc/data_path.hpp"
 #include "wbc/model/model.hpp"
 #include "wbc/types/contact.hpp"
@@ -22,10 +23,7 @@ struct Estimator : ComponentHarness {
   Estimator() : ComponentHarness("ContactEstimator", WBC_TEST_PLUGIN_DIR) {
     wire("state", &state);
     const RobotDescription& r = model.description;
-    state.nj = static_cast<int>(r.joints.size());
-    for (int i = 0; i < 3; ++i) state.base_pos[i] = r.q_stand[i];
-    for (int i = 0; i < 4; ++i) state.base_quat[i] = r.q_stand[3 + i];
-    for (int j = 0; j < state.nj; ++j) state.q[j] = r.q_stand[r.joints[j].qadr];
+    state = test::standing_state(r);
     forward_kinematics(model, data, r.q_stand);
     component->configure();
     component->start();

@@ -7,6 +7,7 @@
 
 #include "support/component_harness.hpp"
 #include "support/counting_new.hpp"
+#include "support/standing_state.hpp"
 #include "support/test_util.hpp"
 #include "wbc/model/robot_description.hpp"
 #include "wbc/parameter.hpp"
@@ -35,10 +36,7 @@ struct TaskSetRig : ComponentHarness {
       const auto eq = set.find('=');
       EXPECT_EQ(assign_param(*io.find_param(set.substr(0, eq)), set.substr(0, eq), set.substr(eq + 1)), "");
     }
-    state.nj = static_cast<int>(robot.joints.size());
-    for (int i = 0; i < 3; ++i) state.base_pos[i] = robot.q_stand[i];
-    for (int i = 0; i < 4; ++i) state.base_quat[i] = robot.q_stand[3 + i];
-    for (int j = 0; j < state.nj; ++j) state.q[j] = robot.q_stand[robot.joints[j].qadr];
+    state = standing_state(robot);
     wire("state", &state);
     wire("com_ref", &com_ref);
     wire("support", &support);

@@ -5,6 +5,7 @@
 
 #include "preview_control.hpp"
 #include "support/component_harness.hpp"
+#include "support/standing_state.hpp"
 #include "support/test_util.hpp"
 #include "swing_trajectory.hpp"
 #include "support/walk_log.hpp"
@@ -671,11 +672,7 @@ TEST(Planner, AStepCountsWhenItsFootHoldsTheGroundNotOnOneTick) {
   auto completed = [&](const std::vector<int>& off_ticks) {
     ComponentHarness planner("LipmPlanner", WBC_TEST_PLUGIN_DIR);
     EXPECT_EQ(assign_param(*planner.io.find_param("robot"), "robot", robot_file), "");
-    RobotState state;
-    state.nj = static_cast<int>(robot.joints.size());
-    for (int i = 0; i < 3; ++i) state.base_pos[i] = robot.q_stand[i];
-    for (int i = 0; i < 4; ++i) state.base_quat[i] = robot.q_stand[3 + i];
-    for (int j = 0; j < state.nj; ++j) state.q[j] = robot.q_stand[robot.joints[j].qadr];
+    RobotState state = standing_state(robot);
     planner.wire("state", &state);
     planner.component->configure();
     planner.component->start();  // the plan is made from the first state
