@@ -267,6 +267,18 @@ RobotDescription load_robot_parameter(const std::string& file, const char* param
   }
 }
 
+std::array<int, 2> limited_joint_pair(const RobotDescription& robot, const std::string& names, const char* param) {
+  const auto comma = names.find(',');
+  const std::string name[2] = {names.substr(0, comma), comma == std::string::npos ? "" : names.substr(comma + 1)};
+  std::array<int, 2> joint{};
+  for (int k = 0; k < 2; ++k) {
+    joint[k] = robot.joint_id(name[k]);
+    if (joint[k] < 0 || !std::isfinite(robot.joints[joint[k]].lower))
+      throw ParamError(param, "'" + name[k] + "' is not a joint of the robot with a lower limit (expected LEFT,RIGHT)");
+  }
+  return joint;
+}
+
 void state_to_configuration(const RobotDescription& robot, const RobotState& s, Eigen::Ref<Eigen::VectorXd> q,
                             Eigen::VectorXd* v) {
   for (int i = 0; i < 3; ++i) q[i] = s.base_pos[i];

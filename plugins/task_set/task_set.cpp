@@ -82,15 +82,8 @@ void TaskSet::configure() {
     ft_[k] = model_.frame(r.sites[f.ft_site].name);
     for (int c = 0; c < 4; ++c) corner_[k][c] = FrameRef{f.body, f.contacts[c], Eigen::Matrix3d::Identity()};
   }
-  const auto comma = knees_.find(',');
-  const std::string knee_names[2] = {knees_.substr(0, comma), comma == std::string::npos ? "" : knees_.substr(comma + 1)};
-  for (int k = 0; k < 2; ++k) {
-    knee_[k] = -1;
-    for (int j = 0; j < nj_; ++j)
-      if (r.joints[j].name == knee_names[k]) knee_[k] = j;
-    if (knee_[k] < 0 || !std::isfinite(r.joints[knee_[k]].lower))
-      throw ParamError("knees", "'" + knee_names[k] + "' is not a joint of the robot with a lower limit (expected LEFT,RIGHT)");
-  }
+  const std::array<int, 2> knees = limited_joint_pair(r, knees_, "knees");
+  for (int k = 0; k < 2; ++k) knee_[k] = knees[k];
   q_.setZero(model_.nq);
   v_.setZero(nv_);
   qref_.setZero(nj_);

@@ -106,6 +106,10 @@ struct RobotState;
 // failures become a ParamError on that parameter (reported at the file:line it was set).
 RobotDescription load_robot_parameter(const std::string& file, const char* param = "robot");
 
+// The left and the right joint of a "LEFT,RIGHT" parameter (the knees), as indices into joints;
+// each must be a hinge with a lower limit, else a ParamError on `param`.
+std::array<int, 2> limited_joint_pair(const RobotDescription& robot, const std::string& names, const char* param);
+
 // The model's q (nq) and v (nv) from a RobotState, in the description's joint order; q and v
 // must already have the right sizes (no allocation). v may be null.
 void state_to_configuration(const RobotDescription& robot, const RobotState& s, Eigen::Ref<Eigen::VectorXd> q,
