@@ -36,6 +36,9 @@ wbc_add_plugin(landing_metrics SOURCES landing_metrics/landing_monitor.cpp landi
 wbc_add_plugin(dcm_stabilizer SOURCES dcm_stabilizer/dcm_stabilizer.cpp dcm_stabilizer/support_polygon.cpp
   dcm_stabilizer/plugin.cpp LIBRARIES wbc_model)
 
+wbc_add_plugin(reach_regulator SOURCES reach_regulator/reach_regulator.cpp reach_regulator/plugin.cpp
+  LIBRARIES wbc_model)
+
 # The live viewer (wbc_host --viewer): GLFW window, drawing shared with wbc_render (render/).
 find_package(glfw3 3.3 REQUIRED)
 wbc_add_plugin(viewer SOURCES viewer/viewer.cpp viewer/plugin.cpp LIBRARIES wbc_render_core glfw)
@@ -53,4 +56,4 @@ install(TARGETS wbc_plugin_signal_source wbc_plugin_gain_filter wbc_plugin_joint
   wbc_plugin_qp_solver wbc_plugin_task_set wbc_plugin_lipm_planner
   wbc_plugin_impedance_compensator wbc_plugin_dds_bridge
   wbc_plugin_contact_estimator wbc_plugin_landing_metrics wbc_plugin_viewer wbc_plugin_command_timeline
-  wbc_plugin_dcm_stabilizer LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  wbc_plugin_dcm_stabilizer wbc_plugin_reach_regulator LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -111,7 +111,7 @@ add_custom_target(wbc_runtime)
 add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_walkctl wbc_render wbc_plugin_simulator wbc_simbackend_mujoco wbc_simbackend_bullet
   wbc_plugin_joint_pd wbc_plugin_task_set wbc_plugin_qp_solver wbc_plugin_lipm_planner
   wbc_plugin_impedance_compensator wbc_plugin_dds_bridge wbc_plugin_contact_estimator wbc_plugin_landing_metrics
-  wbc_plugin_command_timeline)
+  wbc_plugin_command_timeline wbc_plugin_reach_regulator wbc_plugin_dcm_stabilizer)
 
 # A GoogleTest executable that runs the real host and plugins from the source tree. LABEL is one
 # word (a list does not survive gtest_discover_tests' PROPERTIES); ctest -L takes a regular
@@ -141,6 +141,7 @@ endfunction()
 wbc_host_test(wbc_tests SOURCES wbc/test_stand.cpp LIBRARIES wbc_qp LABEL closed_loop)
 wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm wbc_model LABEL closed_loop)
 wbc_host_test(task_set_tests SOURCES wbc/test_task_set.cpp LIBRARIES wbc_model)
+wbc_host_test(reach_regulator_tests SOURCES wbc/test_reach_regulator.cpp LIBRARIES wbc_model)
 wbc_host_test(footstep_tests SOURCES footsteps/test_footsteps.cpp LIBRARIES wbc_footsteps)
 wbc_host_test(stabilizer_tests SOURCES wbc/test_stabilizer.cpp ${CMAKE_SOURCE_DIR}/plugins/dcm_stabilizer/support_polygon.cpp
   LIBRARIES Eigen3::Eigen LABEL closed_loop)

@@ -6,6 +6,7 @@
   <component name="contact" type="ContactEstimator"/>
   <component name="landings" type="LandingMonitor"/>
   <component name="impedance" type="ImpedanceCompensator"/>
+  <component name="reach" type="ReachRegulator"/>
   <component name="tasks" type="TaskSet"/>
   <component name="qp" type="QpSolver"/>
   <component name="torque" type="TaskTorque"/>
@@ -17,7 +18,10 @@
   <connect from="contact.contact" to="tasks.contact"/>
   <connect from="dds.state" to="tasks.state"/>
   <connect from="dds.state" to="torque.state"/>
-  <connect from="planner.com_ref" to="tasks.com_ref"/>
+  <connect from="planner.com_ref" to="reach.plan_com"/>
+  <connect from="dds.state" to="reach.state"/>
+  <connect from="planner.support" to="reach.support"/>
+  <connect from="reach.com_ref" to="tasks.com_ref"/>
   <connect from="impedance.task_support" to="tasks.support"/>
   <connect from="planner.support" to="impedance.support"/>
   <connect from="planner.swing_ref" to="impedance.plan"/>

@@ -8,8 +8,8 @@
   <connect from="planner.support" to="stabilizer.support"/>
   <connect from="planner.swing_ref" to="stabilizer.plan_swing"/>
   <connect from="planner.footstep_plan" to="stabilizer.footstep_plan"/>
-  <disconnect to="tasks.com_ref"/>
-  <connect from="stabilizer.com_ref" to="tasks.com_ref"/>
+  <disconnect to="reach.plan_com"/>
+  <connect from="stabilizer.com_ref" to="reach.plan_com"/>
   <disconnect to="impedance.plan"/>
   <connect from="stabilizer.swing_ref" to="impedance.plan"/>
   <connect from="stabilizer.step_adjustment" to="planner.step_adjustment" delay="1"/>

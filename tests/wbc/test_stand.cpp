@@ -209,12 +209,14 @@ TEST(Walk, NoAllocationWhileATrippedFootIsLiftedOverAKerb) {
 
 TEST(Walk, NoAllocationWhileTheSwingKneeIsBent) {
   // Stride 0.45 m: the right foot lifts off at t = 1.70 s with its knee nearly straight and the
-  // task set's swing-knee task bends it (swing_knee.hpp), t = 1.6 ... 2.4 s.
+  // task set's swing-knee task bends it (swing_knee.hpp), t = 1.6 ... 2.4 s; in the double
+  // support after it the trailing knee nears straight and the reach regulator lowers the CoM.
   InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("planner", {{"stride", "0.45"}}));
   EXPECT_EQ(allocations_in_run(w, 1600, 800), 0) << "allocations in 800 ticks of a bent swing knee";
   const std::string acted = summary_entry(w, "tasks", "swing_knee_ticks");
   ASSERT_FALSE(acted.empty());
   EXPECT_GT(std::stoll(acted), 0);  // it acted in those ticks
+  EXPECT_GT(summary_number(summary_entry(w, "reach", "reach"), "engaged_ticks"), 0);  // and so did the regulator
 }
 
 TEST(Walk, NoAllocationWhileALandingIsRelaxed) {

@@ -192,6 +192,41 @@ TEST(STEERING, AWiderGait) {
   EXPECT_NEAR(wrap_deg(summary_number(g.summary, "base_final_yaw_deg") - 180), 0, 5.0);
 }
 
+TEST(STEERING, LongStridesKeepTheTrailingLegsReach) {
+  // At the standing CoM height a long stride straightens the trailing knee in double support:
+  // 12 steps of 0.45 m drift (the later footsteps land short and late: 27 mm in Bullet), 0.5 m
+  // strides fall. The reach regulator (plugins/reach_regulator, `reach`) lowers the CoM while a
+  // double-support knee is within reach.knee_min of straight.
+  struct Case {
+    const char* args;
+    bool regulated;
+  };
+  for (const Case& c : {Case{"--set planner.stride=0.45 --set planner.steps=12", true},
+                        Case{"--set planner.stride=0.5 --set planner.steps=12", true},
+                        Case{"--set planner.stride=0.5 --set planner.steps=12 --set reach.max_lowering=0", false}}) {
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "reach_" + kBackend,
+                           "--set sim.backend=" + kBackend + " " + c.args, false);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    const double lowered = summary_number(g.summary, "lowering_max_m");
+    std::printf("%s %s: success %d, footstep error max %.1f mm, CoM lowered by up to %.1f mm in %.0f ticks\n", kBackend.c_str(),
+                c.args, g.summary.find("\"success\": true") != std::string::npos, 1000 * summary_number(g.summary, "position_max_m"),
+                1000 * lowered, summary_number(g.summary, "engaged_ticks"));
+    if (!c.regulated) {
+      EXPECT_THAT(g.summary, HasSubstr("\"fell\": true")) << c.args;  // what the regulator is for
+      EXPECT_EQ(lowered, 0.0);
+      continue;
+    }
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << c.args;
+    EXPECT_GT(summary_number(g.summary, "engaged_ticks"), 0) << c.args;
+    EXPECT_GT(lowered, 0.005) << c.args;
+    EXPECT_LE(lowered, 0.06) << c.args;  // reach.max_lowering
+    if (std::string(c.args).find("0.45") != std::string::npos) {
+      EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << c.args;
+      EXPECT_LE(summary_number(g.summary, "landing_contact_losses_total"), 0) << c.args;
+    }
+  }
+}
+
 TEST(STEERING, StairsUpAndDownWithAndWithoutTheCompensator) {
   // configs/scenes/stairs.xml (4 x 12 cm up, a landing, 4 down), known: the plan carries the
   // treads' heights, the CoM keeps its height above them.
