@@ -267,6 +267,12 @@ RobotDescription load_robot_parameter(const std::string& file, const char* param
   }
 }
 
+void check_state_joints(const RobotDescription& robot, const RobotState& s, const char* param) {
+  if (s.nj != static_cast<int>(robot.joints.size()))
+    throw ParamError(param, "robot has " + std::to_string(robot.joints.size()) + " joints, the state " +
+                                std::to_string(s.nj));
+}
+
 std::array<int, 2> limited_joint_pair(const RobotDescription& robot, const std::string& names, const char* param) {
   const auto comma = names.find(',');
   const std::string name[2] = {names.substr(0, comma), comma == std::string::npos ? "" : names.substr(comma + 1)};

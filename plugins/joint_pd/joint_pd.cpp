@@ -29,9 +29,7 @@ void JointPD::configure() {
     kp_j_[j] = arm ? kp_arm_ : kp_;
     kd_j_[j] = arm ? kd_arm_ : kd_;
   }
-  if (state_->nj != nj_)
-    throw ParamError("robot", "robot has " + std::to_string(nj_) + " joints, the state " +
-                                  std::to_string(state_->nj));
+  check_state_joints(r, *state_);
   command_->nj = nj_;
 }
 

@@ -36,9 +36,7 @@ void ReachRegulator::configure() {
   if (knee_release_ <= knee_min_)
     throw ParamError("knee_release", "must be larger than knee_min (" + Summary::number(knee_min_) + " rad)");
   const RobotDescription robot = load_robot_parameter(robot_file_);
-  if (state_->nj != static_cast<int>(robot.joints.size()))
-    throw ParamError("robot", "robot has " + std::to_string(robot.joints.size()) + " joints, the state " +
-                                  std::to_string(state_->nj));
+  check_state_joints(robot, *state_);
   knee_ = limited_joint_pair(robot, knees_, "knees");
   for (int k = 0; k < 2; ++k) straight_[k] = robot.joints[knee_[k]].lower;
 }

@@ -69,9 +69,7 @@ void TaskSet::configure() {
   data_ = std::make_unique<Data>(model_);
   nv_ = model_.nv;
   nj_ = static_cast<int>(r.joints.size());
-  if (state_->nj != nj_)
-    throw ParamError("robot", "robot has " + std::to_string(nj_) + " joints, the state " +
-                                  std::to_string(state_->nj));
+  check_state_joints(r, *state_);
   nb_ = 2 * 4 * edges_;
   n_ = nv_ + nb_;
   pelvis_ = model_.frame("pelvis");
@@ -82,8 +80,7 @@ void TaskSet::configure() {
     ft_[k] = model_.frame(r.sites[f.ft_site].name);
     for (int c = 0; c < 4; ++c) corner_[k][c] = FrameRef{f.body, f.contacts[c], Eigen::Matrix3d::Identity()};
   }
-  const std::array<int, 2> knees = limited_joint_pair(r, knees_, "knees");
-  for (int k = 0; k < 2; ++k) knee_[k] = knees[k];
+  knee_ = limited_joint_pair(r, knees_, "knees");
   q_.setZero(model_.nq);
   v_.setZero(nv_);
   qref_.setZero(nj_);

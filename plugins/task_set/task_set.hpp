@@ -11,6 +11,7 @@
 // viscous damping D q̇ (the robot description's), which the drives must supply too.
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 
@@ -78,7 +79,7 @@ class TaskSet : public Component {
   bool started_ = false, started_hold_ = false;
   Eigen::Vector3d foot_hold_[2];
   bool held_swing_[2] = {false, false};
-  int knee_[2] = {-1, -1};  // each leg's knee (joint index)
+  std::array<int, 2> knee_{-1, -1};  // each leg's knee (joint index)
   long long swing_knee_ticks_ = 0;
 };
 

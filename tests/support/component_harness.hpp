@@ -8,6 +8,7 @@
 
 #include "loader/plugin_loader.hpp"
 #include "wbc/component.hpp"
+#include "wbc/parameter.hpp"
 
 namespace wbc::test {
 
@@ -19,6 +20,15 @@ class ComponentHarness {
     component = reg_.create(*reg_.find(type));
     component->declare(io);
     set_component_period(*component, period);
+  }
+  // Sets parameter `name` from its text as --set would; returns the error, "" when accepted.
+  std::string set(const std::string& name, const std::string& value) {
+    return assign_param(*io.find_param(name), name, value);
+  }
+  // The same from "NAME=VALUE".
+  std::string set(const std::string& name_eq_value) {
+    const auto eq = name_eq_value.find('=');
+    return set(name_eq_value.substr(0, eq), name_eq_value.substr(eq + 1));
   }
   // Points input `port` at `value` (which must outlive the harness).
   void wire(const char* port, const void* value) {

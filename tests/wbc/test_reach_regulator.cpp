@@ -28,8 +28,8 @@ struct ReachRig : ComponentHarness {
   int knee[2] = {robot.joint_id("left_knee"), robot.joint_id("right_knee")};
   explicit ReachRig(std::initializer_list<std::pair<const char*, const char*>> set = {})
       : ComponentHarness("ReachRegulator", WBC_TEST_PLUGIN_DIR) {
-    EXPECT_EQ(assign_param(*io.find_param("robot"), "robot", kRoot + "/configs/robots/humanoid28.xml"), "");
-    for (const auto& [name, value] : set) EXPECT_EQ(assign_param(*io.find_param(name), name, value), "");
+    EXPECT_EQ(ComponentHarness::set("robot", kRoot + "/configs/robots/humanoid28.xml"), "");
+    for (const auto& [name, value] : set) EXPECT_EQ(ComponentHarness::set(name, value), "");
     state = standing_state(robot);
     support.valid = true;
     plan.valid = true;

@@ -31,11 +31,8 @@ struct TaskSetRig : ComponentHarness {
   SwingFootReference swing;      // no swing foot
   ContactWrenches contact;       // no estimate yet
   explicit TaskSetRig(const std::string& set = "") : ComponentHarness("TaskSet", WBC_TEST_PLUGIN_DIR) {
-    EXPECT_EQ(assign_param(*io.find_param("robot"), "robot", kRoot + "/configs/robots/humanoid28.xml"), "");
-    if (!set.empty()) {
-      const auto eq = set.find('=');
-      EXPECT_EQ(assign_param(*io.find_param(set.substr(0, eq)), set.substr(0, eq), set.substr(eq + 1)), "");
-    }
+    EXPECT_EQ(ComponentHarness::set("robot", kRoot + "/configs/robots/humanoid28.xml"), "");
+    if (!set.empty()) EXPECT_EQ(ComponentHarness::set(set), "");
     state = standing_state(robot);
     wire("state", &state);
     wire("com_ref", &com_ref);
@@ -56,10 +53,7 @@ struct TaskSetRig : ComponentHarness {
 struct SolverRig {
   ComponentHarness h{"QpSolver", WBC_TEST_PLUGIN_DIR};
   explicit SolverRig(const QpProblem& p, const std::string& set = "") {
-    if (!set.empty()) {
-      const auto eq = set.find('=');
-      EXPECT_EQ(assign_param(*h.io.find_param(set.substr(0, eq)), set.substr(0, eq), set.substr(eq + 1)), "");
-    }
+    if (!set.empty()) EXPECT_EQ(h.set(set), "");
     h.wire("problem", &p);
     h.component->configure();
   }

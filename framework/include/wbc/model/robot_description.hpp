@@ -110,6 +110,9 @@ RobotDescription load_robot_parameter(const std::string& file, const char* param
 // each must be a hinge with a lower limit, else a ParamError on `param`.
 std::array<int, 2> limited_joint_pair(const RobotDescription& robot, const std::string& names, const char* param);
 
+// A RobotState input must carry as many joints as the robot: a ParamError on `param` if not.
+void check_state_joints(const RobotDescription& robot, const RobotState& s, const char* param = "robot");
+
 // The model's q (nq) and v (nv) from a RobotState, in the description's joint order; q and v
 // must already have the right sizes (no allocation). v may be null.
 void state_to_configuration(const RobotDescription& robot, const RobotState& s, Eigen::Ref<Eigen::VectorXd> q,
