@@ -21,8 +21,7 @@ void DdsControllerLink::declare(Interface& io) {
 }
 
 DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
-  auto deadline = steady_clock::now() + timeout;
-  bool looked = false;  // past the deadline, once more at what has arrived
+  LinkDeadline deadline(timeout);
   for (;;) {
     while (link_->take(control_msg_, nanoseconds(0))) {
       if (control_msg_.command() == msg::SIM_END) return Got::Ended;
@@ -30,22 +29,16 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
       if (control_msg_.command() == msg::SIM_PAUSE) paused_ = true;
       if (control_msg_.command() == msg::SIM_RESUME) {
         paused_ = false;
-        deadline = steady_clock::now() + timeout;
+        deadline.restart(timeout);
       }
       link_->spinning(joined_ && !paused_);  // dds.wait=spin: only while the lockstep runs
     }
-    if (paused_) deadline = steady_clock::now() + timeout;
+    if (paused_) deadline.restart(timeout);
     if (interrupted()) return Got::Interrupted;  // checked every millisecond at most
-    auto left = deadline - steady_clock::now();
-    if (left <= nanoseconds(0)) {
-      // A process that got no CPU for a while wakes past its deadline with a pause or a state
-      // already queued: one look without waiting before the simulator is called lost.
-      if (looked) return Got::Nothing;
-      looked = true;
-      left = nanoseconds(0);
-    }
+    nanoseconds left;
+    if (!deadline.next_wait(left)) return Got::Nothing;
     // Wake on a state at once; look at the control topic at least every millisecond.
-    if (!link_->take(state_msg_, std::min<nanoseconds>(duration_cast<nanoseconds>(left), milliseconds(1)))) continue;
+    if (!link_->take(state_msg_, std::min<nanoseconds>(left, milliseconds(1)))) continue;
     switch (from_message(state_msg_, nj_, incoming_)) {
       case SampleCheck::WrongJointCount: ++wrong_size_; continue;
       case SampleCheck::NotFinite: ++not_finite_; continue;

@@ -22,6 +22,32 @@ namespace wbc::dds {
 // controller's planner on the walk command topic (reliable, the last one kept for late joiners).
 enum class Side { Simulator, Controller, Tool };
 
+// How long one end of the lockstep waits for its peer's sample. Past the deadline it takes one
+// look more, without waiting, at what has already arrived before it calls the peer lost: a
+// process that got no CPU for a while wakes past its deadline with the awaited sample queued.
+class LinkDeadline {
+ public:
+  explicit LinkDeadline(std::chrono::nanoseconds timeout) { restart(timeout); }
+  void restart(std::chrono::nanoseconds timeout) {
+    at_ = std::chrono::steady_clock::now() + timeout;
+    looked_ = false;
+  }
+  std::chrono::steady_clock::time_point at() const { return at_; }
+  // The next take's wait: the time left, then zero once (the last look); false once that is spent.
+  bool next_wait(std::chrono::nanoseconds& wait) {
+    wait = std::chrono::duration_cast<std::chrono::nanoseconds>(at_ - std::chrono::steady_clock::now());
+    if (wait > std::chrono::nanoseconds(0)) return true;
+    wait = std::chrono::nanoseconds(0);
+    if (looked_) return false;
+    looked_ = true;
+    return true;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point at_;
+  bool looked_ = false;
+};
+
 class DdsLink {
  public:
   // Throws std::runtime_error when Fast DDS cannot create the participant or an entity.

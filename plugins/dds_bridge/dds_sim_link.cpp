@@ -1,5 +1,6 @@
 #include "dds_sim_link.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
@@ -47,14 +48,15 @@ void DdsSimLink::take_controller_summary(const msg::ControllerStatus& st) {
 // Takes commands until one answers `step` or the time is up; every dds.resend_ms without it the
 // state (still in state_msg_) goes out again.
 DdsSimLink::Answer DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds timeout) {
-  const auto deadline = steady_clock::now() + timeout;
+  LinkDeadline deadline(timeout);
   const auto resend = duration_cast<nanoseconds>(duration<double, std::milli>(resend_ms_));
-  auto next_resend = resend_ms_ > 0 ? steady_clock::now() + resend : deadline;
+  auto next_resend = resend_ms_ > 0 ? steady_clock::now() + resend : deadline.at();
   for (;;) {
+    nanoseconds left;
+    if (!deadline.next_wait(left)) break;
     const auto now = steady_clock::now();
-    if (now >= deadline) break;
     if (interrupted()) return Answer::Interrupted;
-    if (now >= next_resend) {
+    if (left > nanoseconds(0) && now >= next_resend) {
       link_->write(state_msg_);
       ++resent_;
       next_resend = now + resend;
@@ -65,7 +67,8 @@ DdsSimLink::Answer DdsSimLink::receive(std::uint64_t step, int nj, nanoseconds t
       }
     }
     // At most 20 ms at a time: an interrupt is noticed within that.
-    if (!link_->take(command_msg_, std::min<nanoseconds>(std::min(deadline, next_resend) - now, milliseconds(20)))) continue;
+    const nanoseconds to_resend = std::max(nanoseconds(0), duration_cast<nanoseconds>(next_resend - now));
+    if (!link_->take(command_msg_, std::min({left, to_resend, nanoseconds(milliseconds(20))}))) continue;
     switch (from_message(command_msg_, nj, received_)) {
       case SampleCheck::WrongJointCount: ++wrong_size_; continue;
       case SampleCheck::NotFinite: ++not_finite_; continue;
