@@ -23,7 +23,7 @@ void ReachRegulator::declare(Interface& io) {
       .doc("with every support knee bent more than this for release_time the CoM returns to the plan's height");
   io.param("release_time", release_time_, 1.5).unit("s").range(0, 100)
       .doc("how long the support knees stay bent more than knee_release before the CoM goes back up (longer than a step)");
-  io.param("lower_rate", lower_rate_, 0.3).unit("m/s").range(0, 2)
+  io.param("lower_rate", lower_rate_, 1.0).unit("m/s").range(0, 2)
       .doc("how fast the lowering grows with a straight support knee (in proportion below knee_min)");
   io.param("raise_rate", raise_rate_, 0.01).unit("m/s").range(0, 2).doc("how fast it goes back");
   io.param("ds_only", ds_only_, true).doc("watch the knees in double support only");

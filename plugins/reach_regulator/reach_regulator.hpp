@@ -30,7 +30,7 @@ class ReachRegulator : public Component {
   Output<CentroidalReference> out_;
   std::string robot_file_ = "configs/robots/humanoid28.xml";
   std::string knees_ = "left_knee,right_knee";
-  double knee_min_ = 0.12, knee_release_ = 0.25, release_time_ = 1.5, lower_rate_ = 0.3, raise_rate_ = 0.01, max_lowering_ = 0.06,
+  double knee_min_ = 0.12, knee_release_ = 0.25, release_time_ = 1.5, lower_rate_ = 1.0, raise_rate_ = 0.01, max_lowering_ = 0.06,
          bandwidth_ = 10.0;
   bool ds_only_ = true;
   std::array<int, 2> knee_{-1, -1};

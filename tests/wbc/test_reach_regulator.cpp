@@ -99,9 +99,9 @@ TEST(ReachRegulator, ANearlyStraightSupportKneeLowersTheCoMSmoothlyAndKneesBentA
     tick_and_check(i);
   }
   const double after_push = rig.lowering();
-  // 0.3 m/s × 0.75 × 0.4 s = 9 cm asked, limited to max_lowering (6 cm, reached at 0.27 s), the
-  // height following through the 10 rad/s filter (0.2 s behind).
-  EXPECT_GT(after_push, 0.035);
+  // 1.0 m/s × 0.75 × 0.4 s = 30 cm asked, limited to max_lowering (6 cm, reached at 0.08 s), the
+  // height following through the 10 rad/s filter: 1 − (1 + ω t) e^(−ω t) of it 0.32 s later, 5.2 cm.
+  EXPECT_GT(after_push, 0.050);
   EXPECT_LT(after_push, 0.055);
   // The knee bends to 0.2 rad (between knee_min and knee_release): the lowering stays.
   for (; i < 3000; ++i) {
@@ -124,7 +124,9 @@ TEST(ReachRegulator, ANearlyStraightSupportKneeLowersTheCoMSmoothlyAndKneesBentA
   // The plan's vertical rate and acceleration are carried with the lowering's own.
   EXPECT_LT(max_vz_err, 1e-9);
   EXPECT_LT(max_az_err, 1e-6);
-  EXPECT_LT(max_jump, 0.2 * dt) << "no step in the height: under 0.2 m/s";
+  // No step in the height: no faster than the critically damped filter answering a step of the
+  // whole max_lowering at once, max_lowering ω / e (0.22 m/s), the fastest any lower_rate gives.
+  EXPECT_LT(max_jump, 0.06 * 10.0 / std::exp(1.0) * dt) << "no step in the height";
 }
 
 TEST(ReachRegulator, OnlyDoubleSupportIsWatchedAndNothingIsAllocated) {
