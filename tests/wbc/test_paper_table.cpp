@@ -126,7 +126,7 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
     EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << h;
 #else
     // Slip within the target (5 mm) in Bullet, which its friction anchors hold; MuJoCo's foot
-    // slides 7-8 mm on the 4-5 cm box (README "The paper's table").
+    // slides 5.4-8 mm on the 3-5 cm boxes (README "The paper's table").
     EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.005) << h;
 #endif
     std::printf("%s %.0f cm box: peak %.2f x weight, %g contact losses, slip %.1f mm\n", kBackend.c_str(), h * 100,
