@@ -96,7 +96,8 @@ void DdsSimLink::safe_command() {
   ++safe_ticks_;
 }
 
-// A tool's SimControl: pause holds this process (no physics, no timeouts) until resume.
+// A tool's SimControl: pause holds this process (no physics, no timeouts) until resume, or until
+// the run is interrupted (Ctrl-C, SIGTERM): a paused run still ends when asked to.
 void DdsSimLink::poll_control(double time) {
   while (link_->take(control_msg_, std::chrono::nanoseconds(0))) {
     switch (control_msg_.command()) {
@@ -104,7 +105,11 @@ void DdsSimLink::poll_control(double time) {
         ++pauses_;
         std::fprintf(stderr, "[dds] paused at t=%.3f s\n", time);
         for (;;) {
-          if (!link_->take(control_msg_, milliseconds(100))) continue;
+          if (interrupted()) {
+            std::fprintf(stderr, "[dds] interrupted while paused at t=%.3f s\n", time);
+            return;  // update() sees the interrupt; the executor ends the run
+          }
+          if (!link_->take(control_msg_, milliseconds(20))) continue;
           if (control_msg_.command() == msg::SIM_RESUME) break;
         }
         std::fprintf(stderr, "[dds] resumed at t=%.3f s\n", time);

@@ -867,6 +867,28 @@ TEST(DistributedFaults, SigintWhileWaitingForThePeerStopsPromptlyWithASummary) {
   }
 }
 
+TEST(DistributedFaults, SigintWhilePausedEndsBothProcesses) {
+  // A run paused by wbc_simctl: SIGINT (Ctrl-C) to the simulator ends it with its summary, and the
+  // controller with it (the simulator's end message). The pause's wait used to look only for a
+  // resume: both processes then stayed paused for ever.
+  Pair p{temp_dir("dds_sigint_paused")};
+  ASSERT_TRUE(start_walking_at_real_time(p, 88, "", "--set planner.steps=20"));
+  RunResult r = run_command(std::string(WBC_TEST_SIMCTL) + " pause --domain 88");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(wait_for_text(p.dir / "sim.txt", "[dds] paused at t=", 10s)) << p.sim_log();
+  std::this_thread::sleep_for(300ms);  // well into the pause (the controller's timeout is 50 ms)
+  ASSERT_TRUE(p.sim->running() && p.ctrl->running()) << p.sim_log() << p.ctrl_log();
+  const auto sent = std::chrono::steady_clock::now();
+  p.sim->kill(SIGINT);
+  EXPECT_EQ(p.sim->wait(5s), 0) << p.sim_log();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  EXPECT_LT(took, 0.5) << "the pause looks at the interrupt every 20 ms";
+  EXPECT_EQ(p.ctrl->wait(10s), 0) << p.ctrl_log();
+  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] interrupted while paused at t="));
+  EXPECT_THAT(p.sim_summary(), HasSubstr("\"stop_reason\": \"interrupted\""));
+  EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"stop_reason\": \"simulator ended\""));
+}
+
 TEST(DistributedFaults, WaitSIsTheBudgetOfTheWholeJoin) {
   // dds.wait_s = 1 gave up after 2.2 s: each of the join's waits (a reader's match, the first
   // answer) had the whole budget. Now it is one budget, and the message names it.
