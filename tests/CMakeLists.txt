@@ -55,6 +55,13 @@ add_test(NAME sdk.install_build_run
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/test_sdk.cmake)
 set_tests_properties(sdk.install_build_run PROPERTIES LABELS "sdk;slow" TIMEOUT 600)
 
+# tools/sweep.py's command line (one short step-down run).
+add_test(NAME sweep.negative_lists_after_a_space
+  COMMAND /usr/bin/python3 -m unittest test_sweep_cli.SweepCommandLine.test_negative_lists_after_a_space
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
+set_tests_properties(sweep.negative_lists_after_a_space PROPERTIES LABELS "closed_loop" TIMEOUT 300
+  ENVIRONMENT "WBC_TEST_HOST=$<TARGET_FILE:wbc_host>")
+
 # Sweeps on a real Dask distributed cluster on loopback (tools/sweep.py --scheduler), one CTest
 # test per case; each starts its own scheduler and workers on a free port.
 foreach(case the_local_cluster_script_gives_the_local_rows a_worker_killed_while_it_holds_runs_loses_nothing

@@ -41,6 +41,7 @@ mujoco, bullet (--backends mujoco,bullet).
 import argparse
 import itertools
 import os
+import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -213,6 +214,24 @@ def monte_carlo(a, ctrls):
     return report_errors(rows, "courses")
 
 
+# The options that take a comma-separated list of numbers, which may start with a minus.
+LIST_OPTIONS = ("--heights", "--tilt-x", "--tilt-y", "--push-directions", "--push-phases")
+
+
+def join_negative_lists(argv):
+    """`--tilt-x -20,0,20` as `--tilt-x=-20,0,20`: argparse takes a value that starts with a minus and
+    is not one plain number for an option ("expected one argument")."""
+    out, i = [], 0
+    while i < len(argv):
+        if argv[i] in LIST_OPTIONS and i + 1 < len(argv) and re.match(r"-\.?\d", argv[i + 1]):
+            out.append(argv[i] + "=" + argv[i + 1])
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--heights", default="0,0.01,0.02,0.03,0.04,0.05")
@@ -243,7 +262,7 @@ def main():
     ap.add_argument("--push-duration", type=float, default=0.1, help="s")
     ap.add_argument("--push-max-impulse", type=float, default=60.0, help="N·s: the bisection's upper end")
     ap.add_argument("--push-resolution", type=float, default=0.5, help="N·s")
-    a = ap.parse_args()
+    a = ap.parse_args(join_negative_lists(sys.argv[1:]))
     ctrls = a.controllers.split(",")
     for c in ctrls:
         if c not in GRAPHS:
