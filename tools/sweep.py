@@ -214,16 +214,13 @@ def monte_carlo(a, ctrls):
     return report_errors(rows, "courses")
 
 
-# The options that take a comma-separated list of numbers, which may start with a minus.
-LIST_OPTIONS = ("--heights", "--tilt-x", "--tilt-y", "--push-directions", "--push-phases")
-
-
 def join_negative_lists(argv):
     """`--tilt-x -20,0,20` as `--tilt-x=-20,0,20`: argparse takes a value that starts with a minus and
-    is not one plain number for an option ("expected one argument")."""
+    is not one plain number for an option ("expected one argument"). No option of this tool's is
+    named like a number, so a token that starts with a minus and a digit is always a value."""
     out, i = [], 0
     while i < len(argv):
-        if argv[i] in LIST_OPTIONS and i + 1 < len(argv) and re.match(r"-\.?\d", argv[i + 1]):
+        if argv[i].startswith("--") and "=" not in argv[i] and i + 1 < len(argv) and re.match(r"-\.?\d", argv[i + 1]):
             out.append(argv[i] + "=" + argv[i + 1])
             i += 2
         else:

@@ -199,14 +199,20 @@ TEST(STEERING, LongStridesKeepTheTrailingLegsReach) {
   // double-support knee is within reach.knee_min of straight. A walk that starts with long, fast
   // steps (0.45 m in 0.6 s) needs the lowering within its first steps (reach.lower_rate 0.3
   // m/s: 20–24 mm off).
+  // Contact losses of the 12 × 0.45 m walk: none in Bullet; in MuJoCo a light touchdown 15–25 ms
+  // after the planned one can lift off the ground once for 2 ms (1–4 such in this walk for every
+  // lower_rate of 0.6–1.5 m/s; the 0 of 0.3 was not a margin).
+  const int losses_045 = kBackend == "bullet" ? 0 : 1;
   struct Case {
     const char* args;
     bool regulated;
+    bool within_2cm;     // footstep error ≤ 2 cm, landing peaks ≤ 2 × weight
+    int max_losses;      // contact losses over the walk at most (-1: not checked)
   };
-  for (const Case& c : {Case{"--set planner.stride=0.45 --set planner.steps=12", true},
-                        Case{"--set planner.stride=0.45 --set planner.step_time=0.6 --set planner.steps=12", true},
-                        Case{"--set planner.stride=0.5 --set planner.steps=12", true},
-                        Case{"--set planner.stride=0.5 --set planner.steps=12 --set reach.max_lowering=0", false}}) {
+  for (const Case& c : {Case{"--set planner.stride=0.45 --set planner.steps=12", true, true, losses_045},
+                        Case{"--set planner.stride=0.45 --set planner.step_time=0.6 --set planner.steps=12", true, true, -1},
+                        Case{"--set planner.stride=0.5 --set planner.steps=12", true, false, -1},
+                        Case{"--set planner.stride=0.5 --set planner.steps=12 --set reach.max_lowering=0", false, false, -1}}) {
     GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "reach_" + kBackend,
                            "--set sim.backend=" + kBackend + " " + c.args, false);
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
@@ -223,16 +229,11 @@ TEST(STEERING, LongStridesKeepTheTrailingLegsReach) {
     EXPECT_GT(summary_number(g.summary, "engaged_ticks"), 0) << c.args;
     EXPECT_GT(lowered, 0.005) << c.args;
     EXPECT_LE(lowered, 0.06) << c.args;  // reach.max_lowering
-    if (std::string(c.args).find("0.45") != std::string::npos) {
+    if (c.within_2cm) {
       EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << c.args;
       EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), 2.0) << c.args;
     }
-    if (c.args == std::string("--set planner.stride=0.45 --set planner.steps=12")) {
-      // Its landings: none lost in Bullet; in MuJoCo a light touchdown 15–25 ms after the planned
-      // one can lift off the ground once for 2 ms (1–4 such in this walk for every lower_rate of
-      // 0.6–1.5 m/s; the 0 of 0.3 was not a margin).
-      EXPECT_LE(summary_number(g.summary, "landing_contact_losses_total"), kBackend == "bullet" ? 0 : 1) << c.args;
-    }
+    if (c.max_losses >= 0) EXPECT_LE(summary_number(g.summary, "landing_contact_losses_total"), c.max_losses) << c.args;
   }
 }
 
