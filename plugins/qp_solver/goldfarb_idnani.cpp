@@ -30,12 +30,22 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   ineq_.setZero(std::max(mineq, 1));
   D_.setZero(n, std::max(meq, n) + 1);
   eq_rows_.reserve(meq);
-  guess_.reserve(n);
+  guess_.reserve(mi_);
+  fixed_.reserve(mi_);
+  add_fixed_.reserve(mi_);
+  is_fixed_.assign(n, 0);
+  in_guess_.assign(mi_, 0);
+  fixed_mu_.setZero(mi_);
+  x0f_.setZero(n);
+  Sd_.setZero(n + 1, n + 1);
+  warm_full_.clear();
+  warm_full_.reserve(mi_);
+  last_hard_ = false;
   active_.assign(n + 1, 0);
   is_active_.assign(mi_, 0);
   excluded_.assign(mi_, 0);
   warm_.clear();
-  warm_.reserve(n);
+  warm_.reserve(mi_);
   Sbuf_.setZero(n, n);
   xeq_.setZero(n);
   ueq_.setZero(n + 1);
@@ -247,8 +257,219 @@ bool GoldfarbIdnani::add_equalities_block(const View& p, Eigen::Ref<Eigen::Vecto
   return true;
 }
 
-bool GoldfarbIdnani::solve_equalities_only(const View& p, const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>& llt,
-                                           Eigen::Ref<Eigen::VectorXd> x, bool with_warm) {
+// Columns j0..j1 of D_ hold constraint normals (rows of fixed variables zero); they become
+// Y = H⁻¹ N (H = blockdiag(L Lᵀ, diag h): L⁻ᵀ L⁻¹ on the dense rows, diag(h)⁻¹ on the rest), and
+// S gets N H⁻¹ Nᵀ's block of those columns with themselves: W = L⁻¹ N₁, S = WᵀW + N₂ᵀ diag(h)⁻¹ N₂.
+// With j0 = 0 the dense part WᵀW is kept in Sd_ too.
+void GoldfarbIdnani::to_y(const View& p, const Llt& llt, int j0, int j1) {
+  const int nd = dense_;
+  auto N = D_.block(0, j0, n_, j1 - j0);
+  auto S = Sbuf_.block(j0, j0, j1 - j0, j1 - j0);
+  auto W = N.topRows(nd);
+  if (nd > 0) {
+    llt.matrixL().solveInPlace(W);
+    S.noalias() = W.transpose() * W;
+    llt.matrixU().solveInPlace(W);
+  } else {
+    S.setZero();
+  }
+  if (j0 == 0) Sd_.topLeftCorner(j1, j1) = S;
+  if (nd < n_) {
+    auto N2 = N.bottomRows(n_ - nd);
+    auto hs = work_.head(n_ - nd);
+    hs = p.H.diagonal().tail(n_ - nd).cwiseSqrt();
+    N2.array().colwise() /= hs.array();
+    S.noalias() += N2.transpose() * N2;
+    N2.array().colwise() /= hs.array();
+  }
+}
+
+// λ = S⁻¹ (rhs − N x₀) for the first k columns (the equalities, then guess_), xe = x₀ + Y λ;
+// false when S is (near) singular or xe not finite. S's factor goes to R_ (Sbuf_ keeps S).
+bool GoldfarbIdnani::solve_set(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x0, int ke, int k,
+                               bool refine) {
+  auto xe = xr_.head(n_);
+  auto lam = res_.head(k);
+  for (int j = 0; j < k; ++j)
+    lam[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x0) : -slack(p, guess_[j - ke], x0);
+  xe = x0;
+  if (k == 0) return true;
+  auto F = R_.topLeftCorner(k, k);
+  F.triangularView<Eigen::Lower>() = Sbuf_.topLeftCorner(k, k).triangularView<Eigen::Lower>();
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> sllt(F);
+  if (sllt.info() != Eigen::Success) return false;
+  // A dependent set (S near singular) is left to the general path.
+  const double dmin = F.diagonal().cwiseAbs().minCoeff(), dmax = F.diagonal().cwiseAbs().maxCoeff();
+  if (!(dmin > 1e-7 * dmax)) return false;
+  sllt.solveInPlace(lam);
+  xe.noalias() += D_.topLeftCorner(n_, k) * lam;
+  if (refine) {
+    // One step of iterative refinement: the set's residuals at xe solved again (a large guessed
+    // set, fixed variables and all, is solved to the pure method's accuracy).
+    auto r = bres_.head(k);
+    for (int j = 0; j < k; ++j)
+      r[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(xe) : -slack(p, guess_[j - ke], xe);
+    sllt.solveInPlace(r);
+    lam += r;
+    xe.noalias() += D_.topLeftCorner(n_, k) * r;
+  }
+  return xe.allFinite();
+}
+
+// The most violated inequality at xe (−1: none beyond rounding), leaving out the guessed ones
+// (in_guess_: they hold as equalities, to rounding) and the bounds of fixed variables; with split,
+// the violated bounds of the diagonal block's variables go to add_fixed_ instead.
+int GoldfarbIdnani::most_violated(const View& p, bool split) {
+  const auto xe = xr_.head(n_);
+  add_fixed_.clear();
+  auto cx = ineq_.head(mineq_);
+  cx.noalias() = p.C * xe;
+  int worst = -1;
+  double most = 0.0;
+  auto consider = [&](int k, double s, double rhs) {
+    if (!(s < -1e-12 * (1.0 + std::fabs(rhs)))) return;
+    if (split && bound_var(k) >= dense_) {
+      add_fixed_.push_back(k);
+    } else if (s < most) {
+      most = s;
+      worst = k;
+    }
+  };
+  for (int c = 0; c < mineq_; ++c)
+    if (!in_guess_[c]) consider(c, cx[c] - p.d[c], p.d[c]);
+  for (int i = 0; i < n_; ++i) {
+    if (is_fixed_[i]) continue;
+    if (!in_guess_[mineq_ + i]) consider(mineq_ + i, xe[i] - p.lb[i], p.lb[i]);  // -inf passes
+    if (!in_guess_[mineq_ + n_ + i]) consider(mineq_ + n_ + i, p.ub[i] - xe[i], p.ub[i]);
+  }
+  return worst;
+}
+
+// The guessed set (guess_ as columns, fixed_ as fixed variables) solved from the unconstrained
+// optimum x; true when the KKT conditions hold (xr_ then holds the solution, res_ the columns'
+// multipliers, fixed_mu_ the fixed bounds'). Repairs the set up to kGuessRepairs times.
+bool GoldfarbIdnani::solve_on_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke) {
+  const bool ok = guess_loop(p, llt, x, ke);
+  for (const int c : guess_) in_guess_[c] = 0;
+  return ok;
+}
+
+bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke) {
+  const int nd = dense_;
+  auto x0 = x0f_.head(n_);
+  for (const int c : guess_) in_guess_[c] = 1;
+  for (int rep = 0;; ++rep) {
+    const int kg = static_cast<int>(guess_.size()), nf = static_cast<int>(fixed_.size());
+    const int k = ke + kg;
+    if (k + nf > n_) return false;
+    // The base point: x with the fixed variables at their bounds.
+    x0 = x;
+    std::fill(is_fixed_.begin(), is_fixed_.begin() + n_, 0);
+    for (const int c : fixed_) {
+      const int i = bound_var(c);
+      if (is_fixed_[i]) return false;  // both bounds of one variable: not an active set
+      is_fixed_[i] = 1;
+      x0[i] = c < mineq_ + n_ ? p.lb[i] : p.ub[i];
+    }
+    // The equalities' Y and S on the free variables: the dense rows as computed, the diagonal
+    // block's rows of the free variables only.
+    auto S = Sbuf_.topLeftCorner(ke, ke);
+    S.triangularView<Eigen::Lower>() = Sd_.topLeftCorner(ke, ke);
+    for (int i = nd; i < n_; ++i) {
+      const double hi = p.H(i, i);
+      for (int j = 0; j < ke; ++j) D_(i, j) = is_fixed_[i] ? 0.0 : p.A(eq_rows_[j], i) / hi;
+      if (is_fixed_[i]) continue;
+      for (int j = 0; j < ke; ++j) {
+        const double aj = p.A(eq_rows_[j], i);
+        if (aj == 0.0) continue;
+        for (int l = j; l < ke; ++l) S(l, j) += p.A(eq_rows_[l], i) * aj / hi;
+      }
+    }
+    // The guessed columns: their normals without the fixed rows; S's block with the equalities
+    // (N_gᵀ Y_e) before they become Y.
+    for (int j = ke; j < k; ++j) {
+      auto col = D_.col(j).head(n_);
+      const int c = guess_[j - ke];
+      if (c < mineq_) {
+        col = p.C.row(c).transpose();
+        for (int i = nd; i < n_; ++i)
+          if (is_fixed_[i]) col[i] = 0.0;
+      } else {
+        col.setZero();
+        col[bound_var(c)] = c < mineq_ + n_ ? 1.0 : -1.0;
+      }
+    }
+    if (kg > 0) {
+      Sbuf_.block(ke, 0, kg, ke).noalias() = D_.block(0, ke, n_, kg).transpose() * D_.block(0, 0, n_, ke);
+      to_y(p, llt, ke, k);
+    }
+    if (!solve_set(p, x0, ke, k, true)) return false;
+    const auto xe = xr_.head(n_);
+    // Multipliers of the fixed bounds: the stationarity residual H x + g − Nᵀλ at the variable
+    // (positive holds a lower bound, negative an upper one).
+    for (int f = 0; f < nf; ++f) {
+      const int c = fixed_[f], i = bound_var(c);
+      double r = p.H(i, i) * xe[i] + p.g[i];
+      for (int j = 0; j < ke; ++j) r -= p.A(eq_rows_[j], i) * res_[j];
+      for (int j = ke; j < k; ++j)
+        if (guess_[j - ke] < mineq_) r -= p.C(guess_[j - ke], i) * res_[j];
+      fixed_mu_[f] = c < mineq_ + n_ ? r : -r;
+    }
+    // Dual feasibility: every fixed bound whose multiplier is negative is released at once (the
+    // diagonal block's variables are independent in H: a primal-dual active-set step), and the
+    // guessed column whose multiplier is most negative.
+    int drop = -1;
+    double most = 0.0;
+    for (int j = ke; j < k; ++j)
+      if (res_[j] < most) {
+        most = res_[j];
+        drop = j - ke;
+      }
+    bool release = false;
+    for (int f = 0; f < nf; ++f) release = release || fixed_mu_[f] < 0.0;
+    if (drop >= 0 || release) {
+      if (rep >= kGuessRepairs) return false;
+      if (drop >= 0) {
+        in_guess_[guess_[drop]] = 0;
+        guess_.erase(guess_.begin() + drop);
+      }
+      int kept = 0;
+      for (int f = 0; f < nf; ++f)
+        if (fixed_mu_[f] >= 0.0) fixed_[kept++] = fixed_[f];
+      fixed_.resize(kept);
+      continue;
+    }
+    // Primal feasibility: every violated bound of the diagonal block fixed at once, and the most
+    // violated of the other constraints added as a column.
+    int add = most_violated(p, true);
+    if (add < 0 && add_fixed_.empty()) return true;  // primal and dual feasible: optimal
+    if (rep >= kGuessRepairs) return false;
+    if (k + nf + static_cast<int>(add_fixed_.size()) + (add >= 0) > n_) {
+      // More than the free variables can hold: only the most violated one.
+      double worst = add >= 0 ? slack(p, add, xr_.head(n_)) : 0.0;
+      for (const int c : add_fixed_) {
+        const double sc = slack(p, c, xr_.head(n_));
+        if (sc < worst) {
+          worst = sc;
+          add = c;
+        }
+      }
+      add_fixed_.clear();
+      if (bound_var(add) >= nd) {
+        add_fixed_.push_back(add);
+        add = -1;
+      }
+    }
+    for (const int c : add_fixed_) fixed_.push_back(c);
+    if (add >= 0) {
+      guess_.push_back(add);
+      in_guess_[add] = 1;
+    }
+  }
+}
+
+bool GoldfarbIdnani::solve_equalities_only(const View& p, const Llt& llt, Eigen::Ref<Eigen::VectorXd> x,
+                                           bool with_warm) {
   eq_rows_.clear();
   if (meq_ > 0) {
     auto rowmax = res_.head(meq_);
@@ -260,110 +481,58 @@ bool GoldfarbIdnani::solve_equalities_only(const View& p, const Eigen::LLT<Eigen
   }
   const int ke = static_cast<int>(eq_rows_.size());
   if (ke > n_) return false;
-  const int nd = dense_;
-  // Columns j0..j1 of D_ hold constraint normals; they become Y = H⁻¹ N (H = blockdiag(L Lᵀ,
-  // diag h): L⁻ᵀ L⁻¹ on the dense rows, diag(h)⁻¹ on the rest), and S gets N H⁻¹ Nᵀ's block of
-  // those columns with themselves: W = L⁻¹ N₁, S = WᵀW + N₂ᵀ diag(h)⁻¹ N₂.
-  auto to_y = [&](int j0, int j1) {
-    auto N = D_.block(0, j0, n_, j1 - j0);
-    auto S = Sbuf_.block(j0, j0, j1 - j0, j1 - j0);
-    auto W = N.topRows(nd);
-    if (nd > 0) {
-      llt.matrixL().solveInPlace(W);
-      S.noalias() = W.transpose() * W;
-      llt.matrixU().solveInPlace(W);
-    } else {
-      S.setZero();
-    }
-    if (nd < n_) {
-      auto N2 = N.bottomRows(n_ - nd);
-      auto hs = work_.head(n_ - nd);
-      hs = p.H.diagonal().tail(n_ - nd).cwiseSqrt();
-      N2.array().colwise() /= hs.array();
-      S.noalias() += N2.transpose() * N2;
-      N2.array().colwise() /= hs.array();
-    }
-  };
-  // λ = S⁻¹ (rhs − N x₀) for the first k columns, x = x₀ + Y λ; false when S is (near) singular
-  // or x not finite. S's factor goes to R_ (Sbuf_ keeps S for a later extension).
-  auto xe = xr_.head(n_);  // candidate, kept apart so x still holds x0 if it fails
-  auto solve_set = [&](int k) {
-    auto lam = res_.head(k);
-    for (int j = 0; j < k; ++j)
-      lam[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x) : -slack(p, guess_[j - ke], x);
-    xe = x;
-    if (k == 0) return true;
-    auto F = R_.topLeftCorner(k, k);
-    F.triangularView<Eigen::Lower>() = Sbuf_.topLeftCorner(k, k).triangularView<Eigen::Lower>();
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> sllt(F);
-    if (sllt.info() != Eigen::Success) return false;
-    // A dependent set (S near singular) is left to the general path.
-    const double dmin = F.diagonal().cwiseAbs().minCoeff(), dmax = F.diagonal().cwiseAbs().maxCoeff();
-    if (!(dmin > 1e-7 * dmax)) return false;
-    sllt.solveInPlace(lam);
-    xe.noalias() += D_.topLeftCorner(n_, k) * lam;
-    return xe.allFinite();
-  };
-  auto feasible = [&]() {
-    auto cx = ineq_.head(mineq_);
-    cx.noalias() = p.C * xe;
-    for (int c = 0; c < mineq_; ++c)
-      if (cx[c] - p.d[c] < -1e-12 * (1.0 + std::fabs(p.d[c]))) return false;
-    for (int i = 0; i < n_; ++i) {
-      if (xe[i] - p.lb[i] < -1e-12 * (1.0 + std::fabs(p.lb[i]))) return false;  // -inf passes
-      if (p.ub[i] - xe[i] < -1e-12 * (1.0 + std::fabs(p.ub[i]))) return false;
-    }
-    return true;
-  };
   guess_.clear();
+  fixed_.clear();
+  std::fill(is_fixed_.begin(), is_fixed_.begin() + n_, 0);
   for (int j = 0; j < ke; ++j) D_.col(j).head(n_) = p.A.row(eq_rows_[j]).transpose();
-  to_y(0, ke);
-  if (!solve_set(ke)) return false;
-  int k = ke;
-  if (!feasible()) {
-    // The equality optimum violates an inequality. The previous full solve's active inequalities
-    // taken as equalities too (a walk's hard ticks mostly repeat the last hard tick's active set):
-    // their columns extend the same system; when their multipliers come out ≥ 0 and nothing else
-    // is violated, that is the optimum. Else the dual method takes over.
+  to_y(p, llt, 0, ke);
+  // After a tick whose optimum had active inequalities the next one almost always has them too
+  // (on a walk hard ticks come in runs: 3,243 of 3,261 follow another): the guessed set first.
+  const bool guess_first = with_warm && last_hard_ && !warm_.empty();
+  bool equalities_only = false;
+  if (!guess_first) {
+    if (!solve_set(p, x, ke, ke, false)) return false;
+    equalities_only = most_violated(p, false) < 0;
+  }
+  if (!equalities_only) {
+    // The previous active inequalities taken as equalities too, bounds on the diagonal block's
+    // variables (the contact forces' β ≥ 0) as fixed variables (solve_on_guess); else the dual
+    // method takes over.
     if (!with_warm) return false;
     for (const int c : warm_) {
-      if (c >= mi_) continue;
-      if (!finite_rhs(p, c)) continue;
-      guess_.push_back(c);
+      if (c >= mi_ || !finite_rhs(p, c)) continue;
+      if (bound_var(c) >= dense_) fixed_.push_back(c);
+      else guess_.push_back(c);
     }
-    k = ke + static_cast<int>(guess_.size());
-    if (k == ke || k > n_) return false;
-    for (int j = ke; j < k; ++j) {
-      auto col = D_.col(j).head(n_);
-      const int c = guess_[j - ke];
-      if (c < mineq_) {
-        col = p.C.row(c).transpose();
-      } else {
-        col.setZero();
-        col[c < mineq_ + n_ ? c - mineq_ : c - mineq_ - n_] = c < mineq_ + n_ ? 1.0 : -1.0;
-      }
-    }
-    // S's new off-diagonal block before the new columns become Y: Y_eᵀ N_g.
-    Sbuf_.block(ke, 0, k - ke, ke).noalias() = D_.block(0, ke, n_, k - ke).transpose() * D_.block(0, 0, n_, ke);
-    to_y(ke, k);
-    if (!solve_set(k)) return false;
-    for (int j = ke; j < k; ++j)
-      if (res_[j] < 0.0) return false;  // a guessed constraint would pull: not this active set
-    if (!feasible()) return false;
+    if (guess_.empty() && fixed_.empty()) return false;
+    if (!solve_on_guess(p, llt, x, ke)) return false;
   }
-  x = xe;
+  const int k = ke + static_cast<int>(guess_.size());
+  x = xr_.head(n_);
   q_ = k;
   for (int j = 0; j < k; ++j) {
     active_[j] = j < ke ? -1 - eq_rows_[j] : guess_[j - ke];
     u_[j] = res_[j];
   }
+  for (size_t f = 0; f < fixed_.size(); ++f) {
+    active_[q_] = fixed_[f];
+    u_[q_++] = fixed_mu_[f];
+  }
   z_.head(n_).noalias() = p.H * x;
   f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
   fast_ = true;
-  // With the block warm start the last active set of a full solve stays the warm start: on a
-  // walk, ticks the fast path solves alternate with ticks it does not, whose active sets are each
-  // other's.
-  if (!warm_block || warm_n_ != n_) warm_.clear();
+  // With the block warm start the last active set stays the warm start through ticks the
+  // equalities alone solve (a foot's weight shift ends, the next landing starts the same way).
+  last_hard_ = q_ > ke;
+  if (warm_block) {
+    if (q_ > ke) {
+      warm_.clear();
+      for (int j = ke; j < q_; ++j) warm_.push_back(active_[j]);
+      store_warm_full();
+    }
+  } else {
+    warm_.clear();
+  }
   warm_n_ = n_;
   return true;
 }
@@ -412,6 +581,40 @@ void GoldfarbIdnani::add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x
   }
   z_.head(n_).noalias() = p.H * x;
   f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
+}
+
+// warm_ (this view's numbering) as warm_full_ (the full problem's: a bound by its variable), so
+// that it outlives a change of the fixed variables (a foot lifting off or landing). A variable
+// fixed in this view goes in as at its lower bound: freed later (the foot lands, its forces ≥ 0)
+// it is guessed to stay there until its multiplier says otherwise.
+void GoldfarbIdnani::store_warm_full() {
+  warm_full_.clear();
+  for (const int c : warm_) {
+    if (c < mineq_) {
+      warm_full_.push_back(c);
+      continue;
+    }
+    const bool upper = c >= mineq_ + n_;
+    const int i = upper ? c - mineq_ - n_ : c - mineq_;
+    warm_full_.push_back(mineq_ + (upper ? cap_ : 0) + (nfixed_ > 0 ? index_of_free_[i] : i));
+  }
+  if (nfixed_ > 0)
+    for (int j = 0; j < cap_; ++j)
+      if (free_of_[j] < 0) warm_full_.push_back(mineq_ + j);
+}
+
+void GoldfarbIdnani::load_warm() {
+  warm_.clear();
+  for (const int c : warm_full_) {
+    if (c < mineq_) {
+      warm_.push_back(c);
+      continue;
+    }
+    const bool upper = c >= mineq_ + cap_;
+    const int j = upper ? c - mineq_ - cap_ : c - mineq_;
+    const int i = nfixed_ > 0 ? free_of_[j] : j;
+    if (i >= 0) warm_.push_back(mineq_ + (upper ? n_ : 0) + i);  // a bound of a now fixed variable: gone
+  }
 }
 
 void GoldfarbIdnani::collect_multipliers() {
@@ -543,7 +746,13 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   // solution (all inequality multipliers zero satisfy the KKT conditions); standing and most
   // walking ticks end here.
   fast_ = false;
-  if (use_fast_path && solve_equalities_only(p, llt, x, warm && warm_block && warm_n_ == n_)) {
+  // The block warm start's set is kept by variable (warm_full_): mapped to this view, it survives
+  // a change of the fixed variables.
+  if (warm_block) {
+    if (warm) load_warm();
+    else warm_.clear();
+  }
+  if (use_fast_path && solve_equalities_only(p, llt, x, warm && warm_block)) {
     x_out = x;
     return QpStatus::Optimal;
   }
@@ -586,7 +795,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   };
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;
-  if (!warm || warm_n_ != n_) warm_set.clear();
+  if (!warm || (!warm_block && warm_n_ != n_)) warm_set.clear();
   if (warm_block && !warm_set.empty()) {
     add_warm_block(p, x);
     warm_next = warm_set.size();  // taken, or left to the dual method's own choice
@@ -679,6 +888,8 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   warm_n_ = n_;
   for (int i = 0; i < q_; ++i)
     if (active_[i] >= 0) warm_set.push_back(active_[i]);
+  if (warm_block) store_warm_full();
+  last_hard_ = !warm_set.empty();
   return QpStatus::Optimal;
 }
 

@@ -33,9 +33,11 @@ class GoldfarbIdnani : public DenseQpSolver {
   bool fast_path() const { return fast_; }
   int max_iterations = 1000;
   bool use_fast_path = true;  // try the equality-only optimum first (off: pure Goldfarb–Idnani)
-  // Warm start as a block (off by default): the last full solve's active set is guessed by the
-  // fast path and, failing that, enters the dual method's factorisation at once; off, its
-  // constraints are only tried first by the dual method.
+  // Warm start as a block (the QpSolver component's default, qp.warm_block): the last active set,
+  // kept by variable so that fixing or freeing variables does not lose it, is guessed by the fast
+  // path — its bounds on the diagonal block's variables as fixed variables, the rest as columns,
+  // a wrong guess repaired a few times — and, failing that, enters the dual method's
+  // factorisation at once. Off: its constraints are only tried first by the dual method.
   bool warm_block = false;
 
  private:
@@ -55,11 +57,22 @@ class GoldfarbIdnani : public DenseQpSolver {
   void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
   bool finite_rhs(const View& p, int k) const;  // a bound at ±inf is no constraint
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
+  using Llt = Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>;
+  // The fast path's pieces (goldfarb_idnani.cpp says what each does).
+  void to_y(const View& p, const Llt& llt, int j0, int j1);
+  bool solve_set(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x0, int ke, int k, bool refine);
+  int most_violated(const View& p, bool split);
+  bool solve_on_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke);
+  bool guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke);
+  // The variable a bound constraint k is on (−1: a row of C).
+  int bound_var(int k) const { return k < mineq_ ? -1 : k < mineq_ + n_ ? k - mineq_ : k - mineq_ - n_; }
+  void store_warm_full();
+  void load_warm();
+  static constexpr int kGuessRepairs = 4;  // changes to a wrong guessed set before the dual method
   bool add_constraint();
   // The equality-constrained optimum by a Schur complement on H's factor; true (and x set) when
   // it satisfies every inequality.
-  bool solve_equalities_only(const View& p, const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>& llt,
-                             Eigen::Ref<Eigen::VectorXd> x, bool with_warm);
+  bool solve_equalities_only(const View& p, const Llt& llt, Eigen::Ref<Eigen::VectorXd> x, bool with_warm);
   // All equalities at once: QR of Jᵀ Aᵀ by Householder reflections (J follows); false when they
   // are rank deficient, and the caller falls back to adding them one by one.
   bool add_equalities_block(const View& p, Eigen::Ref<Eigen::VectorXd> x);
@@ -81,7 +94,14 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_;
   Eigen::MatrixXd D_;  // n x (max(meq, n) + 1): Jᵀ Aᵀ, then its QR; in the fast path H⁻¹ Nᵀ of its set
   std::vector<int> eq_rows_;
-  std::vector<int> guess_;  // the fast path's inequalities taken as active (the warm set)
+  std::vector<int> guess_;  // the fast path's inequalities taken as active (the warm set), as columns
+  std::vector<int> fixed_;  // and its bounds on the diagonal block's variables, those fixed
+  std::vector<int> add_fixed_;  // violated bounds of the diagonal block, to be fixed
+  std::vector<char> is_fixed_, in_guess_;
+  Eigen::VectorXd fixed_mu_, x0f_;  // the fixed bounds' multipliers; the base point with them
+  Eigen::MatrixXd Sd_;      // the equalities' S without the diagonal block's part
+  std::vector<int> warm_full_;  // warm_ in the full problem's numbering (warm_block)
+  bool last_hard_ = false;      // the last solve ended with active inequalities
   std::vector<int> active_;       // active set, in order; equality i is -1 - i
   std::vector<char> is_active_, excluded_;
   std::vector<int> warm_;         // the previous optimal active set (inequalities)

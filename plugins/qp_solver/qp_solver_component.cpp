@@ -20,9 +20,10 @@ void QpSolver::declare(Interface& io) {
   io.param("max_iterations", max_iterations_, 500).range(1, 100000).doc("per solve");
   io.param("fast_path", fast_path_, true)
       .doc("try the equality-constrained optimum first; false: pure Goldfarb-Idnani");
-  io.param("warm_block", warm_block_, false)
-      .doc("warm start as a block: the last full solve's active set guessed by the fast path, else the dual "
-           "method's start; false: its constraints are only tried first (README: why it is off)");
+  io.param("warm_block", warm_block_, true)
+      .doc("warm start as a block: the last active set guessed by the fast path (the contact forces' bounds as "
+           "fixed variables, a wrong guess repaired), else the dual method's start; false: its constraints are only "
+           "tried first by the dual method");
   io.param("relax", relax_, true)
       .doc("a problem with no solution whose producer marked rows soft (a landing's damping and force bounds) is "
            "solved again with those rows softened, then without its soft bounds (joint-limit bounds), counted as relaxed; "

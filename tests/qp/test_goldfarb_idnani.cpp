@@ -407,7 +407,69 @@ TEST(GoldfarbIdnani, WarmBlockOnRecordedWalkingQps) {
               guessed, worst);
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(hard, 500);
-  EXPECT_GT(guessed, hard / 2);
+  // With the contact forces' bounds fixed instead of added as columns and a wrong guess repaired
+  // in place, nearly all of them (1,600 of 1,613; 1,359 when the bounds were columns and a wrong
+  // guess went straight to the dual method).
+  EXPECT_GT(guessed, hard * 95 / 100);
+}
+
+TEST(GoldfarbIdnani, WarmBlockKeepsItsSetWhenVariablesAreFixedOrFreed) {
+  // A foot lifting off or landing fixes or frees its force variables (lb == ub), which renumbers
+  // the solver's view of the problem. The block warm start keeps its set by variable, so the tick
+  // of the change still starts from the last active set. Sequences of slowly changing structured
+  // QPs (a diagonal trailing block, its variables ≥ 0); at tick 8 the trailing variables at their
+  // bound are fixed there (as the plan lifts a foot whose forces it has taken to zero), at tick 16
+  // freed again. Every solution is pure Goldfarb–Idnani's to 1e-9; on the change ticks the fast
+  // path ends on the carried set (without the carrying: on none, the warm set was dropped).
+  Random r(57);
+  int changes[2] = {0, 0}, guessed[2] = {0, 0};
+  for (int seq = 0; seq < 60; ++seq) {
+    const int n = r.i(24, 48), meq = n / 6, mineq = n / 2;
+    QpProblem p = random_qp(r, n, meq, mineq);
+    const int nd = n / 2;
+    p.H.rightCols(n - nd).setZero();
+    p.H.bottomRows(n - nd).setZero();
+    for (int i = nd; i < n; ++i) {
+      p.H(i, i) = r.u(0.01, 2.0);
+      p.lb[i] = 0.0;
+      p.ub[i] = kInf;
+    }
+    GoldfarbIdnani block, pure;
+    block.warm_block = true;
+    pure.use_fast_path = false;
+    block.resize(n, meq, mineq);
+    pure.resize(n, meq, mineq);
+    Eigen::VectorXd xb(n), xp(n);
+    const Eigen::VectorXd g0 = p.g;
+    std::vector<int> at_zero;
+    for (int tick = 0; tick < 24; ++tick) {
+      p.g = g0 + 0.002 * tick * Eigen::VectorXd::Ones(n);
+      if (tick == 8)
+        for (const int i : at_zero) p.ub[i] = 0.0;
+      if (tick == 16)
+        for (const int i : at_zero) p.ub[i] = kInf;
+      if (pure.solve(p, xp, false) != QpStatus::Optimal) break;  // this sequence left the feasible set
+      ASSERT_EQ(block.solve(p, xb, tick > 0), QpStatus::Optimal) << seq << " " << tick;
+      ASSERT_LT((xb - xp).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + xp.cwiseAbs().maxCoeff())) << seq << " " << tick;
+      if (tick == 7) {
+        at_zero.clear();
+        for (int i = nd; i < n; ++i)
+          if (pure.lower_multipliers()[i] > 0) at_zero.push_back(i);
+      }
+      const bool active = pure.ineq_multipliers().maxCoeff() > 0 || pure.lower_multipliers().maxCoeff() > 0 ||
+                          pure.upper_multipliers().maxCoeff() > 0;
+      if ((tick == 8 || tick == 16) && active && !at_zero.empty()) {
+        ++changes[tick == 16];
+        guessed[tick == 16] += block.fast_path();
+      }
+    }
+  }
+  std::printf("change ticks with active inequalities: fixing %d (solved on the carried set %d), freeing %d (%d)\n",
+              changes[0], guessed[0], changes[1], guessed[1]);
+  EXPECT_GT(changes[0], 40);
+  EXPECT_GT(changes[1], 40);
+  EXPECT_GT(guessed[0], changes[0] * 9 / 10);
+  EXPECT_GT(guessed[1], changes[1] * 3 / 4);
 }
 
 TEST(GoldfarbIdnani, NoAllocationPerSolve) {
