@@ -94,8 +94,9 @@ BENCHMARK(BM_QpWarm);
 // time, then each solved in recorded order by each configuration, 5 passes; a QP's time is its
 // median over the passes. Reported: median, p99 and max over all QPs and over the hard ones (those
 // the equality-only fast path does not solve: touchdowns, weight shifts, the start), the hard
-// ones' iterations, and every figure as a ratio to pure Goldfarb–Idnani (cold, no fast path) of
-// the same passes in this process.
+// ones' iterations, and the figures as ratios to pure Goldfarb–Idnani (cold, no fast path) and to
+// the warm start that only tries the last active set first (vs_tried_first_*), timed in the same
+// passes in this process.
 struct WalkingQps {
   std::vector<wbc::RecordedQp> qps;
   std::vector<char> hard;
@@ -149,27 +150,29 @@ wbc::GoldfarbIdnani make_solver(const WalkingQps& w, Config c) {
 }
 
 // Per-QP median time (µs) over `passes` in recorded order for the config and, interleaved QP by
-// QP (the same moments of the machine), for pure Goldfarb–Idnani; per-QP iterations.
-void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[2], std::vector<double> iters[2]) {
-  wbc::GoldfarbIdnani s[2] = {make_solver(w, Config::PureGi), make_solver(w, c)};
-  const bool warm[2] = {false, c == Config::Warm || c == Config::WarmBlock};
+// QP (the same moments of the machine), for pure Goldfarb–Idnani (us[0]) and the warm start that
+// only tries the last active set first (us[1], qp.warm_block=false: the controller's before the
+// block warm start); the config's in us[2]; per-QP iterations likewise.
+void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[3], std::vector<double> iters[3]) {
+  wbc::GoldfarbIdnani s[3] = {make_solver(w, Config::PureGi), make_solver(w, Config::Warm), make_solver(w, c)};
+  const bool warm[3] = {false, true, c == Config::Warm || c == Config::WarmBlock};
   Eigen::VectorXd x(w.qps[0].problem.n());
-  std::vector<std::vector<double>> t[2];
-  for (int j = 0; j < 2; ++j) {
+  std::vector<std::vector<double>> t[3];
+  for (int j = 0; j < 3; ++j) {
     t[j].assign(w.qps.size(), {});
     iters[j].assign(w.qps.size(), 0);
   }
   for (int pass = 0; pass < passes; ++pass)
     for (size_t k = 0; k < w.qps.size(); ++k)
-      for (int i = 0; i < 2; ++i) {
-        const int j = (k + pass) % 2 ? i : 1 - i;  // who goes first alternates: the second finds the QP in cache
+      for (int i = 0; i < 3; ++i) {
+        const int j = static_cast<int>((i + k + pass) % 3);  // who goes first rotates: the later ones find the QP in cache
         const auto a = std::chrono::steady_clock::now();
         s[j].solve(w.qps[k].problem, x, warm[j]);
         t[j][k].push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
         iters[j][k] = s[j].iterations();
         benchmark::DoNotOptimize(x.data());
       }
-  for (int j = 0; j < 2; ++j) {
+  for (int j = 0; j < 3; ++j) {
     us[j].resize(w.qps.size());
     for (size_t k = 0; k < w.qps.size(); ++k) us[j][k] = tail(t[j][k]).median;
   }
@@ -178,7 +181,7 @@ void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[
 void BM_WalkingQpTail(benchmark::State& state) {
   static WalkingQps w;
   const Config c = static_cast<Config>(state.range(0));
-  std::vector<double> us[2], iters[2];
+  std::vector<double> us[3], iters[3];
   for (auto _ : state) time_qps(w, c, 5, us, iters);
   auto pick = [&](const std::vector<double>& v, bool hard_only) {
     std::vector<double> out;
@@ -186,26 +189,31 @@ void BM_WalkingQpTail(benchmark::State& state) {
       if (!hard_only || w.hard[k]) out.push_back(v[k]);
     return out;
   };
-  const Tail all = tail(pick(us[1], false)), hard = tail(pick(us[1], true));
+  const Tail all = tail(pick(us[2], false)), hard = tail(pick(us[2], true));
   const Tail ball = tail(pick(us[0], false)), bhard = tail(pick(us[0], true));
+  const Tail wall = tail(pick(us[1], false)), whard = tail(pick(us[1], true));
   state.counters["qps"] = static_cast<double>(w.qps.size());
-  state.counters["hard_qps"] = static_cast<double>(pick(us[1], true).size());
+  state.counters["hard_qps"] = static_cast<double>(pick(us[2], true).size());
   state.counters["median_us"] = all.median;
   state.counters["p99_us"] = all.p99;
   state.counters["max_us"] = all.max;
   state.counters["hard_median_us"] = hard.median;
   state.counters["hard_p99_us"] = hard.p99;
-  state.counters["hard_iterations_median"] = tail(pick(iters[1], true)).median;
+  state.counters["hard_iterations_median"] = tail(pick(iters[2], true)).median;
   state.counters["pure_gi_median_us"] = ball.median;
   state.counters["pure_gi_p99_us"] = ball.p99;
   state.counters["pure_gi_hard_median_us"] = bhard.median;
   state.counters["vs_pure_gi_median"] = all.median / ball.median;
   state.counters["vs_pure_gi_p99"] = all.p99 / ball.p99;
   state.counters["vs_pure_gi_hard_median"] = hard.median / bhard.median;
+  state.counters["vs_tried_first_p99"] = all.p99 / wall.p99;
+  state.counters["vs_tried_first_hard_median"] = hard.median / whard.median;
+  state.counters["vs_tried_first_hard_iterations"] =
+      tail(pick(iters[2], true)).median / std::max(1.0, tail(pick(iters[1], true)).median);
   state.SetLabel(c == Config::PureGi ? "pure Goldfarb-Idnani"
                  : c == Config::Cold ? "cold, fast path"
-                 : c == Config::Warm ? "warm (as in the controller)"
-                                     : "warm as a block (qp.warm_block=true)");
+                 : c == Config::Warm ? "warm, the last set tried first (qp.warm_block=false)"
+                                     : "warm as a block (the controller's default)");
 }
 BENCHMARK(BM_WalkingQpTail)->ArgName("config")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Iterations(1)->Unit(benchmark::kSecond);
 

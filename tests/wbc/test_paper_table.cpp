@@ -82,7 +82,7 @@ TEST(PAPER_TABLE, TheTwentyDegreeBoxHoldsUnderRoundingLevelChangesOfTheQp) {
   // 5 cm tilted +20° about x: the box's raised side reaches into the left foot's path, whose toe
   // meets it early in the next swing. Before the trip reflex that walk fell in Bullet under QP
   // variants whose solutions agree to 1e-11 (README "The paper's table"); it holds under all.
-  for (const char* variant : {"", " --set qp.warm_block=true", " --set qp.warm_start=false", " --set qp.fast_path=false"}) {
+  for (const char* variant : {"", " --set qp.warm_block=false", " --set qp.warm_start=false", " --set qp.fast_path=false"}) {
     GraphRun g = on_box("walk_impedance", Box{0.05, 20, 0}, variant);
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
     EXPECT_TRUE(succeeded(g)) << "variant:" << variant;
