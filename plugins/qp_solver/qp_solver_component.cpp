@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <limits>
 
 #include "qp_record.hpp"
 #include "wbc/error.hpp"
@@ -39,10 +40,32 @@ void QpSolver::configure() {
   solver_.warm_block = warm_block_;
   solution_->x.setZero(p.n());
   relaxed_problem_ = p;  // sized once: the relaxed retry copies into it without allocating
+  // A problem of the same size whose solve runs the dual method through every variable's bound
+  // (H's leading half dense, the unconstrained optimum below every lower bound of 0).
+  warmup_ = p;
+  const int n = p.n();
+  warmup_.H.setIdentity();
+  warmup_.H.topLeftCorner(n / 2, n / 2).array() += 0.1;
+  warmup_.g.setOnes();
+  warmup_.A.setZero();
+  warmup_.b.setZero();
+  warmup_.C.setZero();
+  warmup_.d.setConstant(-1.0);
+  warmup_.lb.setZero();
+  warmup_.ub.setConstant(std::numeric_limits<double>::infinity());
   if (!record_.empty()) {
     record_file_ = std::fopen(record_.c_str(), "w");
     if (!record_file_) throw ParamError("record", "cannot write '" + record_ + "': " + std::strerror(errno));
   }
+}
+
+void QpSolver::start() {
+  // Before the loop, a solve that brings the solver's code and workspace into the caches; then
+  // the solver is reset, so the first tick's solve is the one it would have been.
+  solution_->x.setZero();
+  solver_.solve(warmup_, solution_->x, false);
+  solver_.resize(warmup_.n(), static_cast<int>(warmup_.b.size()), static_cast<int>(warmup_.d.size()));
+  solution_->x.setZero();
 }
 
 void QpSolver::update(const Tick&) {

@@ -19,6 +19,7 @@ class QpSolver : public Component {
   ~QpSolver() override;
   void declare(Interface& io) override;
   void configure() override;
+  void start() override;
   void update(const Tick& tick) override;
   void stop() override;
   void summarize(Summary& s) const override;
@@ -37,6 +38,7 @@ class QpSolver : public Component {
   long long first_failure_step_ = -1, relaxed_ = 0, relaxed_fully_ = 0, relaxed_bounds_ = 0;
   long long first_relaxed_step_ = -1;
   QpProblem relaxed_problem_;
+  QpProblem warmup_;  // solved once in start(): the first tick's QP does not pay for cold code and data
   QpStatus first_failure_status_ = QpStatus::Optimal;
   TimingHistogram solve_ns_, iterations_;
 };

@@ -472,6 +472,33 @@ TEST(GoldfarbIdnani, WarmBlockKeepsItsSetWhenVariablesAreFixedOrFreed) {
   EXPECT_GT(guessed[1], changes[1] * 3 / 4);
 }
 
+TEST(GoldfarbIdnani, ResizeForgetsEverythingSolvedBefore) {
+  // The QpSolver component solves a warm-up problem in start() and then resizes the solver, so
+  // that the first tick's QP meets warm caches but the same solver state as without it: after
+  // resize(), a sequence of warm block solves gives the same bits as on a fresh solver.
+  Random r(23);
+  const int n = 40, meq = 8, mineq = 20;
+  QpProblem p = random_qp(r, n, meq, mineq);
+  GoldfarbIdnani used, fresh;
+  for (GoldfarbIdnani* s : {&used, &fresh}) {
+    s->warm_block = true;
+    s->resize(n, meq, mineq);
+  }
+  Eigen::VectorXd xu(n), xf(n);
+  QpProblem other = random_qp(r, n, meq, mineq);
+  for (int k = 0; k < 5; ++k) used.solve(other, xu, k > 0);
+  used.resize(n, meq, mineq);
+  const Eigen::VectorXd g0 = p.g;
+  for (int tick = 0; tick < 20; ++tick) {
+    p.g = g0 + 0.003 * tick * Eigen::VectorXd::Ones(n);
+    const QpStatus su = used.solve(p, xu, tick > 0), sf = fresh.solve(p, xf, tick > 0);
+    ASSERT_EQ(su, sf) << tick;
+    ASSERT_EQ(used.iterations(), fresh.iterations()) << tick;
+    ASSERT_EQ(used.fast_path(), fresh.fast_path()) << tick;
+    for (int i = 0; i < n; ++i) ASSERT_EQ(xu[i], xf[i]) << tick << " " << i;  // bit for bit
+  }
+}
+
 TEST(GoldfarbIdnani, NoAllocationPerSolve) {
   Random r(9);
   QpProblem p = random_qp(r, 60, 18, 44);
