@@ -62,6 +62,13 @@ add_test(NAME sweep.negative_lists_after_a_space
 set_tests_properties(sweep.negative_lists_after_a_space PROPERTIES LABELS "closed_loop" TIMEOUT 300
   ENVIRONMENT "WBC_TEST_HOST=$<TARGET_FILE:wbc_host>")
 
+# tools/tick_tail.py on two real runs with --log-tick-times.
+add_test(NAME tools.tick_tail_compares_runs_tick_by_tick
+  COMMAND /usr/bin/python3 -m unittest test_tick_tail.TickTail.test_runs_of_one_graph_give_a_table_and_bad_inputs_one_line
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+set_tests_properties(tools.tick_tail_compares_runs_tick_by_tick PROPERTIES LABELS "closed_loop" TIMEOUT 300
+  ENVIRONMENT "WBC_TEST_HOST=$<TARGET_FILE:wbc_host>")
+
 # Sweeps on a real Dask distributed cluster on loopback (tools/sweep.py --scheduler), one CTest
 # test per case; each starts its own scheduler and workers on a free port.
 foreach(case the_local_cluster_script_gives_the_local_rows a_worker_killed_while_it_holds_runs_loses_nothing

@@ -9,7 +9,7 @@ namespace wbc {
 
 const char* host_usage() {
   return "usage: wbc_host GRAPH.xml [--set NAME.PARAM=VALUE]... [--duration SECONDS]\n"
-         "                [--summary FILE.json] [--log DIR] [--realtime] [--quiet] [--viewer]\n"
+         "                [--summary FILE.json] [--log DIR [--log-tick-times]] [--realtime] [--quiet] [--viewer]\n"
          "                [--threads 1|2] [--plugin-path DIR_OR_FILE]...\n"
          "       wbc_host --list [--plugin-path ...]      component types of all plugins\n"
          "       wbc_host --describe TYPE                 a type's ports and parameters\n"
@@ -20,6 +20,8 @@ const char* host_usage() {
          "  --duration SECONDS      simulated time to run (default: the graph's own)\n"
          "  --summary FILE.json     write the run summary as one JSON object\n"
          "  --log DIR               write DIR/<instance>.<port>.csv, a row per tick\n"
+         "  --log-tick-times        also DIR/executor.tick_times.csv: each component's update time\n"
+         "                          per tick, in microseconds (a run's timing: not deterministic)\n"
          "  --realtime              pace the loop to the wall clock (default: as fast as possible)\n"
          "  --threads 1|2           2: the simulator prepares its next step on a second thread\n"
          "                          while the controller computes (same results; default 1)\n"
@@ -89,17 +91,19 @@ HostOptions parse_host_options(int argc, char** argv) {
     else if (a == "--log") o.log_dir = take_name();
     else if (a == "--plugin-path") o.plugin_paths.push_back(take_name());
     else if (a == "--realtime") o.realtime = true;
+    else if (a == "--log-tick-times") o.log_tick_times = true;
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--viewer") o.viewer = true;
     else if (a.rfind("-", 0) == 0) fail(a, "unknown option (see --help)");
     else if (o.graph.empty()) o.graph = a;
     else fail(a, "unexpected argument: only one graph file is allowed");
     if (has_inline && (a == "--realtime" || a == "--quiet" || a == "--viewer" || a == "--list" || a == "--help" ||
-                        a == "--version"))
+                        a == "--version" || a == "--log-tick-times"))
       fail(a, "takes no value");
   }
   if (o.mode == HostOptions::Mode::Run && o.graph.empty())
     fail("GRAPH.xml", "missing graph file (see --help)");
+  if (o.log_tick_times && o.log_dir.empty()) fail("--log-tick-times", "needs --log DIR (it writes a file there)");
   return o;
 }
 

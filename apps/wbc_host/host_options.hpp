@@ -17,6 +17,7 @@ struct HostOptions {
   std::string summary_file;
   std::string log_dir;
   bool realtime = false;
+  bool log_tick_times = false;  // --log also gets the executor's per-tick component times
   bool quiet = false;
   bool viewer = false;  // add a Viewer on the simulator's state
   int threads = 1;      // 2: the simulator's prepare_next_update() on a second thread

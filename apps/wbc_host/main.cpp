@@ -24,6 +24,7 @@ namespace {
 
 // The run's summary in its --log directory.
 constexpr const char* kLogSummary = "summary.json";
+constexpr const char* kTickTimesPort = "executor.tick_times";  // --log-tick-times: DIR/executor.tick_times.csv
 
 std::atomic<bool> g_interrupt{false};
 extern "C" void on_signal(int) { g_interrupt.store(true); }
@@ -223,9 +224,13 @@ int run(const HostOptions& o) {
   if (!o.summary_file.empty()) check_output_target("--summary " + o.summary_file, o.summary_file, false, inputs);
   std::unique_ptr<LogDir> log_dir;
   std::vector<std::string> names;  // the log directory's files
+  // The ports the log directory gets: the graph's, and with --log-tick-times the executor's
+  // per-tick component times (its value is bound once the executor exists).
+  std::vector<LoggedPort> logged = graph.logged;
+  if (o.log_tick_times) logged.push_back(LoggedPort{kTickTimesPort, port_type<TickTimes>(), nullptr});
   if (!o.log_dir.empty()) {
     check_output_target("--log " + o.log_dir, o.log_dir, true, inputs);
-    names = PortLogger::file_names(graph.logged);
+    names = PortLogger::file_names(logged);
     names.push_back(kLogSummary);
     if (std::filesystem::is_directory(o.log_dir))  // its files: none may be an input, a directory, ...
       for (const auto& name : names) check_output_target("--log " + o.log_dir, o.log_dir + "/" + name, false, inputs);
@@ -277,7 +282,8 @@ int run(const HostOptions& o) {
     exec.start();
     // Output shapes are final once started; the logger takes its columns from them.
     if (!o.log_dir.empty()) {
-      logger = std::make_unique<PortLogger>(o.log_dir, graph.logged);
+      if (o.log_tick_times) logged.back().value = &exec.tick_times();
+      logger = std::make_unique<PortLogger>(o.log_dir, logged);
       exec.set_logger(logger.get());
     }
     first_tick_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -

@@ -1,6 +1,7 @@
 #include "executor/executor.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <thread>
 
@@ -26,7 +27,9 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     entries_.push_back({inst->component.get(), inst.get(), inst->divider, 1, inst->io.is_plant(), false,
                         Tick(&stop_reason_, this, entries_.size()), TimingHistogram{}});
     entries_.back().tick.dt = inst->divider / rate_hz_;
+    tick_times_.names.push_back(inst->name);
   }
+  tick_times_.us.assign(entries_.size(), 0.0);
 }
 
 void Executor::start() {
@@ -61,8 +64,12 @@ bool Executor::step() {
   Entry* current = nullptr;
   std::int64_t control_ns = 0;
   try {
-    for (auto& e : entries_) {
-      if (--e.countdown != 0) continue;
+    for (size_t i = 0; i < entries_.size(); ++i) {
+      Entry& e = entries_[i];
+      if (--e.countdown != 0) {
+        tick_times_.us[i] = std::numeric_limits<double>::quiet_NaN();  // not updated this tick
+        continue;
+      }
       e.countdown = e.divider;
       e.tick.index = tick_;
       e.tick.time = time;
@@ -75,6 +82,7 @@ bool Executor::step() {
         const std::int64_t ns =
             std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - a).count();
         e.hist.add(ns);
+        tick_times_.us[i] = static_cast<double>(ns) * 1e-3;
         if (!e.plant) control_ns += ns;
       } else {
         e.component->update(e.tick);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "executor/prepare_thread.hpp"
+#include "executor/tick_times.hpp"
 #include "executor/timing_histogram.hpp"
 #include "graph/graph.hpp"
 #include "log/port_logger.hpp"
@@ -50,6 +51,8 @@ class Executor : public TickHost {
   // Per tick, the updates of every component but the plant (profile mode only).
   const TimingHistogram& control_timing() const { return control_hist_; }
   const TimingHistogram& timing(size_t instance) const { return entries_[instance].hist; }
+  // The last tick's update time of every component (profile mode only), for a per-tick log.
+  const TickTimes& tick_times() const { return tick_times_; }
   // For a progress thread: ticks completed so far.
   std::uint64_t progress() const { return progress_.load(std::memory_order_relaxed); }
   void prepare_before(std::size_t slot) override;
@@ -73,6 +76,7 @@ class Executor : public TickHost {
   size_t started_ = 0;
   const char* stop_reason_ = nullptr;
   TimingHistogram tick_hist_, control_hist_;
+  TickTimes tick_times_;
   std::chrono::steady_clock::time_point wall_start_;
   std::atomic<std::uint64_t> progress_{0};
   std::unique_ptr<PrepareThread> prepare_thread_;  // threads == 2

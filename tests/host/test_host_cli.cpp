@@ -1,5 +1,8 @@
 // The real wbc_host binary as a user runs it: exit codes, one-line errors, --set on included
 // graphs, --log, --summary, --list, --describe, determinism.
+#include <cmath>
+#include <sstream>
+
 #include "support/test_util.hpp"
 
 using namespace wbc::test;
@@ -233,6 +236,42 @@ TEST(HostCli, TwoRunsGiveIdenticalLogs) {
     EXPECT_GT(a.size(), 10000u);
     EXPECT_EQ(a, read_file(dir / "b" / f)) << f;
   }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostCli, LogTickTimesWritesEachComponentsTimePerTick) {
+  // --log-tick-times adds DIR/executor.tick_times.csv: a row per tick, a column per instance in
+  // execution order (µs; nan where a component's divider skips the tick), and leaves every other
+  // log file as it is; without --log it is refused before anything runs.
+  auto dir = temp_dir("host_tick_times");
+  const std::string graph = kConfigs + "/graphs/example.xml";
+  for (const char* run : {"plain", "timed"}) {
+    RunResult r = run_command(kHost + " " + graph + " --quiet --log " + (dir / run).string() +
+                              (std::string(run) == "timed" ? " --log-tick-times" : ""));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "plain" / "executor.tick_times.csv"));
+  for (const char* f : {"source.out.csv", "filter.out.csv", "loop.out.csv"})
+    EXPECT_EQ(read_file(dir / "plain" / f), read_file(dir / "timed" / f)) << f;
+  const std::string csv = read_file(dir / "timed" / "executor.tick_times.csv");
+  EXPECT_EQ(count_lines(csv), 2001);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header, "time,source_us,filter_us,loop_us");
+  int timed = 0, skipped = 0;
+  std::istringstream rows(csv.substr(csv.find('\n') + 1));
+  for (std::string row; std::getline(rows, row);) {
+    double t = 0, a = -1, b = -1, c = -1;
+    ASSERT_EQ(std::sscanf(row.c_str(), "%lf,%lf,%lf,%lf", &t, &a, &b, &c), 4) << row;
+    ASSERT_GT(a, 0.0) << row;  // the 1 kHz components, every tick
+    ASSERT_GT(c, 0.0) << row;
+    if (std::isnan(b)) ++skipped;  // the filter runs at 500 Hz: every other tick
+    else if (b > 0.0) ++timed;
+  }
+  EXPECT_EQ(timed, 1000);
+  EXPECT_EQ(skipped, 1000);
+  RunResult r = run_command(kHost + " " + graph + " --log-tick-times");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--log-tick-times: needs --log DIR (it writes a file there)\n");
   std::filesystem::remove_all(dir);
 }
 
