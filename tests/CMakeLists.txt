@@ -62,6 +62,12 @@ add_test(NAME sweep.negative_lists_after_a_space
 set_tests_properties(sweep.negative_lists_after_a_space PROPERTIES LABELS "closed_loop" TIMEOUT 300
   ENVIRONMENT "WBC_TEST_HOST=$<TARGET_FILE:wbc_host>")
 
+add_test(NAME sweep.bad_lists_are_one_line_errors
+  COMMAND /usr/bin/python3 -m unittest test_sweep_cli.SweepCommandLine.test_bad_lists_are_one_line_errors_before_anything_runs
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
+set_tests_properties(sweep.bad_lists_are_one_line_errors PROPERTIES TIMEOUT 120
+  ENVIRONMENT "WBC_TEST_HOST=$<TARGET_FILE:wbc_host>")
+
 # tools/tick_tail.py on two real runs with --log-tick-times.
 add_test(NAME tools.tick_tail_compares_runs_tick_by_tick
   COMMAND /usr/bin/python3 -m unittest test_tick_tail.TickTail.test_runs_of_one_graph_give_a_table_and_bad_inputs_one_line

@@ -40,6 +40,7 @@ mujoco, bullet (--backends mujoco,bullet).
 """
 import argparse
 import itertools
+import math
 import os
 import re
 import sys
@@ -260,6 +261,17 @@ def main():
     ap.add_argument("--push-max-impulse", type=float, default=60.0, help="N·s: the bisection's upper end")
     ap.add_argument("--push-resolution", type=float, default=0.5, help="N·s")
     a = ap.parse_args(join_negative_lists(sys.argv[1:]))
+    for opt in ("heights", "tilt_x", "tilt_y", "push_directions", "push_phases"):
+        text = getattr(a, opt)
+        try:
+            values = floats(text)
+        except ValueError:
+            values = []
+        if not values or not all(math.isfinite(v) for v in values):
+            sys.exit(f"--{opt.replace('_', '-')}: expects numbers separated by commas, got '{text}'")
+    for b in a.backends.split(","):
+        if b not in ("mujoco", "bullet"):
+            sys.exit(f"--backends: unknown backend '{b}' (known: mujoco, bullet)")
     ctrls = a.controllers.split(",")
     for c in ctrls:
         if c not in GRAPHS:
