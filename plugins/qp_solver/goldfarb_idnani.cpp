@@ -67,6 +67,8 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   xfull_.setZero(n);
   free_of_.assign(n, 0);
   index_of_free_.assign(n, 0);
+  free_runs_.clear();
+  free_runs_.reserve(n);
 }
 
 template <class V>
@@ -670,13 +672,30 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
     }
   n_ = nf;
   mi_ = mineq_ + 2 * n_;
-  for (int i = 0; i < cap_; ++i) xfull_[i] = free_of_[i] < 0 ? full.lb[i] : 0.0;
+  bool fixed_at_zero = true;
+  for (int i = 0; i < cap_; ++i) {
+    xfull_[i] = free_of_[i] < 0 ? full.lb[i] : 0.0;
+    fixed_at_zero = fixed_at_zero && xfull_[i] == 0.0;
+  }
+  // The free variables come in runs of consecutive indices (a foot's forces are fixed together):
+  // H, A and C are copied block by block.
+  free_runs_.clear();
+  for (int c = 0; c < nf;) {
+    const int start = c;
+    while (c + 1 < nf && index_of_free_[c + 1] == index_of_free_[c] + 1) ++c;
+    free_runs_.push_back({index_of_free_[start], start, c - start + 1});
+    ++c;
+  }
+  for (const auto& cr : free_runs_) {
+    Ar_.block(0, cr[1], meq_, cr[2]) = full.A.middleCols(cr[0], cr[2]);
+    Cr_.block(0, cr[1], mineq_, cr[2]) = full.C.middleCols(cr[0], cr[2]);
+    for (const auto& rr : free_runs_) Hr_.block(rr[1], cr[1], rr[2], cr[2]) = full.H.block(rr[0], cr[0], rr[2], cr[2]);
+  }
   for (int c = 0; c < nf; ++c) {
     const int jc = index_of_free_[c];
-    for (int r = 0; r < nf; ++r) Hr_(r, c) = full.H(index_of_free_[r], jc);
-    Ar_.col(c).head(meq_) = full.A.col(jc);
-    Cr_.col(c).head(mineq_) = full.C.col(jc);
-    gr_[c] = full.g[jc] + full.H.row(jc).dot(xfull_);
+    // H's row times the fixed values; when they are all 0 that product is +0 exactly (the row's
+    // positive diagonal meets a +0), so it is not formed: the same bits, without a strided row.
+    gr_[c] = full.g[jc] + (fixed_at_zero ? 0.0 : full.H.row(jc).dot(xfull_));
     lbr_[c] = full.lb[jc];
     ubr_[c] = full.ub[jc];
   }

@@ -10,6 +10,7 @@
 // updated with Givens rotations as constraints enter and leave.
 
 #include <Eigen/Cholesky>
+#include <array>
 #include <vector>
 
 #include "dense_qp_solver.hpp"
@@ -90,6 +91,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::MatrixXd Hr_, Ar_, Cr_;
   Eigen::VectorXd gr_, br_, dr_, lbr_, ubr_, xr_, xfull_;
   std::vector<int> free_of_, index_of_free_;
+  std::vector<std::array<int, 3>> free_runs_;  // (first full index, first free index, length)
   Eigen::MatrixXd L_, J_, R_;
   Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_;
   Eigen::MatrixXd D_;  // n x (max(meq, n) + 1): Jᵀ Aᵀ, then its QR; in the fast path H⁻¹ Nᵀ of its set
