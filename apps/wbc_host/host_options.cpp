@@ -9,8 +9,8 @@ namespace wbc {
 
 const char* host_usage() {
   return "usage: wbc_host GRAPH.xml [--set NAME.PARAM=VALUE]... [--duration SECONDS]\n"
-         "                [--summary FILE.json] [--log DIR [--log-tick-times]] [--realtime] [--quiet] [--viewer]\n"
-         "                [--threads 1|2] [--plugin-path DIR_OR_FILE]...\n"
+         "                [--summary FILE.json] [--log DIR [--log-tick-times]] [--realtime] [--quiet]\n"
+         "                [--viewer] [--threads 1|2] [--plugin-path DIR_OR_FILE]...\n"
          "       wbc_host --list [--plugin-path ...]      component types of all plugins\n"
          "       wbc_host --describe TYPE                 a type's ports and parameters\n"
          "       wbc_host --version                       the build: version and git hash\n"

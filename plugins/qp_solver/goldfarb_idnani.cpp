@@ -291,9 +291,13 @@ void GoldfarbIdnani::to_y(const View& p, const Llt& llt, int j0, int j1) {
 bool GoldfarbIdnani::solve_set(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x0, int ke, int k,
                                bool refine) {
   auto xe = xr_.head(n_);
+  // The set's residuals at v: rhs − N v.
+  auto residuals = [&](const auto& v, auto&& out) {
+    for (int j = 0; j < k; ++j)
+      out[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(v) : -slack(p, guess_[j - ke], v);
+  };
   auto lam = res_.head(k);
-  for (int j = 0; j < k; ++j)
-    lam[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(x0) : -slack(p, guess_[j - ke], x0);
+  residuals(x0, lam);
   xe = x0;
   if (k == 0) return true;
   auto F = R_.topLeftCorner(k, k);
@@ -309,8 +313,7 @@ bool GoldfarbIdnani::solve_set(const View& p, const Eigen::Ref<const Eigen::Vect
     // One step of iterative refinement: the set's residuals at xe solved again (a large guessed
     // set, fixed variables and all, is solved to the pure method's accuracy).
     auto r = bres_.head(k);
-    for (int j = 0; j < k; ++j)
-      r[j] = j < ke ? p.b[eq_rows_[j]] - p.A.row(eq_rows_[j]).dot(xe) : -slack(p, guess_[j - ke], xe);
+    residuals(xe, r);
     sllt.solveInPlace(r);
     lam += r;
     xe.noalias() += D_.topLeftCorner(n_, k) * r;
@@ -591,15 +594,8 @@ void GoldfarbIdnani::add_warm_block(const View& p, Eigen::Ref<Eigen::VectorXd> x
 // it is guessed to stay there until its multiplier says otherwise.
 void GoldfarbIdnani::store_warm_full() {
   warm_full_.clear();
-  for (const int c : warm_) {
-    if (c < mineq_) {
-      warm_full_.push_back(c);
-      continue;
-    }
-    const bool upper = c >= mineq_ + n_;
-    const int i = upper ? c - mineq_ - n_ : c - mineq_;
-    warm_full_.push_back(mineq_ + (upper ? cap_ : 0) + (nfixed_ > 0 ? index_of_free_[i] : i));
-  }
+  for (const int c : warm_)
+    warm_full_.push_back(renumber(c, n_, cap_, [&](int i) { return nfixed_ > 0 ? index_of_free_[i] : i; }));
   if (nfixed_ > 0)
     for (int j = 0; j < cap_; ++j)
       if (free_of_[j] < 0) warm_full_.push_back(mineq_ + j);
@@ -608,14 +604,9 @@ void GoldfarbIdnani::store_warm_full() {
 void GoldfarbIdnani::load_warm() {
   warm_.clear();
   for (const int c : warm_full_) {
-    if (c < mineq_) {
-      warm_.push_back(c);
-      continue;
-    }
-    const bool upper = c >= mineq_ + cap_;
-    const int j = upper ? c - mineq_ - cap_ : c - mineq_;
-    const int i = nfixed_ > 0 ? free_of_[j] : j;
-    if (i >= 0) warm_.push_back(mineq_ + (upper ? n_ : 0) + i);  // a bound of a now fixed variable: gone
+    // A bound of a variable fixed in this view is gone.
+    const int k = renumber(c, cap_, n_, [&](int j) { return nfixed_ > 0 ? free_of_[j] : j; });
+    if (k >= 0) warm_.push_back(k);
   }
 }
 

@@ -67,6 +67,15 @@ class GoldfarbIdnani : public DenseQpSolver {
   bool guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke);
   // The variable a bound constraint k is on (−1: a row of C).
   int bound_var(int k) const { return k < mineq_ ? -1 : k < mineq_ + n_ ? k - mineq_ : k - mineq_ - n_; }
+  // Constraint k of a view with `from` variables in one with `to`: rows of C keep their index, a
+  // bound moves with its variable (var_map; −1: the variable is not in the other view, k gone).
+  template <class Map>
+  int renumber(int k, int from, int to, Map var_map) const {
+    if (k < mineq_) return k;
+    const bool upper = k >= mineq_ + from;
+    const int i = var_map(upper ? k - mineq_ - from : k - mineq_);
+    return i < 0 ? -1 : mineq_ + (upper ? to : 0) + i;
+  }
   void store_warm_full();
   void load_warm();
   static constexpr int kGuessRepairs = 4;  // changes to a wrong guessed set before the dual method
