@@ -110,7 +110,7 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(sim_tests sim/test_mujoco_sim.cpp sim/test_crossval.cpp)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sim_tests PRIVATE wbc_host_core wbc_model wbc_scene GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE wbc_host_core wbc_model wbc_scene wbc_mujoco_world GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
   WBC_TEST_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
   WBC_TEST_HOST="$<TARGET_FILE:wbc_host>"

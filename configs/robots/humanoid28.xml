@@ -27,12 +27,15 @@
     <default class="ankle">
       <joint damping="1.0" armature="0.1"/>
     </default>
-    <!-- Sole corners: small spheres whose bottoms are the sole plane. solref: 5 ms time constant
-         (10 x the 0.5 ms step, well above MuJoCo's 2 x dt stability floor) and critical damping
-         give a stiff, non-bouncing contact whose force settles within a few ms, so the F/T
-         readings are clean; solimp keeps the default impedance ramp over 1 mm. -->
+    <!-- Sole corners: small spheres whose bottoms are the sole plane. solref: 12.5 ms time
+         constant (25 x the 0.5 ms step, well above MuJoCo's 2 x dt stability floor), critically
+         damped: a non-bouncing contact whose force settles within ~10 ms, so the F/T readings are
+         clean; solimp keeps the default impedance ramp over 1 mm. The world's geoms have solmix 0
+         (sim_backends/mujoco), so this is the time constant of every sole contact. It trades
+         impact peak for tangential give: the heel meeting a box at ~1 m/s forward creeps
+         tau * v before it stops (README, "The paper's table"). -->
     <default class="sole">
-      <geom type="sphere" size="0.01" density="0" solref="0.005 1" solimp="0.9 0.95 0.001"
+      <geom type="sphere" size="0.01" density="0" solref="0.0125 1" solimp="0.9 0.95 0.001"
             rgba="0.2 0.2 0.2 1"/>
     </default>
     <default class="visual_mass">

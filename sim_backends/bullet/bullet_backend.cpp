@@ -30,7 +30,7 @@ btQuaternion bt(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w(
 Eigen::Quaterniond eig(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
 constexpr int kRobotGroup = 2, kWorldGroup = 1;
-constexpr double kContactTimeConstant = 0.005;  // s, as the robot file's solref
+constexpr double kContactTimeConstant = 0.005;  // s, Bullet's own (see below)
 
 }  // namespace
 
@@ -195,8 +195,10 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     // lets a loaded stance foot creep (4 mm over a flat walk's step, 12 mm after a box landing,
     // where MuJoCo's foot stays within 2 mm).
     col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
-    // Compliant contact like the robot file's solref (5 ms, critically damped): the stiffness and
-    // damping of a spring that gives a tenth of the robot's mass that time constant.
+    // Compliant contact: the stiffness and damping of a critically damped spring that gives an
+    // eighth of the robot's mass a 5 ms time constant. Not the MuJoCo soles' solref (12.5 ms on
+    // the foot's own constraint dynamics): the two contact models differ, and this value is the
+    // one Bullet's landings and margins were measured with (README, "The Bullet backend").
     const double m = 0.125 * r.total_mass, tc = kContactTimeConstant;
     col->setContactStiffnessAndDamping(m / (tc * tc), 2 * m / tc);
     world.addCollisionObject(col.get(), kRobotGroup, kWorldGroup);

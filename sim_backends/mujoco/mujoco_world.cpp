@@ -25,7 +25,8 @@ std::string fmt3(const Eigen::Vector3d& v) { return fmt(v.x()) + " " + fmt(v.y()
 
 mjModel* load_mujoco_world(const RobotDescription& robot, const Scene& scene, double timestep, double friction) {
   // World geoms are contype 1 / conaffinity 2 so they touch the robot (contype 2 / conaffinity 1)
-  // and not each other.
+  // and not each other; their solmix 0 leaves every robot-world contact the robot geom's solref and
+  // solimp (MuJoCo would otherwise average them with the world geom's defaults).
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(robot.file.c_str()) != tinyxml2::XML_SUCCESS)
     throw ConfigError("robot file '" + robot.file + "': cannot read");
@@ -49,6 +50,7 @@ mjModel* load_mujoco_world(const RobotDescription& robot, const Scene& scene, do
     g->SetAttribute("contype", 1);
     g->SetAttribute("conaffinity", 2);
     g->SetAttribute("condim", 3);
+    g->SetAttribute("solmix", 0);
     g->SetAttribute("friction", fr.c_str());
     g->SetAttribute("rgba", "0.6 0.55 0.5 1");
     world->InsertFirstChild(g);

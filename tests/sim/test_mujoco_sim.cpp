@@ -2,6 +2,7 @@
 // joint PD, F/T forces against the weight, torque limits, rejected commands, pushes, falls,
 // determinism; bad robot and scene files through the real host.
 #include "executor/executor.hpp"
+#include "mujoco_world.hpp"
 #include "support/test_util.hpp"
 #include "wbc/model/robot_description.hpp"
 #include "wbc/sim/scene.hpp"
@@ -195,6 +196,34 @@ TEST(SceneFile, BoxGeometryAndOverrides) {
   EXPECT_THAT(set_box_attribute(s, "wall.height", "1"), HasSubstr("has no box 'wall' (boxes: obstacle)"));
   EXPECT_THAT(set_box_attribute(s, "obstacle.colour", "1"), HasSubstr("box 'obstacle' has no attribute 'colour'"));
   EXPECT_THAT(set_box_attribute(s, "obstacle.size_x", "-0.1"), HasSubstr("out of range"));
+}
+
+// A sole contact's dynamics are the robot file's: MuJoCo would average the sole's solref with the
+// world geom's default (20 ms) unless the world geoms give way (solmix 0).
+TEST(MujocoWorld, SoleContactsHaveTheRobotFilesSolref) {
+  RobotDescription robot = load_robot_description(kConfigs + "/robots/humanoid28.xml");
+  Scene scene = load_scene(kConfigs + "/scenes/step_obstacle.xml");
+  mjModel* m = load_mujoco_world(robot, scene, 0.0005, 1.0);
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "stand"));
+  d->qpos[2] -= 0.002;  // soles 2 mm into the ground: all eight corners in contact
+  mj_forward(m, d);
+  const int sole = mj_name2id(m, mjOBJ_GEOM, "right_sole_bl");
+  ASSERT_GE(sole, 0);
+  ASSERT_NEAR(m->geom_solref[2 * sole], 0.0125, 1e-15);  // the robot file's
+  int soles = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const int g = m->geom_bodyid[c.geom1] == 0 ? c.geom2 : c.geom1;
+    if (m->geom_bodyid[g] == 0) continue;
+    ++soles;
+    EXPECT_EQ(c.solref[0], m->geom_solref[2 * g]) << mj_id2name(m, mjOBJ_GEOM, g);
+    EXPECT_EQ(c.solref[1], m->geom_solref[2 * g + 1]);
+    for (int k = 0; k < mjNIMP; ++k) EXPECT_EQ(c.solimp[k], m->geom_solimp[mjNIMP * g + k]);
+  }
+  EXPECT_EQ(soles, 8);
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 TEST(SceneFile, GroundBelowZeroMakesAPit) {
