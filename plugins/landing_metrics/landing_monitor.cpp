@@ -17,6 +17,9 @@ void LandingMonitor::declare(Interface& io) {
       .doc("the peak force is the largest within this time after first contact");
   io.param("loss_min", loss_min_, 0.002).unit("s").range(0, 1)
       .doc("a contact loss lasts at least this long");
+  io.param("airborne_min", airborne_min_, 0.02).unit("s").range(0, 1)
+      .doc("a touchdown follows at least this long off the ground since the swing began (a foot "
+           "that scuffs the ground right after lift-off has not landed)");
   io.param("max_landings", max_landings_, 10000).range(1, 10000000).doc("landings recorded at most");
 }
 
@@ -61,11 +64,19 @@ void LandingMonitor::update(const Tick& tick) {
       }
       f.had_contact = false;
       f.off_since = -1;
+      f.air_since = -1;
     }
     if (f.open >= 0) {
       Landing& l = landings_[f.open];
       if (!swinging && f.swinging && l.planned_time < 0) l.planned_time = t;  // the planned touchdown
-      if (!contact) f.lifted = true;
+      if (!f.lifted) {
+        if (contact) {
+          f.air_since = -1;
+        } else {
+          if (f.air_since < 0) f.air_since = t;
+          f.lifted = t - f.air_since >= airborne_min_ - eps;
+        }
+      }
       if (!f.had_contact && contact && f.lifted) {
         f.had_contact = true;
         l.contact_time = t;

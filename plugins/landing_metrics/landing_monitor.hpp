@@ -1,11 +1,12 @@
 #pragma once
 // Measures every touchdown of a walk for the summary (evaluation, not control: it reads the
 // simulator's ground truth, contact flags and ground wrenches). A touchdown is the first contact
-// of a foot after the plan lifted it (a foot the plan puts back into swing before it touched, to
-// seek lower ground, is the same touchdown); per touchdown: the planned and the actual contact time, the
-// largest ground z force within `peak_window` of first contact over the robot's weight, the
-// contact losses (contact lost for at least `loss_min` after first contact, before the plan lifts
-// that foot again) and the slip (sole-centre travel in the ground plane while in contact).
+// of a foot after the plan lifted it and the foot was off the ground for `airborne_min` (a scuff
+// right after lift-off is not one; a foot the plan puts back into swing before it touched, to
+// seek lower ground, is the same touchdown); per touchdown: the planned and the actual contact
+// time, the largest ground z force within `peak_window` of first contact over the robot's weight,
+// the contact losses (contact lost for at least `loss_min` after first contact, before the plan
+// lifts that foot again) and the slip (sole-centre travel in the ground plane while in contact).
 // Summary: `landings` (one object per touchdown) and the aggregates `landing_peak_over_weight_max`,
 // `landing_contact_losses_total`, `landing_slip_max_m`.
 
@@ -35,7 +36,8 @@ class LandingMonitor : public Component {
   };
   struct FootTrack {
     int open = -1;          // index of the landing being measured, or -1
-    bool lifted = false;    // the foot left the ground since its swing began
+    bool lifted = false;    // the foot has been off the ground for airborne_min since its swing began
+    double air_since = -1;  // off the ground since (before lifted), or -1
     bool swinging = false;  // the plan's view at the last tick
     double off_since = -1;  // contact lost at (after first contact), or -1
     bool loss_counted = false;
@@ -46,7 +48,7 @@ class LandingMonitor : public Component {
   Input<RobotState> state_;
   Input<Support> support_;
   std::string robot_file_;
-  double peak_window_ = 0.1, loss_min_ = 0.002;
+  double peak_window_ = 0.1, loss_min_ = 0.002, airborne_min_ = 0.02;
   int max_landings_ = 10000;
 
   Model model_;

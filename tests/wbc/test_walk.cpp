@@ -2,6 +2,8 @@
 // host: 6 and 20 steps without falling, the pelvis where the plan ends, the measured ZMP inside
 // the support polygon; the planner's preview gains, ZMP tracking and swing trajectories.
 #include <Eigen/LU>
+#include <algorithm>
+#include <regex>
 
 #include "preview_control.hpp"
 #include "support/component_harness.hpp"
@@ -286,6 +288,38 @@ TEST(Landings, EveryTouchdownIsMeasured) {
   EXPECT_GT(summary_number(w.summary, "landing_peak_over_weight_max"), 0.5);
   EXPECT_GE(summary_number(w.summary, "landing_contact_losses_total"), 0);
   EXPECT_GT(summary_number(w.summary, "landing_slip_max_m"), 0);
+}
+
+// A foot that scuffs the ground right after lift-off has not landed: on the 0 cm box the right
+// foot re-touches for 2 ms 13 ms after it lifts (MuJoCo). Taken as the touchdown, that landing
+// read 0.004 x weight and one contact loss, and its real touchdown 0.58 s later went unmeasured.
+TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
+  auto landings_of = [](const std::string& summary) {
+    std::vector<std::pair<double, double>> l;  // (contact time - planned time, peak)
+    const std::regex one("\"planned_time_s\": ([-0-9.e]+), \"contact_time_s\": ([-0-9.e]+), "
+                         "\"peak_fz_over_weight\": ([-0-9.e]+), \"contact_losses\": ([0-9]+)");
+    for (auto it = std::sregex_iterator(summary.begin(), summary.end(), one); it != std::sregex_iterator(); ++it)
+      l.emplace_back(std::stod((*it)[2]) - std::stod((*it)[1]), std::stod((*it)[3]));
+    return l;
+  };
+  Walk w = obstacle("scuff", "walk_impedance.xml", 0.0);
+  ASSERT_EQ(w.r.exit_code, 0) << w.r.err;
+  const auto l = landings_of(w.summary);
+  ASSERT_EQ(l.size(), 6u);
+  for (const auto& [late, peak] : l) {
+    EXPECT_LT(std::abs(late), 0.05);  // flat ground: every touchdown near its planned time
+    EXPECT_GT(peak, 0.3);
+  }
+  EXPECT_EQ(summary_number(w.summary, "landing_contact_losses_total"), 0);
+  // The scuff is there: without the airborne time it is taken as a touchdown.
+  Walk any = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "scuff_any",
+                       "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0 "
+                       "--set landings.airborne_min=0",
+                       false);
+  ASSERT_EQ(any.r.exit_code, 0) << any.r.err;
+  const auto la = landings_of(any.summary);
+  ASSERT_EQ(la.size(), 6u);
+  EXPECT_TRUE(std::any_of(la.begin(), la.end(), [](const auto& x) { return x.first < -0.3 && x.second < 0.05; }));
 }
 
 TEST(Walk, Deterministic) {
