@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "executor/executor.hpp"
 #include "goldfarb_idnani.hpp"
@@ -90,25 +91,29 @@ void BM_QpWarm(benchmark::State& state) {
 }
 BENCHMARK(BM_QpWarm);
 
-// Walking QPs, the tail: walk_impedance over the 4 cm box (MuJoCo), every QP recorded at bench
-// time, then each solved in recorded order by each configuration, 5 passes; a QP's time is its
-// median over the passes. Reported: median, p99 and max over all QPs and over the hard ones (those
-// the equality-only fast path does not solve: touchdowns, weight shifts, the start), the hard
-// ones' iterations, and the figures as ratios to pure Goldfarb–Idnani (cold, no fast path) and to
-// the warm start that only tries the last active set first (vs_tried_first_*), timed in the same
+// Walking QPs, the tail: walk_impedance over the 4 cm box (MuJoCo; walk=0) or walk_uneven, 16
+// steps over tilted boxes where the active set churns (walk=1), every QP recorded at bench time,
+// then each solved in recorded order by each configuration, 5 passes; a QP's time is its median
+// over the passes. Reported: median, p99 and max over all QPs and over the hard ones (those the
+// equality-only fast path does not solve: touchdowns, weight shifts, the start), the hard ones'
+// iterations, and the figures as ratios to pure Goldfarb–Idnani (cold, no fast path) and to the
+// warm start that only tries the last active set first (vs_tried_first_*), timed in the same
 // passes in this process.
 struct WalkingQps {
   std::vector<wbc::RecordedQp> qps;
   std::vector<char> hard;
-  WalkingQps() {
+  explicit WalkingQps(int walk) {
     const std::string file = (std::filesystem::temp_directory_path() / "wbc_bench_walk_qp.txt").string();
     wbc::TypeRegistry reg;
     wbc::PluginLoader loader(reg);
     loader.load_dir(WBC_BENCH_PLUGIN_DIR, true);
     std::filesystem::current_path(WBC_BENCH_SOURCE_DIR);
-    wbc::GraphSpec spec = wbc::load_graph_file("configs/graphs/walk_impedance.xml");
-    wbc::apply_override(spec, "sim.scene=configs/scenes/step_obstacle.xml");
-    wbc::apply_override(spec, "sim.scene.obstacle.height=0.04");
+    wbc::GraphSpec spec =
+        wbc::load_graph_file(walk == 0 ? "configs/graphs/walk_impedance.xml" : "configs/graphs/walk_uneven.xml");
+    if (walk == 0) {
+      wbc::apply_override(spec, "sim.scene=configs/scenes/step_obstacle.xml");
+      wbc::apply_override(spec, "sim.scene.obstacle.height=0.04");
+    }
     wbc::apply_override(spec, "qp.record=" + file);
     wbc::Graph g = wbc::build_graph(spec, reg);
     wbc::configure_graph(g);
@@ -179,7 +184,10 @@ void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[
 }
 
 void BM_WalkingQpTail(benchmark::State& state) {
-  static WalkingQps w;
+  static std::unique_ptr<WalkingQps> walks[2];
+  const int walk = static_cast<int>(state.range(1));
+  if (!walks[walk]) walks[walk] = std::make_unique<WalkingQps>(walk);
+  const WalkingQps& w = *walks[walk];
   const Config c = static_cast<Config>(state.range(0));
   std::vector<double> us[3], iters[3];
   for (auto _ : state) time_qps(w, c, 5, us, iters);
@@ -214,8 +222,14 @@ void BM_WalkingQpTail(benchmark::State& state) {
                  : c == Config::Cold ? "cold, fast path"
                  : c == Config::Warm ? "warm, the last set tried first (qp.warm_block=false)"
                                      : "warm as a block (the controller's default)");
+  if (walk == 1) state.SetLabel("walk_uneven: warm as a block (the controller's default)");
 }
-BENCHMARK(BM_WalkingQpTail)->ArgName("config")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_WalkingQpTail)
+    ->ArgNames({"config", "walk"})
+    ->ArgsProduct({{0, 1, 2, 3}, {0}})
+    ->Args({3, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 void run_components(benchmark::State& state, bool only_tasks) {
   auto& g = *recorded().graph;
