@@ -13,7 +13,7 @@ packages=(
   python3-matplotlib python3-distributed
   iproute2
   ffmpeg libegl-dev libegl-mesa0 libgl1-mesa-dri nlohmann-json3-dev
-  libglfw3-dev xvfb xauth
+  libglfw3-dev xvfb xauth xdotool
 )
 missing=()
 for p in "${packages[@]}"; do

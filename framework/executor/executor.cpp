@@ -133,6 +133,18 @@ void Executor::prepare_before(std::size_t slot) {
   }
 }
 
+void Executor::hold(bool on) {
+  for (std::size_t i = 0; i < started_; ++i) {
+    Entry& e = entries_[i];
+    try {
+      e.component->held(on);
+    } catch (const std::exception& ex) {
+      throw RunError("component '" + e.instance->name + "' (" + e.instance->type->name + ") failed in held(" +
+                     (on ? "true" : "false") + "): " + ex.what());
+    }
+  }
+}
+
 void Executor::run(std::uint64_t max_ticks) {
   while ((max_ticks == 0 || tick_ < max_ticks) && step()) {
   }

@@ -56,6 +56,8 @@ class Executor : public TickHost {
   // For a progress thread: ticks completed so far.
   std::uint64_t progress() const { return progress_.load(std::memory_order_relaxed); }
   void prepare_before(std::size_t slot) override;
+  // Component::held(on) of every started component. Throws RunError naming the instance.
+  void hold(bool on) override;
 
  private:
   struct Entry {

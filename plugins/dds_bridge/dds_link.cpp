@@ -81,14 +81,18 @@ struct Endpoint {
     }
     return writer->write(sample);
   }
+  bool own(const fdds::SampleInfo& info) const {
+    return writer && info.sample_identity.writer_guid() == writer->guid();
+  }
   bool take(void* sample, std::chrono::nanoseconds timeout, bool spin) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     fdds::SampleInfo info;
     for (;;) {
       const unsigned seen = arrivals.count.load(std::memory_order_acquire);
-      // Samples without data (a writer that went away) are skipped.
+      // Samples without data (a writer that went away) are skipped, and so are this side's own
+      // (it writes and reads the control topic).
       while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) return true;
+        if (info.valid_data && !own(info)) return true;
       if (spin) {
         // Busy-waits without system calls: a Fast DDS thread woken on this CPU preempts the
         // spinner (the scheduler favours a thread that slept). A yield now and then lets other
@@ -103,7 +107,7 @@ struct Endpoint {
       const auto left = deadline - std::chrono::steady_clock::now();
       if (left.count() <= 0 || !reader->wait_for_unread_message(duration(left))) {
         while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK)
-          if (info.valid_data) return true;
+          if (info.valid_data && !own(info)) return true;
         return false;
       }
     }

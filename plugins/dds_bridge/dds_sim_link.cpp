@@ -118,7 +118,7 @@ void DdsSimLink::poll_control(double time) {
         ++unsupported_;
         std::fprintf(stderr, "[dds] SimControl reset is not supported; ignored\n");
         break;
-      default:  // our own SIM_END, or a resume without a pause
+      default:  // a resume without a pause (the link does not read its own writes)
         break;
     }
   }
@@ -191,6 +191,18 @@ void DdsSimLink::update(const Tick& tick) {
   }
 }
 
+void DdsSimLink::held(bool on) {
+  if (!link_ || peer_ == Peer::Ended) return;
+  msg::SimControl c;
+  c.command(on ? msg::SIM_PAUSE : msg::SIM_RESUME);
+  c.step(state_->step);
+  c.reason(on ? "held by the simulator process" : "");
+  link_->write(c);
+  if (on) ++holds_;
+  std::fprintf(stderr, on ? "[dds] held at t=%.3f s (the controller waits)\n" : "[dds] going on at t=%.3f s\n",
+               state_->time);
+}
+
 void DdsSimLink::stop() {
   if (!link_) return;
   if (peer_ != Peer::Ended) {
@@ -218,7 +230,8 @@ void DdsSimLink::summarize(Summary& s) const {
                         ", \"first_loss_s\": " + (first_loss_s_ < 0 ? "null" : Summary::number(first_loss_s_)) +
                         ", \"rejoins\": " + n(rejoins_) + ", \"join_wait_s\": " + Summary::number(join_wait_s_) +
                         ", \"safe_mode_ticks\": " + n(safe_ticks_) +
-                        ", \"pauses\": " + n(pauses_) + ", \"unsupported_controls\": " + n(unsupported_) + "}");
+                        ", \"pauses\": " + n(pauses_) + ", \"holds\": " + n(holds_) +
+                        ", \"unsupported_controls\": " + n(unsupported_) + "}");
   // The controller's keys, as an in-process run would have them. The host's own keys stay this
   // process's, but control_tick_us is the controller's (this process has no control tick).
   static const std::set<std::string> host_keys = {"graph", "sim_time_s", "wall_time_s", "realtime_factor",

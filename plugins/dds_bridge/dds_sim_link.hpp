@@ -9,7 +9,8 @@
 // Lost samples (best-effort QoS): after dds.resend_ms without an answer the state is written
 // again, and the controller answers a repeated state with its command again; a repeated command
 // is counted and ignored. A controller summary arriving instead of a command also ends the run.
-// A tool's SIM_PAUSE (apps/wbc_simctl) holds the run until SIM_RESUME; SIM_RESET is refused.
+// A tool's SIM_PAUSE (apps/wbc_simctl) holds the run until SIM_RESUME; SIM_RESET is refused. A hold
+// by a component of this process (the viewer paused) is sent to the controller the same way.
 
 #include <array>
 #include <memory>
@@ -29,6 +30,9 @@ class DdsSimLink : public Component {
   void declare(Interface& io) override;
   void configure() override;
   void update(const Tick& tick) override;
+  // Held by a component of this process (the viewer paused): the controller is told (SIM_PAUSE,
+  // SIM_RESUME on the control topic, as wbc_simctl does), so it waits without a timeout.
+  void held(bool on) override;
   void stop() override;
   void summarize(Summary& s) const override;
 
@@ -57,7 +61,7 @@ class DdsSimLink : public Component {
   Peer peer_ = Peer::Waiting;
   std::array<double, kMaxJoints> q_hold_{};
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, future_ = 0, losses_ = 0, rejoins_ = 0,
-            safe_ticks_ = 0, pauses_ = 0, unsupported_ = 0, resent_ = 0, repeated_ = 0;
+            safe_ticks_ = 0, pauses_ = 0, holds_ = 0, unsupported_ = 0, resent_ = 0, repeated_ = 0;
   double first_loss_s_ = -1;
   double join_wait_s_ = 0;  // wall time from the first state written to the first command
   std::vector<std::pair<std::string, std::string>> controller_summary_;

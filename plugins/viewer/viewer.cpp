@@ -216,16 +216,30 @@ void Viewer::update(const Tick& tick) {
   if (support_.connected()) s.support = *support_;
   if (footsteps_.connected()) take_footsteps();  // an online plan's footsteps as they are made
   if (s.closed) {
+    lock.unlock();
+    if (holding_) set_held(tick, false);
     tick.request_stop("viewer closed");
     return;
   }
-  // Paused: wait for a key (a single step lets this tick through), the window's close or a signal.
+  // Paused: the run is held (a distributed simulator tells its controller, which then waits
+  // without a timeout); wait for a key (a single step lets this tick through, still held), the
+  // window's close or a signal.
+  if (s.paused && !s.step && !holding_) {
+    lock.unlock();
+    set_held(tick, true);
+    lock.lock();
+  }
+  const bool waited = s.paused;
   while (s.paused && !s.step && !s.closed && !s.quit && !interrupted())
     s.cv.wait_for(lock, std::chrono::milliseconds(20));
   s.step = false;
   const double pace = s.pace;
+  const bool resumed = holding_ && !s.paused;
   lock.unlock();
-  if (pace != last_pace_ || sim0_ < 0 || s.paused) {  // re-anchor the pacing at each change
+  if (resumed) set_held(tick, false);
+  // Re-anchor the pacing at each change and after a pause (else the run would race to catch up
+  // the paused time).
+  if (pace != last_pace_ || sim0_ < 0 || waited) {
     last_pace_ = pace;
     sim0_ = tick.time;
     wall0_ = Clock::now();
@@ -240,6 +254,12 @@ void Viewer::update(const Tick& tick) {
   }
 }
 
+void Viewer::set_held(const Tick& tick, bool on) {
+  holding_ = on;
+  holds_ += on;
+  tick.hold(on);
+}
+
 void Viewer::stop() {
   if (!shared_) return;
   {
@@ -252,6 +272,7 @@ void Viewer::stop() {
 
 void Viewer::summarize(Summary& s) const {
   s.set("viewer_frames", shared_ ? static_cast<long long>(shared_->frames.load()) : 0LL);
+  s.set("viewer_pauses", holds_);
   if (footsteps_.connected()) s.set("viewer_footstep_updates", footstep_updates_);
 }
 

@@ -33,6 +33,7 @@ class Viewer : public Component {
 
  private:
   void render_loop();
+  void set_held(const Tick& tick, bool on);  // Tick::hold, counting the pauses
   void take_footsteps();
   long footsteps_seen_ = -1;  // the plan's revision the window has
   long long footstep_updates_ = 0;
@@ -48,6 +49,8 @@ class Viewer : public Component {
   std::thread thread_;
   std::chrono::steady_clock::time_point wall0_{};
   double sim0_ = -1, last_pace_ = -1;
+  bool holding_ = false;  // the run is held (paused by the user)
+  long long holds_ = 0;
 
  public:
   struct Shared;  // the latest state and the keys' effects, between the loop and the window

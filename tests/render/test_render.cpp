@@ -268,6 +268,37 @@ TEST(Viewer, FootprintsOfFootstepsMadeOnlineFollowThePlan) {
   EXPECT_EQ(summary_number(read_file(summary), "viewer_footstep_updates"), 1);  // a fixed plan: once
 }
 
+TEST(Viewer, APauseInADistributedRunHoldsItsControllerToo) {
+  // dist_sim.xml with the window, dist_controller.xml with a 300 ms dds.timeout_ms; 1.5 s after
+  // the window opens, space pauses it for 1.2 s, space again resumes it. The simulator process tells its
+  // controller that the run is held (it then waits without a timeout): the walk ends as planned,
+  // on the trajectory of the in-process run, and the pacing does not race to catch up the pause.
+  const fs::path dir = temp_dir("viewer_pause");
+  GraphRun in = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "viewer_pause_inproc",
+                          "--set planner.steps=2", true);
+  ASSERT_EQ(in.r.exit_code, 0) << in.r.err;
+  const std::string sim = kHost + " configs/graphs/dist_sim.xml --viewer --quiet --set dds.domain=92 --log " +
+                          (dir / "log").string() + " --summary " + (dir / "sim.json").string() + " 2> " +
+                          (dir / "sim.txt").string();
+  const std::string ctrl = kHost + " configs/graphs/dist_controller.xml --quiet --set dds.domain=92 --set dds.timeout_ms=300 " +
+                           "--set planner.steps=2 --summary " + (dir / "ctrl.json").string() + " 2> " +
+                           (dir / "ctrl.txt").string();
+  RunResult r = run_command("cd " + kRoot + " && xvfb-run -a sh -c '" + sim + " & S=$!; " + ctrl +
+                            " & C=$!; W=$(xdotool search --sync --onlyvisible --name \"wbc_host --viewer\" | head -1); "
+                            "sleep 1.5; xdotool windowfocus --sync $W key space; sleep 1.2; xdotool key space; "
+                            "wait $S; s=$?; wait $C; c=$?; echo \"rc $s $c\"'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("rc 0 0")) << read_file(dir / "sim.txt") << read_file(dir / "ctrl.txt");
+  const std::string ss = read_file(dir / "sim.json"), cs = read_file(dir / "ctrl.json");
+  EXPECT_EQ(summary_number(ss, "viewer_pauses"), 1);
+  EXPECT_THAT(ss, HasSubstr("\"holds\": 1"));
+  EXPECT_THAT(cs, HasSubstr("\"stop_reason\": \"plan done\""));
+  EXPECT_THAT(read_file(dir / "sim.txt"), HasSubstr("[dds] held at t="));
+  EXPECT_TRUE(read_file(in.log / "sim.state.csv") == read_file(dir / "log" / "sim.state.csv"));
+  // 4.4 s of walk at real time and the 1.2 s pause (catching up, it took 4.5 s).
+  EXPECT_GT(summary_number(ss, "wall_time_s"), 5.4);
+}
+
 TEST(Viewer, ADistributedSimulatorProcessShowsItToo) {
   // dist_sim.xml alone (no controller joins): its window shows the simulator while the DDS link
   // waits, until the join gives up.

@@ -18,6 +18,8 @@ class TickHost {
   // Runs prepare_next_update() of the components before `slot` in execution order whose last
   // update has not been prepared for yet.
   virtual void prepare_before(std::size_t slot) = 0;
+  // Tells every component that the run is held, or goes on again (Component::held).
+  virtual void hold(bool on) = 0;
 
  protected:
   ~TickHost() = default;
@@ -40,6 +42,13 @@ class Tick {
   // host runs, meanwhile, the prepare_next_update() of the components that updated before it.
   void about_to_wait() const {
     if (host_) host_->prepare_before(slot_);
+  }
+
+  // A component that holds the run inside its update() (a viewer its user paused) calls this
+  // with true before it waits and with false before it lets the run go on: the host tells every
+  // component, so that a link can tell its peer process that the time is held, not lost.
+  void hold(bool on) const {
+    if (host_) host_->hold(on);
   }
 
   explicit Tick(const char** stop_reason, TickHost* host = nullptr, std::size_t slot = 0)
@@ -66,6 +75,9 @@ class Component {
   // update() must give the same result whether it ran or not. Real-time rules as update().
   virtual void prepare_next_update() {}
   virtual void stop() {}
+  // The run is held by a component's update() (Tick::hold), or goes on again. Called from that
+  // update, on the loop's thread; a pause is not real time: a link may write to its peer here.
+  virtual void held(bool /*on*/) {}
   // Keys this component adds to the run summary.
   virtual void summarize(Summary&) const {}
   // Called once when the run summary is complete (every component's keys and the host's), before
