@@ -33,7 +33,15 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
       }
       link_->spinning(joined_ && !paused_);  // dds.wait=spin: only while the lockstep runs
     }
-    if (paused_) deadline.restart(timeout);
+    if (paused_) {
+      // A paused simulator is not timed out; one whose process is gone is lost all the same: its
+      // command reader unmatches when its participant's lease runs out.
+      if (joined_ && link_->matched_peers() == 0) {
+        lost_while_paused_ = true;
+        return Got::Nothing;
+      }
+      deadline.restart(timeout);
+    }
     if (interrupted()) return Got::Interrupted;  // checked every millisecond at most
     nanoseconds left;
     if (!deadline.next_wait(left)) return Got::Nothing;
@@ -134,6 +142,14 @@ void DdsControllerLink::update(const Tick& tick) {
         return;
       case Got::Nothing:
         sim_lost_ = true;
+        if (lost_while_paused_) {
+          std::fprintf(stderr,
+                       "[dds] simulator lost while paused after step %llu: its process is gone; "
+                       "commands stopped\n",
+                       static_cast<unsigned long long>(last_step_));
+          throw RunError("simulator lost while paused after step " + std::to_string(last_step_) +
+                         ": its DDS participant left; commands stopped");
+        }
         std::fprintf(stderr, "[dds] simulator lost: no state after step %llu within %g ms; commands stopped\n",
                      static_cast<unsigned long long>(last_step_), params_.timeout_ms);
         throw RunError("simulator lost: no state after step " + std::to_string(last_step_) + " within " +

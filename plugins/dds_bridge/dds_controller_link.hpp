@@ -7,7 +7,8 @@
 // counted. No state within dds.timeout_ms: the simulator is lost, commanding stops and the run
 // fails with that message. The simulator's end-of-run message ends this run too ("simulator
 // ended"). When this process ends its run first, its last command is marked final, and its summary
-// goes to the simulator process. While a tool has the simulator paused, there is no timeout.
+// goes to the simulator process. While the simulator is paused (wbc_simctl, its viewer) there is no
+// timeout, but a simulator whose process is gone (its DDS participant's lease ran out) is lost.
 // A state that comes again, the same sample (the simulator re-sends it when its answer was lost),
 // is answered with the last command again. A tool's walking commands (wbc_walkctl) come out on
 // walk_command, taken at every tick and once the link has joined.
@@ -59,6 +60,7 @@ class DdsControllerLink : public Component {
   std::uint64_t last_step_ = 0;
   std::chrono::steady_clock::time_point received_at_{};
   bool sim_ended_ = false, sim_lost_ = false, paused_ = false, joined_ = false, commanded_ = false;
+  bool lost_while_paused_ = false;  // the simulator's participant left during a pause
   int nj_ = -1;  // joints of the first state; -1 before it
   long long wrong_size_ = 0, not_finite_ = 0, stale_ = 0, skipped_ = 0, repeated_ = 0, resent_ = 0;
 };

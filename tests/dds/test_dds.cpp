@@ -889,6 +889,26 @@ TEST(DistributedFaults, SigintWhilePausedEndsBothProcesses) {
   EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"stop_reason\": \"simulator ended\""));
 }
 
+TEST(DistributedFaults, SimulatorKilledWhilePausedIsLostToo) {
+  // A paused simulator is not timed out; killed while paused, its command reader unmatches when
+  // its participant's lease runs out (Fast DDS's default, 20 s) and the controller ends as on a
+  // loss, with a message that says so. It used to wait for ever.
+  Pair p{temp_dir("dds_kill_paused")};
+  ASSERT_TRUE(start_walking_at_real_time(p, 89, "", "--set planner.steps=20"));
+  RunResult r = run_command(std::string(WBC_TEST_SIMCTL) + " pause --domain 89");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(wait_for_text(p.dir / "sim.txt", "[dds] paused at t=", 10s)) << p.sim_log();
+  std::this_thread::sleep_for(300ms);
+  const auto killed = std::chrono::steady_clock::now();
+  p.sim->kill(SIGKILL);
+  EXPECT_EQ(p.ctrl->wait(40s), 1) << p.ctrl_log();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  std::printf("the paused controller said so %.1f s after the simulator was killed\n", took);
+  EXPECT_LT(took, 30.0);
+  EXPECT_THAT(p.ctrl_log(), HasSubstr("simulator lost while paused after step"));
+  EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"simulator_lost\": true"));
+}
+
 TEST(DistributedFaults, WaitSIsTheBudgetOfTheWholeJoin) {
   // dds.wait_s = 1 gave up after 2.2 s: each of the join's waits (a reader's match, the first
   // answer) had the whole budget. Now it is one budget, and the message names it.
