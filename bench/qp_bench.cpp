@@ -218,11 +218,11 @@ void BM_WalkingQpTail(benchmark::State& state) {
   state.counters["vs_tried_first_hard_median"] = hard.median / whard.median;
   state.counters["vs_tried_first_hard_iterations"] =
       tail(pick(iters[2], true)).median / std::max(1.0, tail(pick(iters[1], true)).median);
-  state.SetLabel(c == Config::PureGi ? "pure Goldfarb-Idnani"
-                 : c == Config::Cold ? "cold, fast path"
-                 : c == Config::Warm ? "warm, the last set tried first (qp.warm_block=false)"
-                                     : "warm as a block (the controller's default)");
-  if (walk == 1) state.SetLabel("walk_uneven: warm as a block (the controller's default)");
+  state.SetLabel(std::string(walk == 1 ? "walk_uneven: " : "") +
+                 (c == Config::PureGi ? "pure Goldfarb-Idnani"
+                  : c == Config::Cold ? "cold, fast path"
+                  : c == Config::Warm ? "warm, the last set tried first (qp.warm_block=false)"
+                                      : "warm as a block (the controller's default)"));
 }
 BENCHMARK(BM_WalkingQpTail)
     ->ArgNames({"config", "walk"})

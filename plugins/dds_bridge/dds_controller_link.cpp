@@ -143,12 +143,10 @@ void DdsControllerLink::update(const Tick& tick) {
       case Got::Nothing:
         sim_lost_ = true;
         if (lost_while_paused_) {
-          std::fprintf(stderr,
-                       "[dds] simulator lost while paused after step %llu: its process is gone; "
-                       "commands stopped\n",
-                       static_cast<unsigned long long>(last_step_));
-          throw RunError("simulator lost while paused after step " + std::to_string(last_step_) +
-                         ": its DDS participant left; commands stopped");
+          const std::string why = "simulator lost while paused after step " + std::to_string(last_step_) +
+                                  ": its DDS participant left; commands stopped";
+          std::fprintf(stderr, "[dds] %s\n", why.c_str());
+          throw RunError(why);
         }
         std::fprintf(stderr, "[dds] simulator lost: no state after step %llu within %g ms; commands stopped\n",
                      static_cast<unsigned long long>(last_step_), params_.timeout_ms);

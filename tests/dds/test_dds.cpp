@@ -267,6 +267,17 @@ RobotState standing_state() {
   return ::testing::AssertionSuccess();
 }
 
+// Pauses a walking pair with wbc_simctl; returns once the simulator says so and 300 ms more have
+// passed (well into the pause: the controller's timeout is 50 ms).
+::testing::AssertionResult pause_with_simctl(Pair& p, int domain) {
+  RunResult r = run_command(std::string(WBC_TEST_SIMCTL) + " pause --domain " + std::to_string(domain));
+  if (r.exit_code != 0) return ::testing::AssertionFailure() << "wbc_simctl pause: " << r.err;
+  if (!wait_for_text(p.dir / "sim.txt", "[dds] paused at t=", 10s))
+    return ::testing::AssertionFailure() << "the simulator did not pause\n" << p.sim_log();
+  std::this_thread::sleep_for(300ms);
+  return ::testing::AssertionSuccess();
+}
+
 double notice_after_kill(Process& victim, const std::filesystem::path& survivor_log, const std::string& text) {
   victim.kill(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
@@ -873,10 +884,7 @@ TEST(DistributedFaults, SigintWhilePausedEndsBothProcesses) {
   // resume: both processes then stayed paused for ever.
   Pair p{temp_dir("dds_sigint_paused")};
   ASSERT_TRUE(start_walking_at_real_time(p, 88, "", "--set planner.steps=20"));
-  RunResult r = run_command(std::string(WBC_TEST_SIMCTL) + " pause --domain 88");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_TRUE(wait_for_text(p.dir / "sim.txt", "[dds] paused at t=", 10s)) << p.sim_log();
-  std::this_thread::sleep_for(300ms);  // well into the pause (the controller's timeout is 50 ms)
+  ASSERT_TRUE(pause_with_simctl(p, 88));
   ASSERT_TRUE(p.sim->running() && p.ctrl->running()) << p.sim_log() << p.ctrl_log();
   const auto sent = std::chrono::steady_clock::now();
   p.sim->kill(SIGINT);
@@ -895,10 +903,7 @@ TEST(DistributedFaults, SimulatorKilledWhilePausedIsLostToo) {
   // loss, with a message that says so. It used to wait for ever.
   Pair p{temp_dir("dds_kill_paused")};
   ASSERT_TRUE(start_walking_at_real_time(p, 89, "", "--set planner.steps=20"));
-  RunResult r = run_command(std::string(WBC_TEST_SIMCTL) + " pause --domain 89");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_TRUE(wait_for_text(p.dir / "sim.txt", "[dds] paused at t=", 10s)) << p.sim_log();
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(pause_with_simctl(p, 89));
   const auto killed = std::chrono::steady_clock::now();
   p.sim->kill(SIGKILL);
   EXPECT_EQ(p.ctrl->wait(40s), 1) << p.ctrl_log();
