@@ -30,7 +30,7 @@ add_library(wbc_host_core STATIC
   graph/graph_file.cpp
   graph/graph_builder.cpp
   executor/executor.cpp
-  executor/prepare_thread.cpp
+  executor/helper_thread.cpp
   log/port_logger.cpp
   output/output_file.cpp
   output/log_dir.cpp)

@@ -8,9 +8,10 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <thread>
 #include <vector>
 
-#include "executor/prepare_thread.hpp"
+#include "executor/helper_thread.hpp"
 #include "executor/tick_times.hpp"
 #include "executor/timing_histogram.hpp"
 #include "graph/graph.hpp"
@@ -21,8 +22,12 @@ namespace wbc {
 struct ExecutorOptions {
   bool realtime = false;  // pace ticks to the wall clock
   bool profile = true;    // time every update (two clock reads per component per tick)
-  // 2: a plant's prepare_next_update() runs on a second thread (PrepareThread) from the end of
-  // its update while the components after it update, until its next update; the same bits as 1.
+  // 2: a second thread (HelperThread). In a graph with components that declare early inputs
+  // (an early_update()), those components and every one downstream of them run there, each
+  // tick, as its second stage, waiting only for the inputs they read while the main thread
+  // updates the rest and then the plant's prepare_next_update(); each component keeps its thread,
+  // so its data stays in that core's cache. Otherwise the plant's prepare_next_update() runs
+  // there from the end of its update until its next one. The same bits as 1.
   int threads = 1;
   PortLogger* logger = nullptr;
   const std::atomic<bool>* interrupt = nullptr;  // set from a signal handler to stop cleanly
@@ -69,6 +74,10 @@ class Executor : public TickHost {
     bool prepared;  // prepare_next_update() ran since the last update
     Tick tick;
     TimingHistogram hist;
+    bool early = false;   // declares early inputs: early_update() before each update()
+    bool stage2 = false;  // threads 2: updated on the second thread, in the tick's second stage
+    // Stage 2: the main thread's entries whose outputs it reads, for early_update() and after.
+    std::vector<std::size_t> early_from, late_from;
   };
   Graph& graph_;
   ExecutorOptions options_;
@@ -81,9 +90,23 @@ class Executor : public TickHost {
   TickTimes tick_times_;
   std::chrono::steady_clock::time_point wall_start_;
   std::atomic<std::uint64_t> progress_{0};
-  std::unique_ptr<PrepareThread> prepare_thread_;  // threads == 2
-  Entry* preparing_ = nullptr;                     // its job in flight, if any
-  void finish_prepare();                           // waits for that job; RunError if it threw
+  std::unique_ptr<HelperThread> helper_;  // threads == 2
+  Entry* preparing_ = nullptr;            // the plant whose prepare is in flight, if any
+  std::uint64_t prepare_job_ = 0;         // its job number
+  // The tick's second stage (threads 2, Entry::stage2): the main thread marks each of its entries
+  // done for the tick (done_[i] = tick + 1) as it goes; the helper waits for the ones it reads.
+  bool staged_ = false;
+  std::unique_ptr<std::atomic<std::uint64_t>[]> done_;
+  std::atomic<bool> abort_stage_{false};  // the main thread failed: the stage stops waiting
+  std::uint64_t stage_tick_ = 0;
+  std::int64_t stage_control_ns_ = 0;
+  const char* stage_stop_reason_ = nullptr;  // what a stage-2 component's Tick::request_stop sets
+  std::thread::id main_thread_;
+  void finish_prepare();                  // waits for that job; RunError if it threw
+  void prepare_now(Entry& e);             // its prepare_next_update() here; RunError if it throws
+  void update_entry(Entry& e, std::size_t i, std::int64_t& control_ns);
+  void run_stage();                       // on the helper
+  bool wait_done(const std::vector<std::size_t>& from) const;  // false: aborted
 };
 
 }  // namespace wbc

@@ -198,8 +198,117 @@ TEST(Executor, APrepareFailureOnTheOtherThreadNamesTheInstance) {
   }
 }
 
+// A component whose early input is the plant's: with two threads it and `b` after it are the
+// tick's second stage, on the second thread; its early_update() starts once the plant has
+// updated, while `a` updates, and its update() once `a` is done; the plant's prepare runs on the
+// main thread meanwhile. The same bits with one thread, where early_update() comes right before
+// update().
+const char* kEarlyGraph = R"(<graph>
+  <component name="p" type="PlantPreparer"/>
+  <component name="a" type="Adder"/>
+  <component name="s" type="EarlySplitter"/>
+  <component name="b" type="Adder"/>
+  <connect from="p.out" to="a.in"/>
+  <connect from="p.out" to="s.in"/>
+  <connect from="a.out" to="s.late"/>
+  <connect from="s.out" to="b.in"/>
+  <connect from="b.out" to="p.in" delay="1"/>
+</graph>)";
+
+TEST(Executor, TwoThreadsRunEarlyUpdatesOnTheOtherThreadWithTheSameBits) {
+  std::vector<double> states[2];
+  for (int threads : {1, 2}) {
+    Graph g = build_text(kEarlyGraph);
+    ExecutorOptions o;
+    o.threads = threads;
+    Executor ex(g, o);
+    ex.start();
+    for (int k = 0; k < 300; ++k) {
+      ex.step();
+      states[threads - 1].push_back(channel(g, "p", "out")[4]);
+      states[threads - 1].push_back(channel(g, "s", "out")[5]);
+    }
+    const double* out = channel(g, "s", "out");
+    EXPECT_EQ(out[0], 300.0);
+    EXPECT_EQ(out[1], 300.0);                         // one early update per update
+    EXPECT_EQ(out[2], threads == 2 ? 300.0 : 0.0);  // on the second thread
+    EXPECT_EQ(out[3], 0.0);  // each saw this tick's input, once, in time, on update()'s thread
+    EXPECT_EQ(out[4], 0.0);  // never during an update
+    const double* plant = channel(g, "p", "out");
+    EXPECT_EQ(plant[1], threads == 2 ? 299.0 : 0.0);  // prepared for each update but the first,
+    EXPECT_EQ(plant[2], 0.0);                         // on its own thread,
+    EXPECT_EQ(plant[3], 0.0);                         // never during one
+    EXPECT_EQ(ex.stop(), "");
+  }
+  ASSERT_EQ(states[0].size(), 600u);
+  EXPECT_TRUE(states[0] == states[1]);  // bit for bit
+}
+
+TEST(Executor, EarlyUpdatesFollowRatesAndDelayedInputs) {
+  // s updates every second tick; its early input comes through a delay (ready at the tick's
+  // start). Once per update, in time, with either thread count.
+  for (int threads : {1, 2}) {
+    Graph g = build_text(R"(<graph rate="1000">
+  <component name="c" type="Counter"/>
+  <component name="s" type="EarlySplitter" rate="500"/>
+  <connect from="c.out" to="s.in" delay="1"/>
+</graph>)");
+    ExecutorOptions o;
+    o.threads = threads;
+    Executor ex(g, o);
+    ex.start();
+    ex.run(101);
+    const double* out = channel(g, "s", "out");
+    EXPECT_EQ(out[0], 51.0);
+    EXPECT_EQ(out[1], 51.0);
+    EXPECT_EQ(out[3], 0.0);
+    EXPECT_EQ(ex.stop(), "");
+  }
+}
+
+TEST(Executor, AnEarlyUpdateFailureNamesTheInstanceWithEitherThreadCount) {
+  for (int threads : {1, 2}) {
+    Graph g = build_text(R"(<graph>
+  <component name="p" type="PlantPreparer"/>
+  <component name="a" type="Adder"/>
+  <component name="s" type="EarlySplitter"><param name="fail_early_at" value="5"/></component>
+  <connect from="p.out" to="a.in"/>
+  <connect from="p.out" to="s.in"/>
+  <connect from="a.out" to="s.late"/>
+</graph>)");
+    ExecutorOptions o;
+    o.threads = threads;
+    Executor ex(g, o);
+    ex.start();
+    for (int k = 0; k < 5; ++k) ASSERT_TRUE(ex.step());
+    try {
+      ex.step();
+      FAIL() << "no error";
+    } catch (const RunError& e) {
+      EXPECT_STREQ(e.what(),
+                   "component 's' (EarlySplitter) failed in early_update at t=0.005 s: early update failed on purpose");
+    }
+    EXPECT_EQ(ex.stop(), "");
+  }
+}
+
+TEST(Executor, EarlyIsForInputs) {
+  struct BadEarly : Component {
+    Output<Signal> out;
+    void declare(Interface& io) override { io.output("out", out).early(); }
+    void update(const Tick&) override {}
+  } c;
+  Interface io;
+  try {
+    c.declare(io);
+    FAIL() << "early() on an output accepted";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "port 'out': early() is for inputs");
+  }
+}
+
 TEST(Executor, TwoThreadsNoHeapAllocationPerTick) {
-  Graph g = build_text(kPlantGraph);
+  Graph g = build_text(kEarlyGraph);
   ExecutorOptions o;
   o.threads = 2;
   Executor ex(g, o);

@@ -47,6 +47,7 @@ class ComponentHarness {
     t.index = index;
     t.time = static_cast<double>(index) * period_;
     t.dt = period_;
+    component->early_update(t);  // as the executor: before every update, on the same thread
     component->update(t);
     next_ = index + 1;
   }

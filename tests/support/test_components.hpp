@@ -255,6 +255,65 @@ class PlantPreparer : public Component {
   std::thread::id update_thread_;
 };
 
+// A component whose update starts with work on one input only (as the task set's model update on
+// the measured state): early_update() reads `in` (early) and does a few µs of arithmetic,
+// update() adds the optional `late` input. out = [updates, early updates, updates on a thread
+// other than configure()'s, early updates that saw `in` other than update() then did, came twice
+// or not at all before an update, or ran on another thread than update(), early updates entered
+// while update() ran, the value].
+// Param fail_early_at: the update count after which early_update() throws (-1: never).
+class EarlySplitter : public Component {
+ public:
+  void declare(Interface& io) override {
+    io.input("in", in_).early();
+    io.input("late", late_).optional();
+    io.output("out", out_);
+    io.param("fail_early_at", fail_at_, -1).range(-1, 1000000);
+  }
+  void configure() override {
+    out_->size = 6;
+    configure_thread_ = std::this_thread::get_id();
+  }
+  void early_update(const Tick&) override {
+    if (updating_.load()) ++overlaps_;
+    if (fail_at_ >= 0 && updates_ >= fail_at_) throw std::runtime_error("early update failed on purpose");
+    if (pending_) ++wrong_;
+    seen_ = in_->size > 0 ? in_->v[in_->size - 1] : 0.0;
+    double x = seen_;
+    for (int i = 0; i < 2000; ++i) x = x * 0.999999 + std::sin(x) * 1e-6;
+    early_value_ = x;
+    pending_ = true;
+    ++earlies_;
+    early_thread_ = std::this_thread::get_id();
+  }
+  void update(const Tick&) override {
+    updating_.store(true);
+    if (std::this_thread::get_id() != configure_thread_) ++other_thread_;
+    if (!pending_ || seen_ != (in_->size > 0 ? in_->v[in_->size - 1] : 0.0) ||
+        early_thread_ != std::this_thread::get_id())
+      ++wrong_;
+    pending_ = false;
+    ++updates_;
+    out_->v[0] = static_cast<double>(updates_);
+    out_->v[1] = static_cast<double>(earlies_);
+    out_->v[2] = static_cast<double>(other_thread_);
+    out_->v[3] = static_cast<double>(wrong_);
+    out_->v[4] = static_cast<double>(overlaps_);
+    out_->v[5] = early_value_ + (late_.connected() && late_->size > 0 ? late_->v[0] : 0.0) * 1e-9;
+    updating_.store(false);
+  }
+
+ private:
+  Input<Signal> in_, late_;
+  Output<Signal> out_;
+  int fail_at_ = -1;
+  double seen_ = 0, early_value_ = 0;
+  bool pending_ = false;
+  long long updates_ = 0, earlies_ = 0, other_thread_ = 0, wrong_ = 0, overlaps_ = 0;
+  std::atomic<bool> updating_{false};
+  std::thread::id configure_thread_, early_thread_;
+};
+
 // Calls Tick::about_to_wait() `calls` times in each update, as a link waiting on I/O would.
 class Waiter : public Component {
  public:
@@ -288,6 +347,7 @@ inline void register_test_types(TypeRegistry& r) {
   add("Preparer", []() -> Component* { return new Preparer; });
   add("Waiter", []() -> Component* { return new Waiter; });
   add("PlantPreparer", []() -> Component* { return new PlantPreparer; });
+  add("EarlySplitter", []() -> Component* { return new EarlySplitter; });
 }
 
 }  // namespace wbc::test

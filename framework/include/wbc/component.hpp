@@ -74,6 +74,13 @@ class Component {
   // process is about to wait on I/O (Tick::about_to_wait), at most once between two updates.
   // update() must give the same result whether it ran or not. Real-time rules as update().
   virtual void prepare_next_update() {}
+  // Optional: the first part of this tick's update(), reading only the inputs declared .early()
+  // (Interface::PortBuilder) and writing only the component's own state and outputs. The
+  // executor calls it before update() on every tick the component updates, on the same thread:
+  // right before it, or (--threads 2, where such a component and those downstream of it run on
+  // the second thread) as soon as the early inputs are written, while the main thread is still
+  // updating the components that write the others. Real-time rules as update().
+  virtual void early_update(const Tick& /*tick*/) {}
   virtual void stop() {}
   // The run is held by a component's update() (Tick::hold), or goes on again. Called from that
   // update, on the loop's thread; a pause is not real time: a link may write to its peer here.

@@ -4,6 +4,7 @@
 // component never looks up its peers itself (as in ros2_control's command/state interfaces).
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct PortSpec {
   void* output_value = nullptr;        // outputs: the value the component writes
   const void** input_slot = nullptr;   // inputs: where the framework stores the source address
   bool* input_connected = nullptr;
+  bool early = false;  // inputs only: read by the component's early_update() (Component)
 };
 
 class Interface {
@@ -31,6 +33,13 @@ class Interface {
     PortBuilder& doc(const char* text) { spec().doc = text; return *this; }
     // An optional input may stay unconnected; it then reads a default-constructed value.
     PortBuilder& optional() { spec().required = false; return *this; }
+    // The component's early_update() reads this input (and only early inputs): the executor runs
+    // it once every early input's producer has updated in the tick.
+    PortBuilder& early() {
+      if (!spec().is_input) throw std::logic_error("port '" + spec().name + "': early() is for inputs");
+      spec().early = true;
+      return *this;
+    }
 
    private:
     friend class Interface;
