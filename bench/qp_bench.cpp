@@ -245,7 +245,10 @@ void run_components(benchmark::State& state, bool only_tasks) {
   tick.time = 1.0;
   tick.dt = 1e-3;
   for (auto _ : state) {
-    for (auto* c : comps) c->update(tick);
+    for (auto* c : comps) {
+      c->early_update(tick);  // the task set's state part; the others have none
+      c->update(tick);
+    }
     benchmark::ClobberMemory();
   }
 }

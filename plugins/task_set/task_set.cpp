@@ -16,7 +16,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void TaskSet::declare(Interface& io) {
   io.doc("Whole-body QP of eq. 10: centroidal dynamics, friction pyramids, tasks");
-  io.input("state", state_);
+  io.input("state", state_).early();
   io.input("com_ref", com_ref_).optional().doc("CoM reference; unconnected: hold the initial CoM");
   io.input("support", support_).optional().doc("feet in support; unconnected: both");
   io.input("swing_ref", swing_).optional().doc("swing-foot reference (sole frame)");
@@ -93,7 +93,11 @@ void TaskSet::configure() {
     const double th = 2.0 * std::numbers::pi * e / edges_;
     edges_local_.col(e) = Eigen::Vector3d(mu_ * std::cos(th), mu_ * std::sin(th), 1.0).normalized();
   }
-  edges_world_.resize(3, edges_);
+  for (int k = 0; k < 2; ++k) {
+    edges_world_[k].resize(3, edges_);
+    Jsole_[k].setZero(6, nv_);
+    Jori_[k].setZero(6, nv_);
+  }
   bvec_.setZero(6);
   problem_->resize(n_, 6 + 12, 2 * nj_ + 4, nj_);
   for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
@@ -112,77 +116,35 @@ Eigen::Vector3d TaskSet::orientation_acc(const Eigen::Matrix3d& R, const Eigen::
   return kp * err.angle() * err.axis() + kd * (wd - w) + ad;
 }
 
-void TaskSet::update(const Tick& tick) {
+// Everything of the tick that depends on the measured state alone: the model, the contact
+// points' Jacobians, the floating-base and torque rows, the joint-limit bounds, and the frames
+// the tasks use. update() combines them with the references, in the same arithmetic.
+void TaskSet::early_update(const Tick&) {
   const RobotState& s = *state_;
   state_to_configuration(model_.description, s, q_, &v_);
   const Model& m = model_;
   Data& d = *data_;
   compute_all(m, d, q_, v_);
-  const double mass = m.total_mass;
-  if (!started_) {
-    started_ = true;
-    com0_ = d.com;
-    const Eigen::Matrix3d R0 = frame_rotation(m, d, pelvis_);
-    const double yaw = std::atan2(R0(1, 0), R0(0, 0));
-    R_des_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  }
   QpProblem& p = *problem_;
   p.step = s.step;
-  p.H.setZero();
-  p.g.setZero();
-
-  const bool supported[2] = {!support_->valid || support_->in_support[0],
-                             !support_->valid || support_->in_support[1]};
-
-  // Contact model (eq. 8): corner forces f_c = U_c β_c, generalised force Σ J_cᵀ U_c β_c.
-  p.C.bottomRows(4).setZero();
-  p.d.tail(4).setZero();
-  p.relaxable = false;  // set below where a foot's landing asks for more than the physics
   p.bounds_relaxable = false;  // set below with the joint-limit bounds (lb_relaxed, ub_relaxed: ±inf)
+  // Contact model (eq. 8): corner forces f_c = U_c β_c, generalised force Σ J_cᵀ U_c β_c.
   for (int k = 0; k < 2; ++k) {
-    const Eigen::Matrix3d Rsole = frame_rotation(m, d, sole_[k]);
-    edges_world_.noalias() = Rsole * edges_local_;
-    // A support foot's smallest and largest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k) and
-    // −Σ nᵀ U β ≥ −f_max (row 2 nj + 2 + k); zero rows otherwise.
-    const double fmin = support_->valid && supported[k] ? support_->min_force[k] : 0.0;
-    const double fmax = support_->valid && supported[k] ? support_->max_force[k] : kInf;
-    for (int c = 0; c < 4; ++c) {
-      const auto cols = [&](int row) { return p.C.row(row).segment(nv_ + (4 * k + c) * edges_, edges_); };
-      if (fmin > 0) cols(2 * nj_ + k) = Rsole.col(2).transpose() * edges_world_;
-      if (std::isfinite(fmax)) cols(2 * nj_ + 2 + k) = -Rsole.col(2).transpose() * edges_world_;
-    }
-    if (fmin > 0) p.d[2 * nj_ + k] = fmin;
-    if (std::isfinite(fmax)) p.d[2 * nj_ + 2 + k] = -fmax;
-    // Relaxed (QpProblem::relaxable): the landing's force bounds dropped.
-    p.d_relaxed[2 * nj_ + k] = fmin > 0 ? -kInf : 0.0;
-    p.d_relaxed[2 * nj_ + 2 + k] = std::isfinite(fmax) ? -kInf : 0.0;
-    if (fmin > 0 || std::isfinite(fmax)) p.relaxable = true;
+    Rsole_[k] = frame_rotation(m, d, sole_[k]);
+    edges_world_[k].noalias() = Rsole_[k] * edges_local_;
     for (int c = 0; c < 4; ++c) {
       frame_jacobian(m, d, corner_[k][c], J6_);
-      JcU_.middleCols((4 * k + c) * edges_, edges_).noalias() = J6_.topRows<3>().transpose() * edges_world_;
+      JcU_.middleCols((4 * k + c) * edges_, edges_).noalias() = J6_.topRows<3>().transpose() * edges_world_[k];
     }
+    frame_jacobian(m, d, sole_[k], Jsole_[k]);
+    sole_vel_[k] = frame_velocity(m, d, sole_[k]);
+    sole_drift_[k] = frame_jdot_v(m, d, sole_[k]);
+    sole_pos_[k] = frame_position(m, d, sole_[k]);
   }
   // Floating-base rows of eq. 5 (eq. 6): M_b ξ̈ − (JᵀU)_b β = −h_b.
   p.A.topRows(6).leftCols(nv_) = d.M.topRows(6);
   p.A.topRows(6).rightCols(nb_) = -JcU_.topRows(6);
   p.b.head(6) = -d.bias.head(6);
-  // Support feet: J ξ̈ = −J̇ ξ̇ − k_c J ξ̇; swing foot rows stay zero (redundant, skipped).
-  for (int k = 0; k < 2; ++k) {
-    auto rows = p.A.middleRows(6 + 6 * k, 6);
-    rows.setZero();
-    p.b.segment<6>(6 + 6 * k).setZero();
-    p.b_relaxed.segment<6>(6 + 6 * k).setZero();
-    if (!supported[k]) continue;
-    const double extra = support_->valid ? support_->damping[k] : 0.0;
-    frame_jacobian(m, d, sole_[k], J6_);
-    rows.leftCols(nv_) = J6_;
-    p.b.segment<6>(6 + 6 * k) = -frame_jdot_v(m, d, sole_[k]) - (contact_damping_ + extra) * (J6_ * v_);
-    // Relaxed: the landing's extra damping dropped, the task set's own contact damping kept.
-    p.b_relaxed.segment<6>(6 + 6 * k) =
-        extra > 0 ? Vector6d(p.b.segment<6>(6 + 6 * k) + extra * (J6_ * v_)) : Vector6d(p.b.segment<6>(6 + 6 * k));
-    if (extra > 0) p.relaxable = true;
-  }
-  p.b_relaxed.head(6) = p.b.head(6);
   // Torques of eq. 9, τ = M_q ξ̈ + h_q − (JᵀU)_q β, within ±limit.
   for (int j = 0; j < nj_; ++j) {
     const int r = m.description.joints[j].vadr;
@@ -212,6 +174,72 @@ void TaskSet::update(const Tick& tick) {
       if (std::isfinite(jd.lower) || std::isfinite(jd.upper)) p.bounds_relaxable = true;
     }
   }
+  // The pelvis's and the torso's frames for their orientation tasks.
+  for (int which = 0; which < 2; ++which) {
+    const FrameRef& f = which == 0 ? pelvis_ : torso_;
+    frame_jacobian(m, d, f, Jori_[which]);
+    ori_vel_[which] = frame_velocity(m, d, f);
+    ori_drift_[which] = frame_jdot_v(m, d, f);
+    ori_R_[which] = frame_rotation(m, d, f);
+  }
+}
+
+void TaskSet::update(const Tick& tick) {
+  const RobotState& s = *state_;
+  const Model& m = model_;
+  const Data& d = *data_;
+  const double mass = m.total_mass;
+  if (!started_) {
+    started_ = true;
+    com0_ = d.com;
+    const Eigen::Matrix3d R0 = frame_rotation(m, d, pelvis_);
+    const double yaw = std::atan2(R0(1, 0), R0(0, 0));
+    R_des_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  QpProblem& p = *problem_;
+  p.H.setZero();
+  p.g.setZero();
+
+  const bool supported[2] = {!support_->valid || support_->in_support[0],
+                             !support_->valid || support_->in_support[1]};
+
+  p.C.bottomRows(4).setZero();
+  p.d.tail(4).setZero();
+  p.relaxable = false;  // set below where a foot's landing asks for more than the physics
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Matrix3d& Rsole = Rsole_[k];
+    // A support foot's smallest and largest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k) and
+    // −Σ nᵀ U β ≥ −f_max (row 2 nj + 2 + k); zero rows otherwise.
+    const double fmin = support_->valid && supported[k] ? support_->min_force[k] : 0.0;
+    const double fmax = support_->valid && supported[k] ? support_->max_force[k] : kInf;
+    for (int c = 0; c < 4; ++c) {
+      const auto cols = [&](int row) { return p.C.row(row).segment(nv_ + (4 * k + c) * edges_, edges_); };
+      if (fmin > 0) cols(2 * nj_ + k) = Rsole.col(2).transpose() * edges_world_[k];
+      if (std::isfinite(fmax)) cols(2 * nj_ + 2 + k) = -Rsole.col(2).transpose() * edges_world_[k];
+    }
+    if (fmin > 0) p.d[2 * nj_ + k] = fmin;
+    if (std::isfinite(fmax)) p.d[2 * nj_ + 2 + k] = -fmax;
+    // Relaxed (QpProblem::relaxable): the landing's force bounds dropped.
+    p.d_relaxed[2 * nj_ + k] = fmin > 0 ? -kInf : 0.0;
+    p.d_relaxed[2 * nj_ + 2 + k] = std::isfinite(fmax) ? -kInf : 0.0;
+    if (fmin > 0 || std::isfinite(fmax)) p.relaxable = true;
+  }
+  // Support feet: J ξ̈ = −J̇ ξ̇ − k_c J ξ̇; swing foot rows stay zero (redundant, skipped).
+  for (int k = 0; k < 2; ++k) {
+    auto rows = p.A.middleRows(6 + 6 * k, 6);
+    rows.setZero();
+    p.b.segment<6>(6 + 6 * k).setZero();
+    p.b_relaxed.segment<6>(6 + 6 * k).setZero();
+    if (!supported[k]) continue;
+    const double extra = support_->valid ? support_->damping[k] : 0.0;
+    rows.leftCols(nv_) = Jsole_[k];
+    p.b.segment<6>(6 + 6 * k) = -sole_drift_[k] - (contact_damping_ + extra) * (Jsole_[k] * v_);
+    // Relaxed: the landing's extra damping dropped, the task set's own contact damping kept.
+    p.b_relaxed.segment<6>(6 + 6 * k) =
+        extra > 0 ? Vector6d(p.b.segment<6>(6 + 6 * k) + extra * (Jsole_[k] * v_)) : Vector6d(p.b.segment<6>(6 + 6 * k));
+    if (extra > 0) p.relaxable = true;
+  }
+  p.b_relaxed.head(6) = p.b.head(6);
   // β ≥ 0 (eq. 8), β = 0 for a foot off support.
   for (int k = 0; k < 2; ++k) {
     p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();
@@ -243,34 +271,29 @@ void TaskSet::update(const Tick& tick) {
   const Eigen::Matrix3d Rh = Eigen::AngleAxisd(ref.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_des_;
   const Eigen::Vector3d wh(0, 0, ref.heading_rate), ah(0, 0, ref.heading_acc);
   for (int which = 0; which < 2; ++which) {
-    const FrameRef& f = which == 0 ? pelvis_ : torso_;
-    frame_jacobian(m, d, f, J6_);
-    const Vector6d vel = frame_velocity(m, d, f);
-    const Vector6d drift = frame_jdot_v(m, d, f);
+    const Vector6d& vel = ori_vel_[which];
     const Eigen::Vector3d alpha =
-        which == 0 ? orientation_acc(frame_rotation(m, d, f), Rh, wh, ah, vel.tail<3>(), pelvis_kp_, pelvis_kd_)
-                   : orientation_acc(frame_rotation(m, d, f), Rh, wh, ah, vel.tail<3>(), torso_kp_, torso_kd_);
-    bvec_.head<3>() = alpha - drift.tail<3>();
-    add_task(J6_.bottomRows<3>(), bvec_.head<3>(), which == 0 ? w_pelvis_ : w_torso_);
+        which == 0 ? orientation_acc(ori_R_[which], Rh, wh, ah, vel.tail<3>(), pelvis_kp_, pelvis_kd_)
+                   : orientation_acc(ori_R_[which], Rh, wh, ah, vel.tail<3>(), torso_kp_, torso_kd_);
+    bvec_.head<3>() = alpha - ori_drift_[which].tail<3>();
+    add_task(Jori_[which].bottomRows<3>(), bvec_.head<3>(), which == 0 ? w_pelvis_ : w_torso_);
   }
 
   // Swing foot (eq. 3 arrives here as the reference): ẍ_r = ẍ_d + K_V (ẋ_d − ẋ) + K_P (x_d − x).
   const SwingFootReference& sw = *swing_;
   if (sw.foot >= 0 && sw.foot < 2 && !supported[sw.foot]) {
-    const FrameRef& f = sole_[sw.foot];
-    frame_jacobian(m, d, f, J6_);
-    const Vector6d vel = frame_velocity(m, d, f);
-    const Vector6d drift = frame_jdot_v(m, d, f);
-    const Eigen::Vector3d x = frame_position(m, d, f);
+    const Vector6d& vel = sole_vel_[sw.foot];
+    const Vector6d& drift = sole_drift_[sw.foot];
+    const Eigen::Vector3d& x = sole_pos_[sw.foot];
     bvec_.head<3>() = Eigen::Vector3d(sw.acc.data()) + swing_kd_ * (Eigen::Vector3d(sw.vel.data()) - vel.head<3>()) +
                       swing_kp_ * (Eigen::Vector3d(sw.pos.data()) - x);
     const Eigen::Quaterniond qd(sw.quat[0], sw.quat[1], sw.quat[2], sw.quat[3]);
-    const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * frame_rotation(m, d, f).transpose());
+    const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * Rsole_[sw.foot].transpose());
     bvec_.tail<3>() = Eigen::Vector3d(sw.ang_acc.data()) +
                       swing_kd_ * (Eigen::Vector3d(sw.ang_vel.data()) - vel.tail<3>()) +
                       swing_kp_ * err.angle() * err.axis();
     bvec_ -= drift;
-    add_task(J6_, bvec_, w_swing_);
+    add_task(Jsole_[sw.foot], bvec_, w_swing_);
   }
 
   // A rising swing leg's knee kept off its straight, singular pose (swing_knee.hpp).

@@ -29,6 +29,7 @@ class TaskSet : public Component {
  public:
   void declare(Interface& io) override;
   void configure() override;
+  void early_update(const Tick& tick) override;  // the part that reads only the state
   void update(const Tick& tick) override;
   void summarize(Summary& s) const override;
 
@@ -71,7 +72,13 @@ class TaskSet : public Component {
   Matrix6Xd J6_;
   Eigen::MatrixXd Jc_, JcU_;          // one corner's 3 x nv; all corners' Jᵀ U (nv x nb)
   Eigen::Matrix3Xd edges_local_;      // pyramid edges in the foot frame (3 x m)
-  Eigen::Matrix3Xd edges_world_;
+  // early_update()'s results for update(): per sole its rotation, pyramid edges in the world,
+  // Jacobian, velocity, J̇v and position; per orientation task (pelvis, torso) the same.
+  Eigen::Matrix3d Rsole_[2], ori_R_[2];
+  Eigen::Matrix3Xd edges_world_[2];
+  Matrix6Xd Jsole_[2], Jori_[2];
+  Vector6d sole_vel_[2], sole_drift_[2], ori_vel_[2], ori_drift_[2];
+  Eigen::Vector3d sole_pos_[2];
   Eigen::VectorXd bvec_;
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_des_ = Eigen::Matrix3d::Identity();  // upright, initial heading (the planner's turns it)
