@@ -83,6 +83,26 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     }
   }
   done_ = std::make_unique<std::atomic<std::uint64_t>[]>(entries_.size());
+  // The main thread's order: with a second stage, first the components it waits for (and theirs,
+  // transitively), then the others (monitors, a viewer), each group in execution order. Their
+  // updates read the same values either way.
+  std::vector<bool> needed(entries_.size(), false);
+  for (std::size_t i = entries_.size(); i-- > 0;) {
+    Entry& e = entries_[i];
+    if (e.stage2) {
+      for (const std::size_t p : e.early_from) needed[p] = true;
+      for (const std::size_t p : e.late_from) needed[p] = true;
+    } else if (needed[i]) {
+      for (const PortSpec& port : graph.instances[i]->io.ports()) {
+        if (!port.is_input) continue;
+        const auto it = producer.find(*port.input_slot);
+        if (it != producer.end() && it->second < i) needed[it->second] = true;
+      }
+    }
+  }
+  for (const bool first : {true, false})
+    for (std::size_t i = 0; i < entries_.size(); ++i)
+      if (!entries_[i].stage2 && needed[i] == first) main_order_.push_back(i);
 }
 
 void Executor::start() {
@@ -179,9 +199,8 @@ bool Executor::step() {
   }
   try {
     try {
-      for (size_t i = 0; i < entries_.size(); ++i) {
+      for (const std::size_t i : main_order_) {
         Entry& e = entries_[i];
-        if (e.stage2) continue;
         if (--e.countdown != 0) {
           tick_times_.us[i] = std::numeric_limits<double>::quiet_NaN();  // not updated this tick
           if (staged_) done_[i].store(tick_ + 1, std::memory_order_release);

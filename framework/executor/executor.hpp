@@ -25,7 +25,8 @@ struct ExecutorOptions {
   // 2: a second thread (HelperThread). In a graph with components that declare early inputs
   // (an early_update()), those components and every one downstream of them run there, each
   // tick, as its second stage, waiting only for the inputs they read while the main thread
-  // updates the rest and then the plant's prepare_next_update(); each component keeps its thread,
+  // updates the rest (first the ones the stage reads) and then the plant's
+  // prepare_next_update(); each component keeps its thread,
   // so its data stays in that core's cache. Otherwise the plant's prepare_next_update() runs
   // there from the end of its update until its next one. The same bits as 1.
   int threads = 1;
@@ -96,6 +97,7 @@ class Executor : public TickHost {
   // The tick's second stage (threads 2, Entry::stage2): the main thread marks each of its entries
   // done for the tick (done_[i] = tick + 1) as it goes; the helper waits for the ones it reads.
   bool staged_ = false;
+  std::vector<std::size_t> main_order_;  // the main thread's entries, in the order it updates them
   std::unique_ptr<std::atomic<std::uint64_t>[]> done_;
   std::atomic<bool> abort_stage_{false};  // the main thread failed: the stage stops waiting
   std::uint64_t stage_tick_ = 0;
