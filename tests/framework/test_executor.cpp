@@ -266,30 +266,32 @@ TEST(Executor, EarlyUpdatesFollowRatesAndDelayedInputs) {
   }
 }
 
-TEST(Executor, AnEarlyUpdateFailureNamesTheInstanceWithEitherThreadCount) {
-  for (int threads : {1, 2}) {
-    Graph g = build_text(R"(<graph>
+TEST(Executor, AnEarlyUpdateOrSecondStageFailureNamesTheInstanceWithEitherThreadCount) {
+  for (const char* which : {"fail_early_at", "fail_update_at"})
+    for (int threads : {1, 2}) {
+      Graph g = build_text(std::string(R"(<graph>
   <component name="p" type="PlantPreparer"/>
   <component name="a" type="Adder"/>
-  <component name="s" type="EarlySplitter"><param name="fail_early_at" value="5"/></component>
+  <component name="s" type="EarlySplitter"><param name=")") + which + R"(" value="5"/></component>
   <connect from="p.out" to="a.in"/>
   <connect from="p.out" to="s.in"/>
   <connect from="a.out" to="s.late"/>
 </graph>)");
-    ExecutorOptions o;
-    o.threads = threads;
-    Executor ex(g, o);
-    ex.start();
-    for (int k = 0; k < 5; ++k) ASSERT_TRUE(ex.step());
-    try {
-      ex.step();
-      FAIL() << "no error";
-    } catch (const RunError& e) {
-      EXPECT_STREQ(e.what(),
-                   "component 's' (EarlySplitter) failed in early_update at t=0.005 s: early update failed on purpose");
+      ExecutorOptions o;
+      o.threads = threads;
+      Executor ex(g, o);
+      ex.start();
+      for (int k = 0; k < 5; ++k) ASSERT_TRUE(ex.step());
+      try {
+        ex.step();
+        FAIL() << "no error";
+      } catch (const RunError& e) {
+        EXPECT_STREQ(e.what(), std::string(which) == "fail_early_at"
+                                   ? "component 's' (EarlySplitter) failed in early_update at t=0.005 s: early update failed on purpose"
+                                   : "component 's' (EarlySplitter) failed in update at t=0.005 s: update failed on purpose");
+      }
+      EXPECT_EQ(ex.stop(), "");
     }
-    EXPECT_EQ(ex.stop(), "");
-  }
 }
 
 TEST(Executor, EarlyIsForInputs) {

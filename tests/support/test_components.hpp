@@ -261,7 +261,8 @@ class PlantPreparer : public Component {
 // other than configure()'s, early updates that saw `in` other than update() then did, came twice
 // or not at all before an update, or ran on another thread than update(), early updates entered
 // while update() ran, the value].
-// Param fail_early_at: the update count after which early_update() throws (-1: never).
+// Params fail_early_at / fail_update_at: the update count after which early_update() / update()
+// throws (-1: never).
 class EarlySplitter : public Component {
  public:
   void declare(Interface& io) override {
@@ -269,6 +270,7 @@ class EarlySplitter : public Component {
     io.input("late", late_).optional();
     io.output("out", out_);
     io.param("fail_early_at", fail_at_, -1).range(-1, 1000000);
+    io.param("fail_update_at", fail_update_at_, -1).range(-1, 1000000);
   }
   void configure() override {
     out_->size = 6;
@@ -287,6 +289,7 @@ class EarlySplitter : public Component {
     early_thread_ = std::this_thread::get_id();
   }
   void update(const Tick&) override {
+    if (fail_update_at_ >= 0 && updates_ >= fail_update_at_) throw std::runtime_error("update failed on purpose");
     updating_.store(true);
     if (std::this_thread::get_id() != configure_thread_) ++other_thread_;
     if (!pending_ || seen_ != (in_->size > 0 ? in_->v[in_->size - 1] : 0.0) ||
@@ -306,7 +309,7 @@ class EarlySplitter : public Component {
  private:
   Input<Signal> in_, late_;
   Output<Signal> out_;
-  int fail_at_ = -1;
+  int fail_at_ = -1, fail_update_at_ = -1;
   double seen_ = 0, early_value_ = 0;
   bool pending_ = false;
   long long updates_ = 0, earlies_ = 0, other_thread_ = 0, wrong_ = 0, overlaps_ = 0;
