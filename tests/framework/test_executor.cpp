@@ -127,26 +127,37 @@ const char* kPlantGraph = R"(<graph>
   <connect from="b.out" to="p.in" delay="1"/>
 </graph>)";
 
+// Runs `xml` for 300 ticks with `threads`: the channels `record` (instance, index in its "out")
+// after every tick; `check(g)` on the graph after the last one, before stop().
+template <class Check>
+std::vector<double> run_300(const char* xml, int threads, const std::vector<std::pair<const char*, int>>& record,
+                            Check check) {
+  std::vector<double> values;
+  Graph g = build_text(xml);
+  ExecutorOptions o;
+  o.threads = threads;
+  Executor ex(g, o);
+  ex.start();
+  for (int k = 0; k < 300; ++k) {
+    ex.step();
+    for (const auto& [inst, index] : record) values.push_back(channel(g, inst, "out")[index]);
+  }
+  check(g);
+  EXPECT_EQ(ex.stop(), "");
+  return values;
+}
+
 TEST(Executor, TwoThreadsPrepareThePlantOnTheOtherThreadWithTheSameBits) {
   std::vector<double> states[2];
-  for (int threads : {1, 2}) {
-    Graph g = build_text(kPlantGraph);
-    ExecutorOptions o;
-    o.threads = threads;
-    Executor ex(g, o);
-    ex.start();
-    for (int k = 0; k < 300; ++k) {
-      ex.step();
-      states[threads - 1].push_back(channel(g, "p", "out")[4]);
-    }
-    const double* out = channel(g, "p", "out");
-    EXPECT_EQ(out[0], 300.0);
-    // Each update but the first was prepared for, on the other thread, never while it ran.
-    EXPECT_EQ(out[1], threads == 2 ? 299.0 : 0.0);
-    EXPECT_EQ(out[2], threads == 2 ? 299.0 : 0.0);
-    EXPECT_EQ(out[3], 0.0);
-    EXPECT_EQ(ex.stop(), "");
-  }
+  for (int threads : {1, 2})
+    states[threads - 1] = run_300(kPlantGraph, threads, {{"p", 4}}, [&](Graph& g) {
+      const double* out = channel(g, "p", "out");
+      EXPECT_EQ(out[0], 300.0);
+      // Each update but the first was prepared for, on the other thread, never while it ran.
+      EXPECT_EQ(out[1], threads == 2 ? 299.0 : 0.0);
+      EXPECT_EQ(out[2], threads == 2 ? 299.0 : 0.0);
+      EXPECT_EQ(out[3], 0.0);
+    });
   ASSERT_EQ(states[0].size(), 300u);
   EXPECT_TRUE(states[0] == states[1]);  // bit for bit
   EXPECT_NE(states[0][299], states[0][298]);
@@ -217,29 +228,19 @@ const char* kEarlyGraph = R"(<graph>
 
 TEST(Executor, TwoThreadsRunEarlyUpdatesOnTheOtherThreadWithTheSameBits) {
   std::vector<double> states[2];
-  for (int threads : {1, 2}) {
-    Graph g = build_text(kEarlyGraph);
-    ExecutorOptions o;
-    o.threads = threads;
-    Executor ex(g, o);
-    ex.start();
-    for (int k = 0; k < 300; ++k) {
-      ex.step();
-      states[threads - 1].push_back(channel(g, "p", "out")[4]);
-      states[threads - 1].push_back(channel(g, "s", "out")[5]);
-    }
-    const double* out = channel(g, "s", "out");
-    EXPECT_EQ(out[0], 300.0);
-    EXPECT_EQ(out[1], 300.0);                         // one early update per update
-    EXPECT_EQ(out[2], threads == 2 ? 300.0 : 0.0);  // on the second thread
-    EXPECT_EQ(out[3], 0.0);  // each saw this tick's input, once, in time, on update()'s thread
-    EXPECT_EQ(out[4], 0.0);  // never during an update
-    const double* plant = channel(g, "p", "out");
-    EXPECT_EQ(plant[1], threads == 2 ? 299.0 : 0.0);  // prepared for each update but the first,
-    EXPECT_EQ(plant[2], 0.0);                         // on its own thread,
-    EXPECT_EQ(plant[3], 0.0);                         // never during one
-    EXPECT_EQ(ex.stop(), "");
-  }
+  for (int threads : {1, 2})
+    states[threads - 1] = run_300(kEarlyGraph, threads, {{"p", 4}, {"s", 5}}, [&](Graph& g) {
+      const double* out = channel(g, "s", "out");
+      EXPECT_EQ(out[0], 300.0);
+      EXPECT_EQ(out[1], 300.0);                       // one early update per update
+      EXPECT_EQ(out[2], threads == 2 ? 300.0 : 0.0);  // on the second thread
+      EXPECT_EQ(out[3], 0.0);  // each saw this tick's input, once, in time, on update()'s thread
+      EXPECT_EQ(out[4], 0.0);  // never during an update
+      const double* plant = channel(g, "p", "out");
+      EXPECT_EQ(plant[1], threads == 2 ? 299.0 : 0.0);  // prepared for each update but the first,
+      EXPECT_EQ(plant[2], 0.0);                         // on its own thread,
+      EXPECT_EQ(plant[3], 0.0);                         // never during one
+    });
   ASSERT_EQ(states[0].size(), 600u);
   EXPECT_TRUE(states[0] == states[1]);  // bit for bit
 }
