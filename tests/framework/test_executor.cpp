@@ -247,24 +247,29 @@ TEST(Executor, TwoThreadsRunEarlyUpdatesOnTheOtherThreadWithTheSameBits) {
 
 TEST(Executor, EarlyUpdatesFollowRatesAndDelayedInputs) {
   // s updates every second tick; its early input comes through a delay (ready at the tick's
-  // start). Once per update, in time, with either thread count.
-  for (int threads : {1, 2}) {
-    Graph g = build_text(R"(<graph rate="1000">
-  <component name="c" type="Counter"/>
+  // start), or straight from a producer at a third of the base rate, which it then waits for on
+  // the ticks both update. Once per update, in time, with either thread count.
+  for (const char* edge : {R"(<component name="c" type="Counter"/>
+  <connect from="c.out" to="s.in" delay="1"/>)",
+                           R"(<component name="c" type="Counter" rate="333.3333333333333"/>
+  <connect from="c.out" to="s.in"/>
+  <connect from="c.out" to="s.late"/>)"})
+    for (int threads : {1, 2}) {
+      Graph g = build_text(std::string(R"(<graph rate="1000">
   <component name="s" type="EarlySplitter" rate="500"/>
-  <connect from="c.out" to="s.in" delay="1"/>
-</graph>)");
-    ExecutorOptions o;
-    o.threads = threads;
-    Executor ex(g, o);
-    ex.start();
-    ex.run(101);
-    const double* out = channel(g, "s", "out");
-    EXPECT_EQ(out[0], 51.0);
-    EXPECT_EQ(out[1], 51.0);
-    EXPECT_EQ(out[3], 0.0);
-    EXPECT_EQ(ex.stop(), "");
-  }
+  )") + edge + "\n</graph>");
+      ExecutorOptions o;
+      o.threads = threads;
+      Executor ex(g, o);
+      ex.start();
+      ex.run(101);
+      const double* out = channel(g, "s", "out");
+      EXPECT_EQ(out[0], 51.0);
+      EXPECT_EQ(out[1], 51.0);
+      EXPECT_EQ(out[3], 0.0);
+      EXPECT_EQ(out[4], 0.0);
+      EXPECT_EQ(ex.stop(), "");
+    }
 }
 
 TEST(Executor, AnEarlyUpdateOrSecondStageFailureNamesTheInstanceWithEitherThreadCount) {
