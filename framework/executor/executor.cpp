@@ -8,10 +8,6 @@
 
 #include "wbc/error.hpp"
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
-
 namespace wbc {
 
 using Clock = std::chrono::steady_clock;
@@ -23,12 +19,8 @@ struct NamedError : RunError {
   using RunError::RunError;
 };
 
-void cpu_relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  _mm_pause();
-#else
-  std::this_thread::yield();
-#endif
+NamedError prepare_error(const Instance& inst, const char* message) {
+  return NamedError("component '" + inst.name + "' (" + inst.type->name + ") failed in prepare_next_update: " + message);
 }
 
 NamedError update_error(const Instance& inst, const char* what, double time, const char* message) {
@@ -56,6 +48,13 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
   for (std::size_t i = 0; i < graph.instances.size(); ++i)
     for (const PortSpec& port : graph.instances[i]->io.ports())
       if (!port.is_input) producer[port.output_value] = i;
+  // The entry before `i` whose output the input reads in the tick; npos for a delayed, defaulted
+  // or unconnected one.
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const auto written_by = [&](const PortSpec& port, std::size_t i) {
+    const auto it = producer.find(*port.input_slot);
+    return it != producer.end() && it->second < i ? it->second : kNone;
+  };
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     Entry& e = entries_[i];
     for (const PortSpec& port : graph.instances[i]->io.ports())
@@ -64,8 +63,8 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     e.stage2 = e.early;
     for (const PortSpec& port : graph.instances[i]->io.ports()) {
       if (!port.is_input) continue;
-      const auto it = producer.find(*port.input_slot);
-      if (it != producer.end() && it->second < i && entries_[it->second].stage2) e.stage2 = true;
+      const std::size_t p = written_by(port, i);
+      if (p != kNone && entries_[p].stage2) e.stage2 = true;
     }
   }
   for (std::size_t i = 0; i < entries_.size(); ++i) {
@@ -76,10 +75,10 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     e.tick.dt = entries_[i].divider / rate_hz_;
     for (const PortSpec& port : graph.instances[i]->io.ports()) {
       if (!port.is_input) continue;
-      const auto it = producer.find(*port.input_slot);
-      if (it == producer.end() || it->second >= i || entries_[it->second].stage2) continue;
+      const std::size_t p = written_by(port, i);
+      if (p == kNone || entries_[p].stage2) continue;
       auto& from = port.early ? e.early_from : e.late_from;
-      if (std::find(from.begin(), from.end(), it->second) == from.end()) from.push_back(it->second);
+      if (std::find(from.begin(), from.end(), p) == from.end()) from.push_back(p);
     }
   }
   done_ = std::make_unique<std::atomic<std::uint64_t>[]>(entries_.size());
@@ -95,8 +94,8 @@ Executor::Executor(Graph& graph, ExecutorOptions options)
     } else if (needed[i]) {
       for (const PortSpec& port : graph.instances[i]->io.ports()) {
         if (!port.is_input) continue;
-        const auto it = producer.find(*port.input_slot);
-        if (it != producer.end() && it->second < i) needed[it->second] = true;
+        const std::size_t p = written_by(port, i);
+        if (p != kNone) needed[p] = true;
       }
     }
   }
@@ -127,8 +126,7 @@ void Executor::finish_prepare() {
   try {
     helper_->wait(prepare_job_);
   } catch (const std::exception& ex) {
-    throw NamedError("component '" + e.instance->name + "' (" + e.instance->type->name +
-                     ") failed in prepare_next_update: " + ex.what());
+    throw prepare_error(*e.instance, ex.what());
   }
 }
 
@@ -282,8 +280,7 @@ void Executor::prepare_now(Entry& e) {
   try {
     e.component->prepare_next_update();
   } catch (const std::exception& ex) {
-    throw NamedError("component '" + e.instance->name + "' (" + e.instance->type->name +
-                     ") failed in prepare_next_update: " + ex.what());
+    throw prepare_error(*e.instance, ex.what());
   }
 }
 

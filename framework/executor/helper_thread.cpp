@@ -2,12 +2,6 @@
 
 #include <chrono>
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#define WBC_CPU_RELAX() _mm_pause()
-#else
-#define WBC_CPU_RELAX() std::this_thread::yield()
-#endif
 
 namespace wbc {
 
@@ -29,7 +23,7 @@ HelperThread::~HelperThread() {
 std::uint64_t HelperThread::post(void (*fn)(void*), void* context) {
   // The slot is the job's `capacity` before: it must be done.
   if (posted_ >= jobs_.size())
-    while (done_.load(std::memory_order_acquire) <= posted_ - jobs_.size()) WBC_CPU_RELAX();
+    while (done_.load(std::memory_order_acquire) <= posted_ - jobs_.size()) cpu_relax();
   Job& j = jobs_[posted_ % jobs_.size()];
   j.fn = fn;
   j.context = context;
@@ -41,7 +35,7 @@ std::uint64_t HelperThread::post(void (*fn)(void*), void* context) {
 }
 
 void HelperThread::wait(std::uint64_t job) {
-  while (done_.load(std::memory_order_acquire) < job) WBC_CPU_RELAX();
+  while (done_.load(std::memory_order_acquire) < job) cpu_relax();
   Job& j = jobs_[(job - 1) % jobs_.size()];
   if (j.error) {
     std::exception_ptr e = j.error;
@@ -51,7 +45,7 @@ void HelperThread::wait(std::uint64_t job) {
 }
 
 void HelperThread::drain() {
-  while (done_.load(std::memory_order_acquire) < posted_) WBC_CPU_RELAX();
+  while (done_.load(std::memory_order_acquire) < posted_) cpu_relax();
 }
 
 void HelperThread::loop() {
@@ -61,7 +55,7 @@ void HelperThread::loop() {
     std::uint64_t p = published_.load(std::memory_order_acquire);
     const auto until = std::chrono::steady_clock::now() + kSpin;
     while (p == next && std::chrono::steady_clock::now() < until) {
-      WBC_CPU_RELAX();
+      cpu_relax();
       p = published_.load(std::memory_order_acquire);
     }
     while (p == next) {

@@ -337,7 +337,7 @@ void TaskSet::update(const Tick& tick) {
     if (estimated ? contact_->foot[k].contact : s.foot_wrench[k].force[2] > 10.0) {
       F += fk;
       M0 += tk + ps.cross(fk);
-      z0 += frame_position(m, d, sole_[k]).z();
+      z0 += sole_pos_[k].z();
       ++nsup;
     }
   }
@@ -351,9 +351,9 @@ void TaskSet::update(const Tick& tick) {
     st.com_ref[i] = cd[i];
   }
   for (int k = 0; k < 2; ++k) {
-    const Eigen::Vector3d pos = frame_position(m, d, sole_[k]);
-    const Vector6d vel = frame_velocity(m, d, sole_[k]);
-    const Eigen::Matrix3d R = frame_rotation(m, d, sole_[k]);
+    const Eigen::Vector3d& pos = sole_pos_[k];
+    const Vector6d& vel = sole_vel_[k];
+    const Eigen::Matrix3d& R = Rsole_[k];
     const bool swinging = sw.foot == k && !supported[k];
     if (!swinging && held_swing_[k]) foot_hold_[k] = pos;  // touchdown: hold where it landed
     if (!started_hold_) foot_hold_[k] = pos;
