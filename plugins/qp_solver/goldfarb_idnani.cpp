@@ -4,12 +4,22 @@
 #include <Eigen/Householder>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace wbc {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// Every coefficient finite: x·0 is ±0 for a finite x and NaN for an infinite or NaN one, so the
+// sum is 0 exactly when all are. A vectorised sum: Eigen's allFinite() tests the coefficients one
+// by one (60 × 60 H: 1.1 µs against 0.2 µs).
+template <class Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& m) {
+  return (m.derived().array() * 0.0).sum() == 0.0;
+}
 }  // namespace
 
 void GoldfarbIdnani::resize(int n, int meq, int mineq) {
@@ -318,7 +328,7 @@ bool GoldfarbIdnani::solve_set(const View& p, const Eigen::Ref<const Eigen::Vect
     lam += r;
     xe.noalias() += D_.topLeftCorner(n_, k) * r;
   }
-  return xe.allFinite();
+  return all_finite(xe);
 }
 
 // The most violated inequality at xe (−1: none beyond rounding), leaving out the guessed ones
@@ -627,7 +637,14 @@ void GoldfarbIdnani::collect_multipliers() {
 
 QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd> x_out, bool warm) {
   iterations_ = 0;
-  if (!full.H.allFinite() || !full.g.allFinite()) return QpStatus::NumericalFailure;
+  if (full.H.rows() != cap_ || full.H.cols() != cap_ || full.A.rows() != meq_ || full.C.rows() != mineq_ ||
+      full.g.size() != cap_ || full.b.size() != meq_ || full.d.size() != mineq_ || full.lb.size() != cap_ ||
+      full.ub.size() != cap_ || (meq_ > 0 && full.A.cols() != cap_) || (mineq_ > 0 && full.C.cols() != cap_))
+    throw std::invalid_argument("GoldfarbIdnani::solve: a problem of " + std::to_string(full.H.rows()) + " variables, " +
+                                std::to_string(full.A.rows()) + " equalities, " + std::to_string(full.C.rows()) +
+                                " inequalities for a solver resized to " + std::to_string(cap_) + ", " +
+                                std::to_string(meq_) + ", " + std::to_string(mineq_));
+  if (!all_finite(full.H) || !all_finite(full.g)) return QpStatus::NumericalFailure;
   // Variables with lb == ub are fixed: solve for the others (a smaller problem, and no bound
   // additions for them), then recover their bound multipliers from the stationarity residual.
   nfixed_ = 0;
@@ -890,7 +907,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
       delete_constraint(l);
       sp = slack(p, ip, x);
     }
-    if (!x.allFinite()) return QpStatus::NumericalFailure;
+    if (!all_finite(x)) return QpStatus::NumericalFailure;
   }
   x_out = x;
   fast_ = false;

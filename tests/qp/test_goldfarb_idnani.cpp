@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <new>
 #include <random>
+#include <stdexcept>
 
 #include "goldfarb_idnani.hpp"
 #include "qp_record.hpp"
@@ -221,12 +222,31 @@ TEST(GoldfarbIdnani, InfeasibleProblemsAreReported) {
   EXPECT_EQ(s.solve(p, x, false), QpStatus::Infeasible);
   // Not convex.
   p.resize(3, 0, 0, 0);
+  s.resize(3, 0, 0);
   p.H.setIdentity();
   p.H(0, 0) = -1;
   EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure);
   p.H.setIdentity();
   p.g[1] = std::nan("");
   EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure);
+  // Any non-finite coefficient of H or g, wherever it is (the check sums x·0).
+  for (double bad : {std::nan(""), kInf, -kInf}) {
+    for (int i = 0; i < 9; ++i) {
+      p.H.setIdentity();
+      p.g.setZero();
+      p.H(i % 3, i / 3) = bad;
+      EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure) << bad << " at H(" << i % 3 << ", " << i / 3 << ")";
+    }
+    p.H.setIdentity();
+    p.g[2] = bad;
+    EXPECT_EQ(s.solve(p, x, false), QpStatus::NumericalFailure) << bad << " in g";
+  }
+  p.H.setIdentity();
+  p.g << -1e308, 1e308, -1e-308;  // finite, however large or small
+  EXPECT_EQ(s.solve(p, x, false), QpStatus::Optimal);
+  // A problem of other sizes than the solver was resized to: an error, not a read out of bounds.
+  s.resize(3, 1, 0);
+  EXPECT_THROW(s.solve(p, x, false), std::invalid_argument);
 }
 
 TEST(GoldfarbIdnani, AnInequalityAtMinusInfinityIsNoConstraint) {
