@@ -85,6 +85,9 @@ void TaskSet::configure() {
   v_.setZero(nv_);
   qref_.setZero(nj_);
   for (int j = 0; j < nj_; ++j) qref_[j] = r.q_stand[r.joints[j].qadr];
+  torque_row0_ = nj_ > 0 ? r.joints[0].vadr : -1;
+  for (int j = 0; j < nj_; ++j)
+    if (r.joints[j].vadr != torque_row0_ + j) torque_row0_ = -1;
   J6_.setZero(6, nv_);
   Jc_.setZero(3, nv_);
   JcU_.setZero(nv_, nb_);
@@ -100,6 +103,7 @@ void TaskSet::configure() {
   }
   bvec_.setZero(6);
   problem_->resize(n_, 6 + 12, 2 * nj_ + 4, nj_);
+  contact_rows_[0] = contact_rows_[1] = false;
   for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
 }
 
@@ -146,10 +150,16 @@ void TaskSet::early_update(const Tick&) {
   p.A.topRows(6).rightCols(nb_) = -JcU_.topRows(6);
   p.b.head(6) = -d.bias.head(6);
   // Torques of eq. 9, τ = M_q ξ̈ + h_q − (JᵀU)_q β, within ±limit.
+  if (torque_row0_ >= 0) {  // the same values, copied along the columns instead of strided rows
+    p.T.leftCols(nv_) = d.M.middleRows(torque_row0_, nj_);
+    p.T.rightCols(nb_) = -JcU_.middleRows(torque_row0_, nj_);
+  }
   for (int j = 0; j < nj_; ++j) {
     const int r = m.description.joints[j].vadr;
-    p.T.row(j).head(nv_) = d.M.row(r);
-    p.T.row(j).tail(nb_) = -JcU_.row(r);
+    if (torque_row0_ < 0) {
+      p.T.row(j).head(nv_) = d.M.row(r);
+      p.T.row(j).tail(nb_) = -JcU_.row(r);
+    }
     p.t[j] = d.bias[r] + (damping_compensation_ ? m.description.joints[j].damping * s.qd[j] : 0.0);
   }
   p.C.topRows(nj_) = p.T;
@@ -203,19 +213,22 @@ void TaskSet::update(const Tick& tick) {
   const bool supported[2] = {!support_->valid || support_->in_support[0],
                              !support_->valid || support_->in_support[1]};
 
-  p.C.bottomRows(4).setZero();
   p.d.tail(4).setZero();
   p.relaxable = false;  // set below where a foot's landing asks for more than the physics
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d& Rsole = Rsole_[k];
     // A support foot's smallest and largest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k) and
-    // −Σ nᵀ U β ≥ −f_max (row 2 nj + 2 + k); zero rows otherwise.
+    // −Σ nᵀ U β ≥ −f_max (row 2 nj + 2 + k); zero rows otherwise. Only foot k's force columns of
+    // these rows are ever written (the rest stay the zeros of QpProblem::resize): they are set
+    // here every tick, without clearing the whole rows (60 column-wise memsets).
     const double fmin = support_->valid && supported[k] ? support_->min_force[k] : 0.0;
     const double fmax = support_->valid && supported[k] ? support_->max_force[k] : kInf;
     for (int c = 0; c < 4; ++c) {
       const auto cols = [&](int row) { return p.C.row(row).segment(nv_ + (4 * k + c) * edges_, edges_); };
       if (fmin > 0) cols(2 * nj_ + k) = Rsole.col(2).transpose() * edges_world_[k];
+      else cols(2 * nj_ + k).setZero();
       if (std::isfinite(fmax)) cols(2 * nj_ + 2 + k) = -Rsole.col(2).transpose() * edges_world_[k];
+      else cols(2 * nj_ + 2 + k).setZero();
     }
     if (fmin > 0) p.d[2 * nj_ + k] = fmin;
     if (std::isfinite(fmax)) p.d[2 * nj_ + 2 + k] = -fmax;
@@ -225,14 +238,20 @@ void TaskSet::update(const Tick& tick) {
     if (fmin > 0 || std::isfinite(fmax)) p.relaxable = true;
   }
   // Support feet: J ξ̈ = −J̇ ξ̇ − k_c J ξ̇; swing foot rows stay zero (redundant, skipped).
+  // Only their ξ̈ columns are ever written (the force columns stay the zeros of resize), and only
+  // cleared when the foot leaves support.
   for (int k = 0; k < 2; ++k) {
     auto rows = p.A.middleRows(6 + 6 * k, 6);
-    rows.setZero();
     p.b.segment<6>(6 + 6 * k).setZero();
     p.b_relaxed.segment<6>(6 + 6 * k).setZero();
-    if (!supported[k]) continue;
+    if (!supported[k]) {
+      if (contact_rows_[k]) rows.leftCols(nv_).setZero();
+      contact_rows_[k] = false;
+      continue;
+    }
     const double extra = support_->valid ? support_->damping[k] : 0.0;
     rows.leftCols(nv_) = Jsole_[k];
+    contact_rows_[k] = true;
     p.b.segment<6>(6 + 6 * k) = -sole_drift_[k] - (contact_damping_ + extra) * (Jsole_[k] * v_);
     // Relaxed: the landing's extra damping dropped, the task set's own contact damping kept.
     p.b_relaxed.segment<6>(6 + 6 * k) =

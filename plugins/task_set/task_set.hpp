@@ -88,6 +88,10 @@ class TaskSet : public Component {
   bool held_swing_[2] = {false, false};
   std::array<int, 2> knee_{-1, -1};  // each leg's knee (joint index)
   long long swing_knee_ticks_ = 0;
+  // The joints' first velocity index when their indices are consecutive (the torque rows are then
+  // one block of M and JcU, copied column by column), else −1 (copied row by row).
+  int torque_row0_ = -1;
+  bool contact_rows_[2] = {false, false};  // the foot's contact rows of A hold its Jacobian
 };
 
 }  // namespace wbc::plugins

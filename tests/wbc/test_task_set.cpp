@@ -147,6 +147,34 @@ TEST(TaskSet, ASupportFootsNormalForceIsBoundedAboveWhenAsked) {
   EXPECT_EQ(p.C.row(2 * nj + 1).norm(), 0);
 }
 
+TEST(TaskSet, TheContactRowsFollowTheSupportFeet) {
+  // Rows 6 + 6k .. 6 + 6k + 5 of A: foot k's sole Jacobian on ξ̈ while it supports, all zero
+  // (no constraint) while it swings, and the same rows again when it lands; never a force column.
+  TaskSetRig rig;
+  rig.support.valid = true;
+  rig.support.in_support = {true, true};
+  rig.tick(0);
+  const QpProblem& p = rig.problem();
+  const int nv = 6 + rig.state.nj, nb = static_cast<int>(p.A.cols()) - nv;  // ξ̈, then the forces β
+  const Eigen::MatrixXd both = p.A;
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GT(both.middleRows(6 + 6 * k, 6).leftCols(nv).norm(), 0) << k;
+    EXPECT_EQ(both.middleRows(6 + 6 * k, 6).rightCols(nb).norm(), 0) << k;
+  }
+  rig.support.in_support = {true, false};
+  rig.tick(1);
+  EXPECT_EQ(p.A.middleRows(12, 6).norm(), 0);
+  EXPECT_EQ(p.b.segment<6>(12).norm(), 0);
+  EXPECT_EQ(p.A.middleRows(6, 6), both.middleRows(6, 6));
+  rig.support.in_support = {false, true};
+  rig.tick(2);
+  EXPECT_EQ(p.A.middleRows(6, 6).norm(), 0);
+  EXPECT_EQ(p.A.middleRows(12, 6), both.middleRows(12, 6));
+  rig.support.in_support = {true, true};
+  rig.tick(3);
+  EXPECT_EQ(p.A, both);  // the state has not moved: the same rows
+}
+
 TEST(TaskSet, AStraightSwingKneeIsBentWhileTheFootRises) {
   // tasks.swing_knee_bend (swing_knee.hpp): the right foot swinging, its reference rising, its
   // knee nearly straight and still extending. The task adds w to the knee's diagonal and
