@@ -60,6 +60,7 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   xeq_.setZero(n);
   ueq_.setZero(n + 1);
   bres_.setZero(n + 1);
+  acol_.setZero(std::max(meq, 1));
   lambda_eq_.setZero(meq);
   mu_.setZero(mineq);
   mu_lb_.setZero(n);
@@ -394,10 +395,14 @@ bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<
       const double hi = p.H(i, i);
       for (int j = 0; j < ke; ++j) D_(i, j) = is_fixed_[i] ? 0.0 : p.A(eq_rows_[j], i) / hi;
       if (is_fixed_[i]) continue;
+      // S(l, j) += A_li A_ji / h_i for l ≥ j: the column gathered once, then each S column's
+      // update as one vector operation, element by element the same (a · a_j) / h_i.
+      auto a = acol_.head(ke);
+      for (int l = 0; l < ke; ++l) a[l] = p.A(eq_rows_[l], i);
       for (int j = 0; j < ke; ++j) {
-        const double aj = p.A(eq_rows_[j], i);
+        const double aj = a[j];
         if (aj == 0.0) continue;
-        for (int l = j; l < ke; ++l) S(l, j) += p.A(eq_rows_[l], i) * aj / hi;
+        S.col(j).segment(j, ke - j).array() += (a.segment(j, ke - j).array() * aj) / hi;
       }
     }
     // The guessed columns: their normals without the fixed rows; S's block with the equalities

@@ -119,6 +119,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::VectorXd lambda_eq_, mu_, mu_lb_, mu_ub_;
   Eigen::MatrixXd Sbuf_;  // the fast path's N H⁻¹ Nᵀ (lower triangle)
   Eigen::VectorXd xeq_, ueq_, bres_;  // the warm block's equality optimum, its multipliers, residuals
+  Eigen::VectorXd acol_;  // guess_loop: one column of the equalities' rows, gathered
   int q_ = 0, iterations_ = 0, dense_ = 0;
   double f_ = 0, r_norm_ = 1;
 };
