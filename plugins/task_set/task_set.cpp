@@ -27,6 +27,9 @@ void TaskSet::declare(Interface& io) {
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF");
   io.param("mu", mu_, 0.7).range(0.01, 5).doc("friction coefficient of the pyramids (eq. 8)");
   io.param("edges", edges_, 4).range(3, 16).doc("pyramid edges m per contact point (eq. 8)");
+  io.param("cop_margin", cop_margin_, 0.0).unit("m").min(0)
+      .doc("the contact points the QP puts forces on, moved this far inside the sole's in x and y: the centre of "
+           "pressure stays that far from the sole's edges");
   io.param("w_com", w_com_, 10.0).min(0).doc("weight of the linear momentum rate task (W1)");
   io.param("w_angmom", w_angmom_, 2.0).min(0)
       .doc("weight of the angular momentum rate task (W1); it holds the CoP to the plan");
@@ -78,7 +81,18 @@ void TaskSet::configure() {
     const FootDesc& f = r.feet[k];
     sole_[k] = model_.frame(r.sites[f.sole_site].name);
     ft_[k] = model_.frame(r.sites[f.ft_site].name);
-    for (int c = 0; c < 4; ++c) corner_[k][c] = FrameRef{f.body, f.contacts[c], Eigen::Matrix3d::Identity()};
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 4; ++c) mid += f.contacts[c] / 4;
+    for (int c = 0; c < 4; ++c) {
+      Eigen::Vector3d p = f.contacts[c];
+      for (int i = 0; i < 2; ++i) {
+        const double half = std::abs(p[i] - mid[i]);
+        if (cop_margin_ >= half)
+          throw ParamError("cop_margin", Summary::number(cop_margin_) + " m leaves nothing of the " + f.side + " sole");
+        p[i] -= std::copysign(cop_margin_, p[i] - mid[i]);
+      }
+      corner_[k][c] = FrameRef{f.body, p, Eigen::Matrix3d::Identity()};
+    }
   }
   knee_ = limited_joint_pair(r, knees_, "knees");
   q_.setZero(model_.nq);

@@ -51,6 +51,7 @@ class TaskSet : public Component {
   // parameters
   std::string robot_file_;
   double mu_ = 0.7;
+  double cop_margin_ = 0.0;
   int edges_ = 4;
   double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = -1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 300,
          w_posture_ = 0.05, w_acc_ = 1e-4, w_force_ = 1e-5;

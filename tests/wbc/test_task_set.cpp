@@ -175,6 +175,59 @@ TEST(TaskSet, TheContactRowsFollowTheSupportFeet) {
   EXPECT_EQ(p.A, both);  // the state has not moved: the same rows
 }
 
+TEST(TaskSet, ACopMarginMovesTheContactPointsInsideTheSole) {
+  // tasks.cop_margin: the QP's corner points sit that far inside the sole in x and y. A corner
+  // force's moment about the floating base changes by δ × f (δ the corner's move), its linear part
+  // not at all: checked on A's floating-base rows for every corner and pyramid edge, whatever the
+  // frame the base's angular velocity is expressed in (a norm).
+  const double m = 0.01, mu = 0.7;
+  TaskSetRig plain, inset("cop_margin=0.01");
+  for (TaskSetRig* r : {&plain, &inset}) {
+    r->support.valid = true;
+    r->support.in_support = {true, true};
+    r->tick(0);
+  }
+  const int nv = 6 + plain.state.nj, edges = 4;
+  const Eigen::MatrixXd dA = inset.problem().A.topRows(6).rightCols(8 * edges) - plain.problem().A.topRows(6).rightCols(8 * edges);
+  EXPECT_LT(dA.topRows(3).norm(), 1e-12);
+  for (int k = 0; k < 2; ++k) {
+    const auto& contacts = plain.robot.feet[k].contacts;
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+    for (const auto& c : contacts) mid += c / 4;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector3d delta(-std::copysign(m, contacts[c].x() - mid.x()), -std::copysign(m, contacts[c].y() - mid.y()), 0);
+      for (int e = 0; e < edges; ++e) {
+        const double th = 2 * std::acos(-1.0) * e / edges;
+        const Eigen::Vector3d u = Eigen::Vector3d(mu * std::cos(th), mu * std::sin(th), 1).normalized();
+        const int col = (4 * k + c) * edges + e;
+        EXPECT_NEAR(dA.col(col).tail(3).norm(), delta.cross(u).norm(), 1e-4) << "foot " << k << " corner " << c << " edge " << e;
+      }
+    }
+  }
+  EXPECT_EQ(inset.problem().A.leftCols(nv), plain.problem().A.leftCols(nv));  // the ξ̈ part: the same
+  // A margin that leaves nothing of the sole is refused, naming the parameter.
+  ComponentHarness h("TaskSet", WBC_TEST_PLUGIN_DIR);
+  EXPECT_EQ(h.set("robot", kRoot + "/configs/robots/humanoid28.xml"), "");
+  EXPECT_EQ(h.set("cop_margin=0.05"), "");  // the soles are 0.1 m wide
+  RobotState state = plain.state;
+  CentroidalReference com_ref;
+  Support support;
+  SwingFootReference swing;
+  ContactWrenches contact;
+  h.wire("state", &state);
+  h.wire("com_ref", &com_ref);
+  h.wire("support", &support);
+  h.wire("swing_ref", &swing);
+  h.wire("contact", &contact);
+  try {
+    h.component->configure();
+    ADD_FAILURE() << "no error";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(e.param(), "cop_margin");
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("leaves nothing of the left sole"));
+  }
+}
+
 TEST(TaskSet, AStraightSwingKneeIsBentWhileTheFootRises) {
   // tasks.swing_knee_bend (swing_knee.hpp): the right foot swinging, its reference rising, its
   // knee nearly straight and still extending. The task adds w to the knee's diagonal and
