@@ -61,6 +61,7 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   ueq_.setZero(n + 1);
   bres_.setZero(n + 1);
   acol_.setZero(std::max(meq, 1));
+  hx_.setZero(n);
   lambda_eq_.setZero(meq);
   mu_.setZero(mineq);
   mu_lb_.setZero(n);
@@ -538,8 +539,10 @@ bool GoldfarbIdnani::solve_equalities_only(const View& p, const Llt& llt, Eigen:
     active_[q_] = fixed_[f];
     u_[q_++] = fixed_mu_[f];
   }
-  z_.head(n_).noalias() = p.H * x;
-  f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
+  if (view_objective_) {
+    z_.head(n_).noalias() = p.H * x;
+    f_ = 0.5 * x.dot(z_.head(n_)) + p.g.dot(x);
+  }
   fast_ = true;
   // With the block warm start the last active set stays the warm start through ticks the
   // equalities alone solve (a foot's weight shift ends, the next landing starts the same way).
@@ -668,6 +671,7 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
     return QpStatus::Optimal;
   }
   QpStatus st;
+  view_objective_ = nfixed_ == 0;  // with fixed variables the objective is the full problem's, below
   if (nfixed_ == 0) {
     n_ = cap_;
     mi_ = mineq_ + 2 * n_;
@@ -699,7 +703,12 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
     free_runs_.push_back({index_of_free_[start], start, c - start + 1});
     ++c;
   }
+  // One run from the first variable (the last foot's forces fixed): the problem's own leading
+  // blocks are what the gather would copy, in the same layout (the same outer strides), so they are
+  // read in place.
+  const bool leading = free_runs_.size() == 1 && free_runs_[0][0] == 0;
   for (const auto& cr : free_runs_) {
+    if (leading) break;
     Ar_.block(0, cr[1], meq_, cr[2]) = full.A.middleCols(cr[0], cr[2]);
     Cr_.block(0, cr[1], mineq_, cr[2]) = full.C.middleCols(cr[0], cr[2]);
     for (const auto& rr : free_runs_) Hr_.block(rr[1], cr[1], rr[2], cr[2]) = full.H.block(rr[0], cr[0], rr[2], cr[2]);
@@ -714,8 +723,10 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
   }
   br_.head(meq_).noalias() = full.b - full.A * xfull_;
   dr_.head(mineq_).noalias() = full.d - full.C * xfull_;
-  View v{Hr_.topLeftCorner(nf, nf), Ar_.topLeftCorner(meq_, nf), Cr_.topLeftCorner(mineq_, nf), gr_.head(nf),
-         br_.head(meq_), dr_.head(mineq_), lbr_.head(nf), ubr_.head(nf)};
+  View v{leading ? MatRef(full.H.topLeftCorner(nf, nf)) : MatRef(Hr_.topLeftCorner(nf, nf)),
+         leading ? MatRef(full.A.leftCols(nf)) : MatRef(Ar_.topLeftCorner(meq_, nf)),
+         leading ? MatRef(full.C.leftCols(nf)) : MatRef(Cr_.topLeftCorner(mineq_, nf)),
+         gr_.head(nf), br_.head(meq_), dr_.head(mineq_), lbr_.head(nf), ubr_.head(nf)};
   st = solve_view(v, xr_.head(nf), warm);
   if (st != QpStatus::Optimal) return st;
   for (int c = 0; c < nf; ++c) xfull_[index_of_free_[c]] = xr_[c];
@@ -724,7 +735,8 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
   // Multipliers in the full problem's numbering; a fixed variable's bound multiplier is its
   // stationarity residual, H x + g − Aᵀλ − Cᵀμ (positive: the lower bound holds it).
   Eigen::VectorXd& res = xr_;  // reuse as scratch (cap_ long)
-  res.noalias() = full.H * xfull_;
+  hx_.noalias() = full.H * xfull_;
+  res = hx_;
   res += full.g;
   res.noalias() -= full.A.transpose() * lambda_eq_;
   res.noalias() -= full.C.transpose() * mu_;
@@ -739,8 +751,7 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
       mu_lb_[i] = std::max(0.0, res[i]);
       mu_ub_[i] = std::max(0.0, -res[i]);
     }
-  res.noalias() = full.H * xfull_;
-  f_ = 0.5 * xfull_.dot(res) + full.g.dot(xfull_);
+  f_ = 0.5 * xfull_.dot(hx_) + full.g.dot(xfull_);
   return st;
 }
 

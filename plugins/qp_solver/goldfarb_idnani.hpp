@@ -120,8 +120,10 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::MatrixXd Sbuf_;  // the fast path's N H⁻¹ Nᵀ (lower triangle)
   Eigen::VectorXd xeq_, ueq_, bres_;  // the warm block's equality optimum, its multipliers, residuals
   Eigen::VectorXd acol_;  // guess_loop: one column of the equalities' rows, gathered
+  Eigen::VectorXd hx_;    // H x of the full problem (fixed variables' multipliers and the objective)
   int q_ = 0, iterations_ = 0, dense_ = 0;
   double f_ = 0, r_norm_ = 1;
+  bool view_objective_ = true;  // false: solve() computes the objective on the full problem afterwards
 };
 
 }  // namespace wbc
