@@ -121,6 +121,23 @@ void TaskSet::configure() {
   for (int j = 0; j < nj_; ++j) problem_->y_limit[j] = r.joints[j].effort_limit;
 }
 
+void TaskSet::start() {
+  // The first tick computed everything on cold caches (64 µs against 9 µs later); the standing
+  // keyframe's model and contact Jacobians computed here warm them. Every value the first tick
+  // reads is recomputed by its early_update() (the logs of a run are the same bits).
+  const Eigen::VectorXd& q = model_.description.q_stand;
+  v_.setZero();
+  compute_all(model_, *data_, q, v_);
+  for (int k = 0; k < 2; ++k) {
+    for (int c = 0; c < 4; ++c) frame_jacobian(model_, *data_, corner_[k][c], J6_);
+    frame_jacobian(model_, *data_, sole_[k], Jsole_[k]);
+  }
+  // And one task product: Eigen's matrix products set up their blocking on their first call
+  // (update() clears H and g before it adds the tasks).
+  bvec_.setZero();
+  add_task(Jsole_[0], bvec_, 0.0);
+}
+
 void TaskSet::add_task(const Eigen::Ref<const Eigen::MatrixXd>& Phi,
                        const Eigen::Ref<const Eigen::VectorXd>& b, double w) {
   QpProblem& p = *problem_;

@@ -29,6 +29,7 @@ class TaskSet : public Component {
  public:
   void declare(Interface& io) override;
   void configure() override;
+  void start() override;  // brings the model's code and workspace into the caches
   void early_update(const Tick& tick) override;  // the part that reads only the state
   void update(const Tick& tick) override;
   void summarize(Summary& s) const override;
