@@ -68,6 +68,12 @@ DdsControllerLink::Got DdsControllerLink::receive(nanoseconds timeout) {
     if (nj_ >= 0 && incoming_.step > last_step_ + 1) skipped_ += static_cast<long long>(incoming_.step - last_step_ - 1);
     received_at_ = steady_clock::now();
     accepted_msg_ = state_msg_;
+    // A paused simulator sends no state: a new one means it runs, whatever pause notice is late
+    // (a tool's pause that arrives after the simulator's own resume would leave no timeout at all).
+    if (paused_) {
+      paused_ = false;
+      link_->spinning(joined_);
+    }
     return Got::State;
   }
 }

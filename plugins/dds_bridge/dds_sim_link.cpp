@@ -104,6 +104,11 @@ void DdsSimLink::poll_control(double time) {
       case msg::SIM_PAUSE:
         ++pauses_;
         std::fprintf(stderr, "[dds] paused at t=%.3f s\n", time);
+        // The tool's message reaches the controller on its own, and may come late: its writer is
+        // new, and the controller's reader accepts its samples only once it has discovered it
+        // (under load that took longer than dds.timeout_ms, and the controller declared this
+        // simulator lost). The controller hears it from here too, over a link matched long ago.
+        announce(true, "paused by a tool");
         for (;;) {
           if (interrupted()) {
             std::fprintf(stderr, "[dds] interrupted while paused at t=%.3f s\n", time);
@@ -112,6 +117,7 @@ void DdsSimLink::poll_control(double time) {
           if (!link_->take(control_msg_, milliseconds(20))) continue;
           if (control_msg_.command() == msg::SIM_RESUME) break;
         }
+        announce(false, "");
         std::fprintf(stderr, "[dds] resumed at t=%.3f s\n", time);
         break;
       case msg::SIM_RESET:
@@ -191,13 +197,17 @@ void DdsSimLink::update(const Tick& tick) {
   }
 }
 
+void DdsSimLink::announce(bool paused, const char* reason) {
+  msg::SimControl c;
+  c.command(paused ? msg::SIM_PAUSE : msg::SIM_RESUME);
+  c.step(state_->step);
+  c.reason(reason);
+  link_->write(c);
+}
+
 void DdsSimLink::held(bool on) {
   if (!link_ || peer_ == Peer::Ended) return;
-  msg::SimControl c;
-  c.command(on ? msg::SIM_PAUSE : msg::SIM_RESUME);
-  c.step(state_->step);
-  c.reason(on ? "held by the simulator process" : "");
-  link_->write(c);
+  announce(on, on ? "held by the simulator process" : "");
   if (on) ++holds_;
   std::fprintf(stderr, on ? "[dds] held at t=%.3f s (the controller waits)\n" : "[dds] going on at t=%.3f s\n",
                state_->time);

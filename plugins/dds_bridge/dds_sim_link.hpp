@@ -37,6 +37,7 @@ class DdsSimLink : public Component {
   void summarize(Summary& s) const override;
 
  private:
+  void announce(bool paused, const char* reason);  // SIM_PAUSE / SIM_RESUME to the controller
   enum class Peer { Waiting, Joined, Lost, Ended };
   enum class Answer { Command, ControllerEnded, Nothing, Interrupted };
   Answer receive(std::uint64_t step, int nj, std::chrono::nanoseconds timeout);

@@ -897,6 +897,68 @@ TEST(DistributedFaults, SigintWhilePausedEndsBothProcesses) {
   EXPECT_THAT(p.ctrl_summary(), HasSubstr("\"stop_reason\": \"simulator ended\""));
 }
 
+TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
+  // wbc_simctl's SIM_PAUSE reaches the controller on the tool's own new writer, whose samples the
+  // controller's reader takes only once it has discovered it: on a loaded CI machine that came
+  // after dds.timeout_ms and the controller declared the paused simulator lost. The simulator
+  // therefore announces the pause and the resume itself, over the link matched since the join.
+  // Here a controller written against the raw link answers every state and reads the control
+  // topic: the simulator's announcements carry the step it holds back (a tool's carry none).
+  Pair p{temp_dir("dds_pause_announced")};
+  p.sim = start_sim(p.dir, 87, "--duration 3");
+  DdsSettings s;
+  s.domain = 87;
+  DdsLink link(s, Side::Controller);
+  msg::RobotState st;
+  msg::SimControl ctl;
+  msg::JointCommand c;
+  long long last = -1;
+  std::thread tool;
+  struct Joined {  // a failed assertion returns with the tool still running
+    std::thread& t;
+    ~Joined() {
+      if (t.joinable()) t.join();
+    }
+  } joined{tool};
+  const auto simctl = [&tool](const char* what) {
+    tool = std::thread([what] { run_command(std::string(WBC_TEST_SIMCTL) + " " + what + " --domain 87"); });
+  };
+  // Answers states until the simulator announces `want` (SIM_PAUSE or SIM_RESUME with a step).
+  const auto until = [&](int want, unsigned long long& step) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - t0 < 20s) {
+      while (link.take(ctl, 0ns))
+        if (ctl.command() == want && ctl.step() > 0) {
+          step = ctl.step();
+          return true;
+        }
+      if (!link.take(st, 20ms)) continue;
+      const long long k = static_cast<long long>(st.step());
+      if (k <= last) continue;
+      if (last < 0 && !link.wait_for_peers(1, 30s)) return false;
+      last = k;
+      c.step(st.step());
+      c.tau(std::vector<double>(st.q().size(), 0.0));
+      link.write(c);
+      if (k == 100 && !tool.joinable()) simctl("pause");
+    }
+    return false;
+  };
+  unsigned long long paused = 0, resumed = 0;
+  ASSERT_TRUE(until(msg::SIM_PAUSE, paused)) << p.sim_log();
+  EXPECT_EQ(paused, static_cast<unsigned long long>(last) + 1) << "it holds back the state after the last one sent";
+  EXPECT_THAT(ctl.reason(), HasSubstr("paused by a tool"));
+  tool.join();
+  simctl("resume");
+  ASSERT_TRUE(until(msg::SIM_RESUME, resumed)) << p.sim_log();
+  EXPECT_EQ(resumed, paused);
+  tool.join();
+  say_goodbye(link);
+  p.sim->kill(SIGINT);
+  EXPECT_EQ(p.sim->wait(10s), 0) << p.sim_log();
+  EXPECT_THAT(p.sim_log(), HasSubstr("[dds] resumed at t="));
+}
+
 TEST(DistributedFaults, SimulatorKilledWhilePausedIsLostToo) {
   // A paused simulator is not timed out; killed while paused, its command reader unmatches when
   // its participant's lease runs out (Fast DDS's default, 20 s) and the controller ends as on a
