@@ -905,7 +905,7 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
   // Here a controller written against the raw link answers every state and reads the control
   // topic: the simulator's announcements carry the step it holds back (a tool's carry none).
   Pair p{temp_dir("dds_pause_announced")};
-  p.sim = start_sim(p.dir, 87, "--duration 3");
+  p.sim = start_sim(p.dir, 87, "--duration 60");
   DdsSettings s;
   s.domain = 87;
   DdsLink link(s, Side::Controller);
@@ -941,6 +941,9 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
       c.tau(std::vector<double>(st.q().size(), 0.0));
       link.write(c);
       if (k == 100 && !tool.joinable()) simctl("pause");
+      // At about real time: the tool takes its time to discover both peers on a loaded machine,
+      // and the run must still be going when its pause comes.
+      std::this_thread::sleep_for(1ms);
     }
     return false;
   };
