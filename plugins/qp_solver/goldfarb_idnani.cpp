@@ -707,11 +707,12 @@ QpStatus GoldfarbIdnani::solve(const QpProblem& full, Eigen::Ref<Eigen::VectorXd
   // blocks are what the gather would copy, in the same layout (the same outer strides), so they are
   // read in place.
   const bool leading = free_runs_.size() == 1 && free_runs_[0][0] == 0;
-  for (const auto& cr : free_runs_) {
-    if (leading) break;
-    Ar_.block(0, cr[1], meq_, cr[2]) = full.A.middleCols(cr[0], cr[2]);
-    Cr_.block(0, cr[1], mineq_, cr[2]) = full.C.middleCols(cr[0], cr[2]);
-    for (const auto& rr : free_runs_) Hr_.block(rr[1], cr[1], rr[2], cr[2]) = full.H.block(rr[0], cr[0], rr[2], cr[2]);
+  if (!leading) {
+    for (const auto& cr : free_runs_) {
+      Ar_.block(0, cr[1], meq_, cr[2]) = full.A.middleCols(cr[0], cr[2]);
+      Cr_.block(0, cr[1], mineq_, cr[2]) = full.C.middleCols(cr[0], cr[2]);
+      for (const auto& rr : free_runs_) Hr_.block(rr[1], cr[1], rr[2], cr[2]) = full.H.block(rr[0], cr[0], rr[2], cr[2]);
+    }
   }
   for (int c = 0; c < nf; ++c) {
     const int jc = index_of_free_[c];

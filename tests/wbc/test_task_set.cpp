@@ -30,7 +30,9 @@ struct TaskSetRig : ComponentHarness {
   Support support;               // invalid: both feet in support
   SwingFootReference swing;      // no swing foot
   ContactWrenches contact;       // no estimate yet
-  explicit TaskSetRig(const std::string& set = "") : ComponentHarness("TaskSet", WBC_TEST_PLUGIN_DIR) {
+  // `set`: one parameter (NAME=VALUE); `configure`: false for a test of what configure() refuses.
+  explicit TaskSetRig(const std::string& set = "", bool configure = true)
+      : ComponentHarness("TaskSet", WBC_TEST_PLUGIN_DIR) {
     EXPECT_EQ(ComponentHarness::set("robot", kRoot + "/configs/robots/humanoid28.xml"), "");
     if (!set.empty()) EXPECT_EQ(ComponentHarness::set(set), "");
     state = standing_state(robot);
@@ -39,7 +41,7 @@ struct TaskSetRig : ComponentHarness {
     wire("support", &support);
     wire("swing_ref", &swing);
     wire("contact", &contact);
-    component->configure();
+    if (configure) component->configure();
   }
   int joint(const std::string& name) const {
     for (int j = 0; j < state.nj; ++j)
@@ -206,21 +208,9 @@ TEST(TaskSet, ACopMarginMovesTheContactPointsInsideTheSole) {
   }
   EXPECT_EQ(inset.problem().A.leftCols(nv), plain.problem().A.leftCols(nv));  // the ξ̈ part: the same
   // A margin that leaves nothing of the sole is refused, naming the parameter.
-  ComponentHarness h("TaskSet", WBC_TEST_PLUGIN_DIR);
-  EXPECT_EQ(h.set("robot", kRoot + "/configs/robots/humanoid28.xml"), "");
-  EXPECT_EQ(h.set("cop_margin=0.05"), "");  // the soles are 0.1 m wide
-  RobotState state = plain.state;
-  CentroidalReference com_ref;
-  Support support;
-  SwingFootReference swing;
-  ContactWrenches contact;
-  h.wire("state", &state);
-  h.wire("com_ref", &com_ref);
-  h.wire("support", &support);
-  h.wire("swing_ref", &swing);
-  h.wire("contact", &contact);
+  TaskSetRig wide("cop_margin=0.05", false);  // the soles are 0.1 m wide
   try {
-    h.component->configure();
+    wide.component->configure();
     ADD_FAILURE() << "no error";
   } catch (const ParamError& e) {
     EXPECT_EQ(e.param(), "cop_margin");
@@ -269,22 +259,9 @@ TEST(TaskSet, AStraightSwingKneeIsBentWhileTheFootRises) {
 }
 
 TEST(TaskSet, KneesMustNameJointsOfTheRobot) {
-  ComponentHarness h("TaskSet", WBC_TEST_PLUGIN_DIR);
-  EXPECT_EQ(assign_param(*h.io.find_param("robot"), "robot", kRoot + "/configs/robots/humanoid28.xml"), "");
-  EXPECT_EQ(assign_param(*h.io.find_param("knees"), "knees", "left_knee,right_kne"), "");
-  RobotState state;
-  state.nj = 22;
-  CentroidalReference com_ref;
-  Support support;
-  SwingFootReference swing;
-  ContactWrenches contact;
-  h.wire("state", &state);
-  h.wire("com_ref", &com_ref);
-  h.wire("support", &support);
-  h.wire("swing_ref", &swing);
-  h.wire("contact", &contact);
+  TaskSetRig rig("knees=left_knee,right_kne", false);
   try {
-    h.component->configure();
+    rig.component->configure();
     ADD_FAILURE() << "no error";
   } catch (const ParamError& e) {
     EXPECT_EQ(e.param(), "knees");
