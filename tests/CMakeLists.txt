@@ -137,9 +137,10 @@ add_dependencies(wbc_runtime wbc_host wbc_simctl wbc_walkctl wbc_render wbc_plug
 # word (a list does not survive gtest_discover_tests' PROPERTIES); ctest -L takes a regular
 # expression, so closed_loop_dds is selected by both -L closed_loop and -L dds.
 # LOCK: tests sharing it run one at a time (RESOURCE_LOCK), e.g. real-time process pairs whose DDS
-# discovery and deadlines suffer when two such pairs share the 2 cores.
+# discovery and deadlines suffer when two such pairs share the 2 cores. SERIAL: gtest filter of
+# tests that need every core to themselves (RUN_SERIAL: nothing else runs beside them).
 function(wbc_host_test name)
-  cmake_parse_arguments(T "" "LABEL;LOCK" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;LOCK;SERIAL" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE wbc_host_core ${T_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main)
@@ -151,7 +152,12 @@ function(wbc_host_test name)
     WBC_TEST_WALKCTL="$<TARGET_FILE:wbc_walkctl>"
     WBC_TEST_RENDER="$<TARGET_FILE:wbc_render>")
   add_dependencies(${name} wbc_runtime)
-  if(T_LOCK)
+  if(T_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 TEST_FILTER "-${T_SERIAL}"
+      PROPERTIES LABELS ${T_LABEL} RESOURCE_LOCK ${T_LOCK})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 TEST_FILTER "${T_SERIAL}"
+      PROPERTIES LABELS ${T_LABEL} RUN_SERIAL TRUE)
+  elseif(T_LOCK)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL} RESOURCE_LOCK ${T_LOCK})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${T_LABEL})
@@ -177,7 +183,10 @@ target_compile_definitions(impedance_tests PRIVATE WBC_TEST_PLUGIN_DIR="${CMAKE_
 add_dependencies(impedance_tests wbc_plugin_impedance_compensator wbc_plugin_contact_estimator)
 gtest_discover_tests(impedance_tests DISCOVERY_TIMEOUT 30)
 
-wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds LOCK dds_process_pairs)
+# The fast lockstep pins a spinning tick thread on each CPU: another test beside it starved one of
+# the two processes past dds.timeout_ms on CI ("simulator lost").
+wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LABEL closed_loop_dds LOCK dds_process_pairs
+  SERIAL Distributed.SpinningAndPinnedSameTrajectory)
 wbc_host_test(bullet_tests SOURCES wbc/test_bullet.cpp LIBRARIES wbc_model LABEL closed_loop_bullet)
 wbc_host_test(paper_table_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop)
 wbc_host_test(render_tests SOURCES render/test_render.cpp LABEL render)
