@@ -12,7 +12,8 @@ target_include_directories(wbc_plugin_qp_solver PRIVATE ${CMAKE_SOURCE_DIR}/fram
 wbc_add_plugin(task_set SOURCES task_set/task_set.cpp task_set/task_torque.cpp task_set/stand_reference.cpp
   task_set/plugin.cpp LIBRARIES wbc_model)
 
-add_library(wbc_lipm SHARED lipm_planner/preview_control.cpp lipm_planner/swing_trajectory.cpp)
+add_library(wbc_lipm SHARED lipm_planner/preview_control.cpp lipm_planner/swing_trajectory.cpp
+  lipm_planner/liftoff_reach.cpp)
 target_include_directories(wbc_lipm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lipm_planner)
 target_link_libraries(wbc_lipm PUBLIC Eigen3::Eigen)
 install(TARGETS wbc_lipm LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -68,7 +68,11 @@ void LipmPlanner::declare(Interface& io) {
   io.param("replan_from_state", replan_from_state_, true)
       .doc("a footstep a stabiliser moved: the LIPM plan starts again from the measured CoM");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
-      .doc("LIPM and walking CoM height above the soles (reached over the initial double support); 0: the standing CoM's");
+      .doc("LIPM and walking CoM height above the soles (reached over the initial double support); 0: the standing CoM's, lowered for reach");
+  io.param("max_com_reach", max_com_reach_, 0.91).unit("m").range(0, 3)
+      .doc("with com_height 0: the CoM height is lowered until the planned CoM is at most this far from each sole it lifts (online: walking at max_speed; 0: never)");
+  io.param("max_com_lowering", max_com_lowering_, 0.08).unit("m").range(0, 0.5)
+      .doc("the most max_com_reach lowers the CoM height");
 }
 
 void LipmPlanner::configure() {
@@ -95,6 +99,7 @@ void LipmPlanner::configure() {
   for (int k = 0; k < 2; ++k) sole_z += sole_position(k).z() / 2;
   zc_ = com_height_ > 0 ? com_height_ : data_->com.z() - sole_z;
   gains_ = compute_preview_gains(dt_, zc_, -model_.gravity.z(), preview_time_, qe_, r_);
+  if (online_ && com_height_ <= 0 && max_com_reach_ > 0) lower_for_commands();
   // What configure computes must be finite (a NaN gain is a NaN CoM reference from the first tick).
   bool finite = std::isfinite(gains_.Gi) && std::isfinite(gains_.Gtail) && gains_.Gx.allFinite() && std::isfinite(zc_);
   for (double g : gains_.Gp) finite = finite && std::isfinite(g);
@@ -221,9 +226,10 @@ void LipmPlanner::make_plan(const RobotState& s) {
     start[k].yaw = yaw0_[k];
   }
   ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
-  // A LIPM height other than the standing CoM's (planner.com_height): the CoM goes to it over the
-  // initial double support and walks there (a long stride needs it lower: the trailing leg's reach).
-  com_drop_ = com_height_ > 0 ? (com0_.z() - ground_z_) - zc_ : 0.0;
+  // A LIPM height other than the standing CoM's (planner.com_height, or lowered for reach): the CoM
+  // goes to it over the initial double support and walks there (a long stride needs it lower: the
+  // trailing leg's reach).
+  com_drop_ = com_height_ > 0 || reach_lowered_ ? (com0_.z() - ground_z_) - zc_ : 0.0;
   if (online_) {
     const Eigen::Vector3d mid = 0.5 * (foot_pos_[0] + foot_pos_[1]);
     const double yaw = yaw0_[1] + 0.5 * std::remainder(yaw0_[0] - yaw0_[1], 2 * M_PI);
@@ -270,14 +276,53 @@ void LipmPlanner::make_plan(const RobotState& s) {
   }
   if (!online_) publish_footsteps(0);  // online, replan_from did
   fill_zmp(0);
-  lipm_x_ << com0_.x(), 0, 0;
-  lipm_y_ << com0_.y(), 0, 0;
+  if (com_height_ <= 0 && max_com_reach_ > 0 && !online_) {
+    lower_for_reach();
+    if (reach_lowered_) com_drop_ = (com0_.z() - ground_z_) - zc_;
+  }
+  lipm_.x << com0_.x(), 0, 0;
+  lipm_.y << com0_.y(), 0, 0;
   // Pre-roll: run the preview controller through `preview_time` of standing before t = 0, so it
   // has anticipated the first ZMP move the way it anticipates every later one (starting it at
   // rest with the move inside its horizon gives a jerk transient).
   const long pre = static_cast<long>(gains_.Gp.size());
   for (long k = -pre; k < 0; ++k) preview_step(k);
   end_tick_ = online_ && !closed_ ? std::numeric_limits<long long>::max() : std::llround((step_start(steps_) + settle_) / dt_);
+}
+
+// The plan's lift-offs (footstep k's foot lifts where its last footstep put it, at step_start(k))
+// against max_com_reach.
+void LipmPlanner::lower_for_reach() {
+  std::vector<LiftOff> lifts;
+  lifts.reserve(static_cast<size_t>(steps_));
+  for (int k = 0; k < steps_; ++k) {
+    Eigen::Vector2d p;
+    double yaw;
+    pose_before(plan_[k].foot, k, p, yaw);
+    lifts.push_back({std::lround(step_start(k) / dt_), p});
+  }
+  lower_to_reach(ZmpReference{zmp_, filled_, Eigen::Vector2d(com0_.x(), com0_.y())}, lifts);
+}
+
+// Online the footsteps are made as the commands come: the fastest walk the limits allow
+// (max_speed straight on, from the keyframe's feet) chooses the height, at configure.
+void LipmPlanner::lower_for_commands() {
+  const double width = std::fabs(sole_position(0).y() - sole_position(1).y());
+  const StraightWalk w = straight_walk(max_speed_ * step_time_, width, step_time_, ds_time_, initial_ds_, 8, dt_);
+  lower_to_reach(ZmpReference{w.zmp, w.zmp.size(), Eigen::Vector2d::Zero()}, w.lifts);
+}
+
+// The LIPM height and its gains lowered if the standing height is out of reach.
+void LipmPlanner::lower_to_reach(const ZmpReference& zmp, const std::vector<LiftOff>& lifts) {
+  auto gains = [this](double z) {
+    return z == zc_ ? gains_ : compute_preview_gains(dt_, z, -model_.gravity.z(), preview_time_, qe_, r_);
+  };
+  const ReachHeight h = height_for_reach(zc_, max_com_reach_, max_com_lowering_, gains, zmp, lifts);
+  liftoff_reach_ = h.reach;
+  if (h.z == zc_) return;
+  zc_ = h.z;
+  gains_ = gains(zc_);
+  reach_lowered_ = true;
 }
 
 void LipmPlanner::unwrap_yaw(int j) {
@@ -506,30 +551,14 @@ void LipmPlanner::restart_lipm_from_state(const RobotState& s, long k) {
   const Eigen::Vector3d c = data_->com, cd = com_velocity(model_, *data_);
   const Eigen::Vector2d p = zmp_at(k);
   const double w2 = -model_.gravity.z() / zc_;
-  lipm_x_ << c.x(), cd.x(), w2 * (c.x() - p.x());
-  lipm_y_ << c.y(), cd.y(), w2 * (c.y() - p.y());
-  err_x_ = err_y_ = 0;
+  lipm_.x << c.x(), cd.x(), w2 * (c.x() - p.x());
+  lipm_.y << c.y(), cd.y(), w2 * (c.y() - p.y());
+  lipm_.ex = lipm_.ey = 0;
 }
 
 // One step of the preview servo from tick k to k + 1 (both axes).
 void LipmPlanner::preview_step(long k) {
-  const Eigen::Vector2d pk = zmp_at(k);
-  err_x_ += gains_.C.dot(lipm_x_) - pk.x();
-  err_y_ += gains_.C.dot(lipm_y_) - pk.y();
-  double preview_x = 0, preview_y = 0;
-  const int N = static_cast<int>(gains_.Gp.size());
-  for (int j = 1; j <= N; ++j) {
-    const Eigen::Vector2d p = zmp_at(k + j);
-    preview_x += gains_.Gp[j - 1] * p.x();
-    preview_y += gains_.Gp[j - 1] * p.y();
-  }
-  const Eigen::Vector2d pN = zmp_at(k + N);
-  preview_x += gains_.Gtail * pN.x();
-  preview_y += gains_.Gtail * pN.y();
-  const double ux = -gains_.Gi * err_x_ - gains_.Gx.dot(lipm_x_) - preview_x;
-  const double uy = -gains_.Gi * err_y_ - gains_.Gx.dot(lipm_y_) - preview_y;
-  lipm_x_ = gains_.A * lipm_x_ + gains_.B * ux;
-  lipm_y_ = gains_.A * lipm_y_ + gains_.B * uy;
+  preview_advance(gains_, k, [this](long i) { return zmp_at(i); }, lipm_);
 }
 
 // How far the CoM goes down for a foot `depth` below its footstep: depth − w/2 beyond w, and
@@ -680,9 +709,9 @@ void LipmPlanner::update(const Tick& tick) {
   r.valid = true;
   double hz, hv, ha;  // the CoM keeps its height above the support (known footstep heights)
   support_height(t, hz, hv, ha);
-  r.com = {lipm_x_[0], lipm_y_[0], com0_.z() + (hz - ground_z_) + com_off_};
-  r.com_vel = {lipm_x_[1], lipm_y_[1], hv + com_off_vel_};
-  r.com_acc = {lipm_x_[2], lipm_y_[2], ha + com_off_acc_};
+  r.com = {lipm_.x[0], lipm_.y[0], com0_.z() + (hz - ground_z_) + com_off_};
+  r.com_vel = {lipm_.x[1], lipm_.y[1], hv + com_off_vel_};
+  r.com_acc = {lipm_.x[2], lipm_.y[2], ha + com_off_acc_};
   if (com_drop_ != 0) {  // rest to rest over the initial double support
     const double T = initial_ds_, u = std::clamp(t / T, 0.0, 1.0);
     r.com[2] -= com_drop_ * u * u * u * (10 + u * (-15 + 6 * u));
@@ -864,6 +893,7 @@ void LipmPlanner::summarize(Summary& s) const {
                  Summary::number(fs_yaw_max_) + ", \"yaw_mean_deg\": " +
                  Summary::number(fs_count_ ? fs_yaw_sum_ / fs_count_ : 0.0) + ", \"steps\": " + std::to_string(fs_count_) + "}");
   s.set("lipm_com_height_m", zc_);
+  if (liftoff_reach_ > 0) s.set("liftoff_reach_m", liftoff_reach_);
   if (com_drop_ != 0) s.set("com_lowered_m", com_drop_);
   // The plan's footsteps (the footstep_plan output), for wbc_render's footprints.
   std::string steps = "[";

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "footstep.hpp"
+#include "liftoff_reach.hpp"
 #include "preview_control.hpp"
 #include "swing_trajectory.hpp"
 #include "wbc/component.hpp"
@@ -108,6 +109,13 @@ class LipmPlanner : public Component {
   double lift_ = 0.12, touchdown_velocity_ = -0.1, landing_height_ = 0, preview_time_ = 1.6, qe_ = 1.0, r_ = 1e-6;
   double com_height_ = 0.0;
   double com_drop_ = 0;  // standing CoM height above the soles less com_height (0: not set)
+  // A plan's reach (liftoff_reach.hpp): the CoM height lowered (com_drop_) until the CoM at each
+  // lift-off is within max_com_reach of the lifting sole; the plan's reach at the standing height.
+  double max_com_reach_ = 0.91, max_com_lowering_ = 0.08, liftoff_reach_ = 0;
+  bool reach_lowered_ = false;
+  void lower_for_reach();     // make_plan, after the ZMP reference (a plan of footsteps)
+  void lower_for_commands();  // configure (online)
+  void lower_to_reach(const ZmpReference& zmp, const std::vector<LiftOff>& lifts);  // zc_, gains_
   double descent_speed_ = 0.3, max_wait_ = 0.4, max_extension_ = 0.08;
 
   Model model_;
@@ -147,8 +155,7 @@ class LipmPlanner : public Component {
   Eigen::Vector3d foot_pos_[2];           // nominal sole positions (updated at landing)
   double yaw0_[2] = {0, 0};  // the feet's yaws at the start
   double heading0_ = 0;      // the pelvis's yaw at the start
-  Eigen::Vector3d lipm_x_ = Eigen::Vector3d::Zero(), lipm_y_ = Eigen::Vector3d::Zero();
-  double err_x_ = 0, err_y_ = 0;
+  PreviewState lipm_;
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero(), base0_ = Eigen::Vector3d::Zero();
   double heel_pitch_ = 4.0, apex_phase_ = 0.5;
   SwingTrajectory swing_traj_;

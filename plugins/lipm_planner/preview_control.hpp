@@ -26,4 +26,32 @@ struct PreviewGains {
 // dt: step; zc: CoM height; g: gravity; preview_time: N = round(preview_time / dt).
 PreviewGains compute_preview_gains(double dt, double zc, double g, double preview_time, double Qe, double R);
 
+// The servo's state on both axes: [c, ċ, c̈] and the ZMP error's running sum.
+struct PreviewState {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero(), y = Eigen::Vector3d::Zero();
+  double ex = 0, ey = 0;
+};
+
+// One step of the servo from tick k to k + 1; zmp_at(i) is the reference at tick i (any i ≥ k).
+template <class ZmpAt>
+void preview_advance(const PreviewGains& g, long k, const ZmpAt& zmp_at, PreviewState& s) {
+  const Eigen::Vector2d pk = zmp_at(k);
+  s.ex += g.C.dot(s.x) - pk.x();
+  s.ey += g.C.dot(s.y) - pk.y();
+  double preview_x = 0, preview_y = 0;
+  const int N = static_cast<int>(g.Gp.size());
+  for (int j = 1; j <= N; ++j) {
+    const Eigen::Vector2d p = zmp_at(k + j);
+    preview_x += g.Gp[j - 1] * p.x();
+    preview_y += g.Gp[j - 1] * p.y();
+  }
+  const Eigen::Vector2d pN = zmp_at(k + N);
+  preview_x += g.Gtail * pN.x();
+  preview_y += g.Gtail * pN.y();
+  const double ux = -g.Gi * s.ex - g.Gx.dot(s.x) - preview_x;
+  const double uy = -g.Gi * s.ey - g.Gx.dot(s.y) - preview_y;
+  s.x = g.A * s.x + g.B * ux;
+  s.y = g.A * s.y + g.B * uy;
+}
+
 }  // namespace wbc

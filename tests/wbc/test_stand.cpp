@@ -210,13 +210,19 @@ TEST(Walk, NoAllocationWhileATrippedFootIsLiftedOverAKerb) {
 TEST(Walk, NoAllocationWhileTheSwingKneeIsBent) {
   // Stride 0.45 m: the right foot lifts off at t = 1.70 s with its knee nearly straight and the
   // task set's swing-knee task bends it (swing_knee.hpp), t = 1.6 ... 2.4 s; in the double
-  // support after it the trailing knee nears straight and the reach regulator lowers the CoM.
-  InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("planner", {{"stride", "0.45"}}));
+  // support after it the trailing knee nears straight and the reach regulator lowers the CoM
+  // (the planner's own lowering for reach off: with it the knees keep their bend).
+  InProcessGraph w("configs/graphs/walk_impedance.xml", set_params("planner", {{"stride", "0.45"}, {"max_com_reach", "0"}}));
   EXPECT_EQ(allocations_in_run(w, 1600, 800), 0) << "allocations in 800 ticks of a bent swing knee";
   const std::string acted = summary_entry(w, "tasks", "swing_knee_ticks");
   ASSERT_FALSE(acted.empty());
   EXPECT_GT(std::stoll(acted), 0);  // it acted in those ticks
   EXPECT_GT(summary_number(summary_entry(w, "reach", "reach"), "engaged_ticks"), 0);  // and so did the regulator
+  // Stride 0.5 m with the planner's lowering (chosen at start, before the loop): the CoM goes
+  // down over the initial double support and walks there.
+  InProcessGraph low("configs/graphs/walk_impedance.xml", set_params("planner", {{"stride", "0.5"}}));
+  EXPECT_EQ(allocations_in_run(low, 500, 1500), 0) << "allocations in 1500 ticks of a lowered walk";
+  EXPECT_FALSE(summary_entry(low, "planner", "com_lowered_m").empty());
 }
 
 TEST(Walk, NoAllocationWhileALandingIsRelaxed) {

@@ -139,12 +139,13 @@ TEST(STEERING, AWiderGait) {
   // (tasks.swing_knee_bend, swing_knee.hpp) its knee straightens fully in the swing, the foot
   // drags (28–120 mm of slip at the landings, contact losses) and lands 2.1–2.3 cm off; with it
   // the foot rises and every footstep is within 2 cm. A lower CoM (planner.com_height 0.83) puts
-  // them within 1.1 mm.
+  // them within 1.1 mm; the planner's own lowering for reach (planner.max_com_reach, 1.7 cm here)
+  // bends the trailing knee enough that the foot rises without the task, so that case has it off.
   struct Case {
     const char* args;
     bool on_plan;
   };
-  for (const Case& c : {Case{"--set planner.stride=0.45", true}, Case{"--set planner.stride=0.45 --set tasks.swing_knee_bend=0", false},
+  for (const Case& c : {Case{"--set planner.stride=0.45", true}, Case{"--set planner.stride=0.45 --set tasks.swing_knee_bend=0 --set planner.max_com_reach=0", false},
                         Case{"--set planner.stride=0.45 --set planner.com_height=0.83", true},
                         Case{"--set planner.step_time=0.5 --set planner.double_support_time=0.1", true},
                         Case{"--set planner.stride=-0.2 --set planner.steps=8", true}}) {
@@ -213,8 +214,9 @@ TEST(STEERING, LongStridesKeepTheTrailingLegsReach) {
                         Case{"--set planner.stride=0.45 --set planner.step_time=0.6 --set planner.steps=12", true, true, -1},
                         Case{"--set planner.stride=0.5 --set planner.steps=12", true, false, -1},
                         Case{"--set planner.stride=0.5 --set planner.steps=12 --set reach.max_lowering=0", false, false, -1}}) {
+    // The regulator alone: the planner's own lowering for reach (next test) off.
     GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "reach_" + kBackend,
-                           "--set sim.backend=" + kBackend + " " + c.args, false);
+                           "--set sim.backend=" + kBackend + " --set planner.max_com_reach=0 " + c.args, false);
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
     const double lowered = summary_number(g.summary, "lowering_max_m");
     std::printf("%s %s: success %d, footstep error max %.1f mm, CoM lowered by up to %.1f mm in %.0f ticks\n", kBackend.c_str(),
@@ -235,6 +237,71 @@ TEST(STEERING, LongStridesKeepTheTrailingLegsReach) {
     }
     if (c.max_losses >= 0) EXPECT_LE(summary_number(g.summary, "landing_contact_losses_total"), c.max_losses) << c.args;
   }
+}
+
+TEST(STEERING, LongStridesLowerThePlannedCoM) {
+  // The planner lowers its CoM height (planner.max_com_reach, liftoff_reach.hpp) until the CoM at
+  // every planned lift-off is within 0.91 m of the sole it lifts: long strides walk on their plan
+  // with the height chosen in advance, the reach regulator left with nothing to do; the shipped
+  // gaits plan at most 0.909 m and keep the standing height, bit for bit.
+  struct Case {
+    const char* args;
+    bool lowered;
+  };
+  for (const Case& c : {Case{"", false}, Case{"--set planner.step_time=0.5 --set planner.double_support_time=0.1", false},
+                        Case{"--set planner.stride=0.5", true}, Case{"--set planner.stride=0.55 --set planner.step_time=0.65", true},
+                        Case{"--set planner.stride=0.6 --set planner.step_time=0.8", true}}) {
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "planned_reach_" + kBackend,
+                           "--set sim.backend=" + kBackend + " --set planner.steps=12 " + c.args, false);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    const double reach = summary_number(g.summary, "liftoff_reach_m"), zc = summary_number(g.summary, "lipm_com_height_m");
+    const bool lowered = g.summary.find("\"com_lowered_m\"") != std::string::npos;
+    std::printf("%s %s: success %d, lift-off reach %.4f m at the standing height, LIPM height %.4f m, footstep error max %.1f mm, "
+                "regulator %.1f mm\n",
+                kBackend.c_str(), c.args, g.summary.find("\"success\": true") != std::string::npos, reach, zc,
+                1000 * summary_number(g.summary, "position_max_m"), 1000 * summary_number(g.summary, "lowering_max_m"));
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << c.args;
+    EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << c.args;
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), 2.0) << c.args;
+    EXPECT_EQ(lowered, c.lowered) << c.args;
+    if (!c.lowered) {
+      EXPECT_LE(reach, 0.91) << c.args;
+      EXPECT_NEAR(zc, 0.8695, 5e-4) << c.args;  // the standing CoM's
+      continue;
+    }
+    EXPECT_GT(reach, 0.91) << c.args;
+    const double drop = summary_number(g.summary, "com_lowered_m");
+    EXPECT_GT(drop, 0.01) << c.args;
+    EXPECT_LE(drop, 0.08 + 1e-12) << c.args;  // planner.max_com_lowering
+    EXPECT_LE(summary_number(g.summary, "lowering_max_m"), 0.01) << c.args;  // the plan anticipated it
+  }
+  // Without either lowering the 0.5 m stride falls (previous test).
+  // Online the footsteps are not known in advance: the fastest walk the limits allow chooses the
+  // height. walk_command.xml at 0.7 m/s (0.49 m steps): within 2 cm lowered, ~3 cm off without.
+  const auto dir = temp_dir("fast_commands_" + kBackend);
+  write_file(dir / "fast.xml", "<commands>\n  <walk t=\"0\" vx=\"0.7\"/>\n  <stop t=\"9\"/>\n</commands>\n");
+  for (const char* reach : {"0.91", "0"}) {
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", std::string("fast_commands_") + reach + kBackend,
+                           "--set sim.backend=" + kBackend + " --set commands.file=" + (dir / "fast.xml").string() +
+                               " --set planner.max_speed=0.7 --set planner.max_com_reach=" + reach,
+                           false);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    std::printf("%s 0.7 m/s commands, max_com_reach %s: footstep error max %.1f mm over %.0f steps\n", kBackend.c_str(), reach,
+                1000 * summary_number(g.summary, "position_max_m"), summary_number(g.summary, "steps"));
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << reach;
+    EXPECT_GE(summary_number(g.summary, "steps"), 12) << reach;
+    if (std::string(reach) == "0") {
+      EXPECT_GT(summary_number(g.summary, "position_max_m"), 0.02);  // what the lowering is for
+    } else {
+      EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02);
+      EXPECT_GT(summary_number(g.summary, "com_lowered_m"), 0.01);
+    }
+  }
+  // The shipped tour (at most 0.35 m/s) keeps the standing height.
+  GraphRun tour = run_graph(kRoot, kHost, "configs/graphs/walk_command.xml", "tour_reach_" + kBackend, "--set sim.backend=" + kBackend, false);
+  ASSERT_EQ(tour.r.exit_code, 0) << tour.r.err;
+  EXPECT_EQ(tour.summary.find("\"com_lowered_m\""), std::string::npos);
+  EXPECT_LE(summary_number(tour.summary, "liftoff_reach_m"), 0.91);
 }
 
 TEST(STEERING, StairsUpAndDownWithAndWithoutTheCompensator) {

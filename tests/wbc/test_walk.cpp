@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <regex>
 
+#include "liftoff_reach.hpp"
 #include "preview_control.hpp"
 #include "support/component_harness.hpp"
 #include "support/standing_state.hpp"
@@ -395,6 +396,53 @@ TEST(Planner, PreviewGainsMatchAnIndependentRiccatiSolution) {
   }
   // They decay: the far future matters little.
   EXPECT_LT(std::fabs(k.Gp[319]), 0.01 * std::fabs(k.Gp[1]));
+}
+
+TEST(Planner, ALongStrideLowersTheCoMUntilEveryLiftOffIsWithinReach) {
+  const double dt = 0.005, g = 9.81, standing = 0.87;
+  auto gains = [&](double z) { return compute_preview_gains(dt, z, g, 1.6, 1.0, 1e-6); };
+  auto reach_at = [&](const StraightWalk& w, double z) {
+    const ZmpReference zmp{w.zmp, w.zmp.size(), Eigen::Vector2d(0, 0)};
+    return std::hypot(longest_liftoff_distance(gains(z), zmp, w.lifts), z);
+  };
+  auto height = [&](const StraightWalk& w, double max_reach, double max_lowering) {
+    return height_for_reach(standing, max_reach, max_lowering, gains, ZmpReference{w.zmp, w.zmp.size(), Eigen::Vector2d(0, 0)},
+                            w.lifts);
+  };
+  // A straight walk from standing (liftoff_reach.hpp): the first lift-off is the left foot's,
+  // from where it stood, with the ZMP on the right sole; the third lifts the left from its first footstep.
+  const StraightWalk w0 = straight_walk(0.35, 0.18, 0.7, 0.14, 1.0, 8, 0.005);
+  ASSERT_EQ(w0.lifts.size(), 8u);
+  EXPECT_EQ(w0.lifts[0].tick, 200);
+  EXPECT_EQ(w0.lifts[0].sole, Eigen::Vector2d(0, 0.09));
+  EXPECT_EQ(w0.lifts[2].sole, Eigen::Vector2d(0.35, 0.09));
+  EXPECT_EQ(w0.zmp[200], Eigen::Vector2d(0, -0.09));
+  EXPECT_EQ(w0.zmp[400], Eigen::Vector2d(0.35, 0.09));  // step 1's single support, on the left footstep
+  // The CoM leads the lifting foot by more than half a stride at lift-off (it is on its way to
+  // the next support), and by more in faster steps.
+  const StraightWalk w35 = straight_walk(0.35, 0.18, 0.7, 0.14, 1.0, 8, dt), w35fast = straight_walk(0.35, 0.18, 0.55, 0.14, 1.0, 8, dt);
+  const ZmpReference z35{w35.zmp, w35.zmp.size(), Eigen::Vector2d(0, 0)};
+  const double d35 = longest_liftoff_distance(gains(standing), z35, w35.lifts);
+  EXPECT_GT(d35, std::hypot(0.175, 0.18));
+  EXPECT_LT(d35, std::hypot(0.35, 0.18));
+  EXPECT_GT(reach_at(w35fast, standing), reach_at(w35, standing));
+  // Within reach: the standing height, exactly (the same gains, the same bits).
+  const ReachHeight h35 = height(w35, reach_at(w35, standing) + 1e-6, 0.08);
+  EXPECT_EQ(h35.z, standing);
+  EXPECT_DOUBLE_EQ(h35.reach, reach_at(w35, standing));
+  // Beyond it: lowered until the reach is the limit (to the fixed point's 1 mm), longer strides lower.
+  double last = standing;
+  for (double stride : {0.45, 0.5, 0.6}) {
+    const StraightWalk w = straight_walk(stride, 0.18, 0.7, 0.14, 1.0, 8, dt);
+    const ReachHeight h = height(w, 0.91, 0.2);
+    EXPECT_GT(h.reach, 0.91) << stride;
+    EXPECT_LT(h.z, last) << stride;
+    EXPECT_LE(reach_at(w, h.z), 0.91 + 1e-3) << stride;
+    EXPECT_GE(reach_at(w, h.z), 0.91 - 1e-3) << stride;  // no lower than it needs
+    last = h.z;
+  }
+  // Never below standing − max_lowering.
+  EXPECT_DOUBLE_EQ(height(straight_walk(0.6, 0.18, 0.7, 0.14, 1.0, 8, dt), 0.91, 0.02).z, standing - 0.02);
 }
 
 TEST(Planner, LipmZmpFollowsTheFootstepReference) {
