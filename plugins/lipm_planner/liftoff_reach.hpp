@@ -21,14 +21,16 @@ struct LiftOff {
 };
 
 // The ZMP reference as the planner holds it: zmp[i] for tick i (the last filled one beyond),
-// standing under com0 before tick 0.
+// standing under com0 before tick 0; read every `stride` ticks (the search runs its servo at a
+// coarser step than the planner: the height it finds is a plan's, not a tick's).
 struct ZmpReference {
   const std::vector<Eigen::Vector2d>& zmp;
   size_t filled;
   Eigen::Vector2d com0;
+  long stride = 1;
   Eigen::Vector2d operator()(long i) const {
     if (i < 0) return com0;
-    return zmp[std::min(static_cast<size_t>(i), filled - 1)];
+    return zmp[std::min(static_cast<size_t>(i * stride), filled - 1)];
   }
 };
 

@@ -291,37 +291,39 @@ void LipmPlanner::make_plan(const RobotState& s) {
 }
 
 // The plan's lift-offs (footstep k's foot lifts where its last footstep put it, at step_start(k))
-// against max_com_reach.
+// against max_com_reach. The search's servo steps kReachSearchTicks planner ticks at a time.
 void LipmPlanner::lower_for_reach() {
+  const double dt = kReachSearchTicks * dt_;
   std::vector<LiftOff> lifts;
   lifts.reserve(static_cast<size_t>(steps_));
   for (int k = 0; k < steps_; ++k) {
     Eigen::Vector2d p;
     double yaw;
     pose_before(plan_[k].foot, k, p, yaw);
-    lifts.push_back({std::lround(step_start(k) / dt_), p});
+    lifts.push_back({std::lround(step_start(k) / dt), p});
   }
-  lower_to_reach(ZmpReference{zmp_, filled_, Eigen::Vector2d(com0_.x(), com0_.y())}, lifts);
+  lower_to_reach(ZmpReference{zmp_, filled_, Eigen::Vector2d(com0_.x(), com0_.y()), kReachSearchTicks}, lifts);
 }
 
 // Online the footsteps are made as the commands come: the fastest walk the limits allow
 // (max_speed straight on, from the keyframe's feet) chooses the height, at configure.
 void LipmPlanner::lower_for_commands() {
   const double width = std::fabs(sole_position(0).y() - sole_position(1).y());
-  const StraightWalk w = straight_walk(max_speed_ * step_time_, width, step_time_, ds_time_, initial_ds_, 8, dt_);
+  const StraightWalk w =
+      straight_walk(max_speed_ * step_time_, width, step_time_, ds_time_, initial_ds_, 8, kReachSearchTicks * dt_);
   lower_to_reach(ZmpReference{w.zmp, w.zmp.size(), Eigen::Vector2d::Zero()}, w.lifts);
 }
 
 // The LIPM height and its gains lowered if the standing height is out of reach.
 void LipmPlanner::lower_to_reach(const ZmpReference& zmp, const std::vector<LiftOff>& lifts) {
   auto gains = [this](double z) {
-    return z == zc_ ? gains_ : compute_preview_gains(dt_, z, -model_.gravity.z(), preview_time_, qe_, r_);
+    return compute_preview_gains(kReachSearchTicks * dt_, z, -model_.gravity.z(), preview_time_, qe_, r_);
   };
   const ReachHeight h = height_for_reach(zc_, max_com_reach_, max_com_lowering_, gains, zmp, lifts);
   liftoff_reach_ = h.reach;
   if (h.z == zc_) return;
   zc_ = h.z;
-  gains_ = gains(zc_);
+  gains_ = compute_preview_gains(dt_, zc_, -model_.gravity.z(), preview_time_, qe_, r_);
   reach_lowered_ = true;
 }
 

@@ -113,6 +113,7 @@ class LipmPlanner : public Component {
   // lift-off is within max_com_reach of the lifting sole; the plan's reach at the standing height.
   double max_com_reach_ = 0.91, max_com_lowering_ = 0.08, liftoff_reach_ = 0;
   bool reach_lowered_ = false;
+  static constexpr long kReachSearchTicks = 5;  // the search's servo step, in planner ticks
   void lower_for_reach();     // make_plan, after the ZMP reference (a plan of footsteps)
   void lower_for_commands();  // configure (online)
   void lower_to_reach(const ZmpReference& zmp, const std::vector<LiftOff>& lifts);  // zc_, gains_
