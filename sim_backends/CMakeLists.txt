@@ -9,8 +9,9 @@ install(TARGETS wbc_scene LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 wbc_add_plugin(simulator SOURCES simulator/simulator.cpp simulator/plugin.cpp
   LIBRARIES wbc_model wbc_scene ${CMAKE_DL_LIBS})
 
-# The MuJoCo world (robot + scene), shared by the backend and wbc_render.
-add_library(wbc_mujoco_world STATIC mujoco/mujoco_world.cpp)
+# The MuJoCo world (robot + scene, and the friction reference the robot file may declare), shared
+# by the backend and wbc_render.
+add_library(wbc_mujoco_world STATIC mujoco/mujoco_world.cpp mujoco/friction_reference.cpp)
 set_target_properties(wbc_mujoco_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(wbc_mujoco_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mujoco)
 target_link_libraries(wbc_mujoco_world PUBLIC wbc_model wbc_scene mujoco::mujoco PRIVATE tinyxml2::tinyxml2)

@@ -14,6 +14,13 @@
 <mujoco model="humanoid28">
   <compiler angle="radian" inertiafromgeom="true" autolimits="true"/>
   <option timestep="0.0005" gravity="0 0 -9.81" integrator="Euler" cone="elliptic" impratio="10"/>
+  <!-- The contacts' friction dimensions settle with their own time constant (the MuJoCo backend
+       applies it, sim_backends/mujoco/friction_reference.hpp; MuJoCo 2.2.2 has one solref per
+       contact): TIMECONST s, DAMPRATIO. Half the soles' 12.5 ms: the normal stays soft (a low
+       impact peak), the tangential give of a heel meeting a box at ~1 m/s is halved. -->
+  <custom>
+    <numeric name="solreffriction" data="0.00625 1"/>
+  </custom>
 
   <default>
     <joint type="hinge" damping="1.0" armature="0.2" limited="true"/>

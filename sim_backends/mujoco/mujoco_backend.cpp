@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 
+#include "friction_reference.hpp"
 #include "mujoco_world.hpp"
 #include "wbc/error.hpp"
 
@@ -31,6 +32,7 @@ void MujocoBackend::load(const RobotDescription& robot, const Scene& scene, cons
   mju_user_warning = mujoco_warning;
   mju_user_error = mujoco_error;
   m_ = load_mujoco_world(robot, scene, s.timestep, s.friction);
+  friction_timeconst_ = friction_time_constant(m_, robot.file);
   d_ = mj_makeData(m_);
   if (m_->nq != robot.nq || m_->nv != robot.nv)
     throw RunError("MuJoCo world and robot description disagree on nq/nv");
@@ -85,8 +87,12 @@ void MujocoBackend::step(const double* tau, const Eigen::Vector3d& base_force) {
   prepared_ = false;
   for (int j = 0; j < nj_; ++j) d_->ctrl[actuator_of_joint_[j]] = tau[j];
   mju_copy3(d_->xfrc_applied + 6 * base_body_, base_force.data());
-  if (split) mj_step2(m_, d_);
-  else mj_step(m_, d_);
+  if (split) {
+    if (friction_timeconst_ > 0) apply_friction_time_constant(m_, d_, friction_timeconst_);
+    mj_step2(m_, d_);
+  } else {
+    mj_step(m_, d_);
+  }
   // MuJoCo meets a non-finite or huge acceleration, position or velocity by resetting the state to
   // the model's and going on, with a warning: the run would continue from the initial pose. That
   // is a simulator instability, and the end of the run.

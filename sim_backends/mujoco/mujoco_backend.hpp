@@ -31,6 +31,7 @@ class MujocoBackend : public SimBackend {
   mjData* d_ = nullptr;
   int nj_ = 0, base_body_ = 1;
   bool prepared_ = false;  // mj_step1 of the next step done
+  double friction_timeconst_ = 0;  // the robot file's solreffriction (friction_reference.hpp), 0: none
   std::vector<int> actuator_of_joint_;  // description joint index -> actuator id
   std::array<int, 2> foot_body_{}, force_adr_{}, torque_adr_{}, sole_site_{};
   std::vector<char> is_world_geom_;     // ground and boxes

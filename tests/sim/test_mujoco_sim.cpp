@@ -2,6 +2,7 @@
 // joint PD, F/T forces against the weight, torque limits, rejected commands, pushes, falls,
 // determinism; bad robot and scene files through the real host.
 #include "executor/executor.hpp"
+#include "friction_reference.hpp"
 #include "mujoco_world.hpp"
 #include "support/test_util.hpp"
 #include "wbc/model/robot_description.hpp"
@@ -226,6 +227,81 @@ TEST(MujocoWorld, SoleContactsHaveTheRobotFilesSolref) {
   mj_deleteModel(m);
 }
 
+// A 10 kg box on four sphere corners (the soles' contact: solref 12.5 ms, elliptic cones) landing
+// at 0.7 m/s down and 0.1 m/s forward: how far it creeps forward while its friction, well inside
+// the cone, stops it, stepped as the backend steps (mj_step1, the friction reference, mj_step2).
+std::string sliding_box_xml(const std::string& option, const std::string& custom) {
+  return "<mujoco>\n  <option timestep=\"0.0005\" " + option + "/>\n" + custom +
+         "  <worldbody>\n    <geom type=\"plane\" size=\"5 5 0.1\" solmix=\"0\"/>\n    <body pos=\"0 0 0.0205\">\n"
+         "      <freejoint/>\n      <geom type=\"box\" size=\"0.1 0.05 0.01\" mass=\"10\" contype=\"0\" conaffinity=\"0\"/>\n"
+         "      <geom type=\"sphere\" size=\"0.01\" pos=\"-0.1 0.05 -0.01\" solref=\"0.0125 1\" mass=\"0.001\"/>\n"
+         "      <geom type=\"sphere\" size=\"0.01\" pos=\"-0.1 -0.05 -0.01\" solref=\"0.0125 1\" mass=\"0.001\"/>\n"
+         "      <geom type=\"sphere\" size=\"0.01\" pos=\"0.1 0.05 -0.01\" solref=\"0.0125 1\" mass=\"0.001\"/>\n"
+         "      <geom type=\"sphere\" size=\"0.01\" pos=\"0.1 -0.05 -0.01\" solref=\"0.0125 1\" mass=\"0.001\"/>\n"
+         "    </body>\n  </worldbody>\n</mujoco>\n";
+}
+struct Creep {
+  double x = 0, vx_10ms = 0;
+};
+Creep box_creep(const std::string& xml_path, double friction_timeconst) {
+  char err[1000] = {0};
+  mjModel* m = mj_loadXML(xml_path.c_str(), nullptr, err, sizeof err);
+  EXPECT_NE(m, nullptr) << err;
+  if (!m) return {};
+  mjData* d = mj_makeData(m);
+  d->qvel[0] = 0.1;
+  d->qvel[2] = -0.7;
+  Creep c;
+  for (int i = 0; i < 100; ++i) {  // 50 ms
+    mj_step1(m, d);
+    if (friction_timeconst > 0) apply_friction_time_constant(m, d, friction_timeconst);
+    mj_step2(m, d);
+    if (i == 19) c.vx_10ms = d->qvel[0];
+  }
+  c.x = d->qpos[0];
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return c;
+}
+
+TEST(MujocoWorld, AFrictionTimeConstantOfItsOwnStopsTheCreepSooner) {
+  const auto dir = temp_dir("friction_reference");
+  const std::string elliptic = "integrator=\"Euler\" cone=\"elliptic\" impratio=\"10\"";
+  write_file(dir / "box.xml", sliding_box_xml(elliptic, ""));
+  const Creep plain = box_creep((dir / "box.xml").string(), 0);
+  const Creep same = box_creep((dir / "box.xml").string(), 0.0125);  // the contacts' own: a scale of exactly 1
+  const Creep half = box_creep((dir / "box.xml").string(), 0.00625);
+  std::printf("creep: %.3f mm (friction at the contact's 12.5 ms), %.3f mm at 6.25 ms; vx after 10 ms %.4f / %.4f m/s\n",
+              1000 * plain.x, 1000 * half.x, plain.vx_10ms, half.vx_10ms);
+  EXPECT_EQ(same.x, plain.x);
+  EXPECT_GT(plain.x, 0.0004);  // the soft contact's tangential give: ~τ·v
+  EXPECT_LT(half.x, 0.6 * plain.x);
+  EXPECT_GT(half.x, 0.3 * plain.x);  // still a time constant, not a lock
+  EXPECT_LT(std::fabs(half.vx_10ms), 0.5 * std::fabs(plain.vx_10ms));
+  // The declaration: none is 0; a time constant not above 0, pyramidal cones or RK4 are refused,
+  // naming the robot file.
+  char err[1000] = {0};
+  auto declared = [&](const std::string& option, const std::string& data) {
+    write_file(dir / "decl.xml", sliding_box_xml(option, data.empty() ? "" : "  <custom><numeric name=\"solreffriction\" data=\"" + data + "\"/></custom>\n"));
+    mjModel* m = mj_loadXML((dir / "decl.xml").string().c_str(), nullptr, err, sizeof err);
+    EXPECT_NE(m, nullptr) << err;
+    std::string what;
+    try {
+      what = std::to_string(friction_time_constant(m, "ROBOT.xml"));
+    } catch (const ConfigError& e) {
+      what = e.what();
+    }
+    mj_deleteModel(m);
+    return what;
+  };
+  EXPECT_EQ(declared(elliptic, ""), "0.000000");
+  EXPECT_EQ(declared(elliptic, "0.004 1"), "0.004000");
+  EXPECT_THAT(declared(elliptic, "0 1"), HasSubstr("robot file 'ROBOT.xml': numeric 'solreffriction' needs a time constant above 0"));
+  EXPECT_THAT(declared("integrator=\"Euler\" cone=\"pyramidal\"", "0.004 1"), HasSubstr("needs cone=\"elliptic\""));
+  EXPECT_THAT(declared("integrator=\"RK4\" cone=\"elliptic\"", "0.004 1"), HasSubstr("needs the Euler integrator"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SceneFile, GroundBelowZeroMakesAPit) {
   Scene s = load_scene(kConfigs + "/scenes/step_down.xml");
   EXPECT_DOUBLE_EQ(s.ground_z, -0.02);
@@ -326,6 +402,17 @@ TEST(MujocoSimHost, RobotErrors) {
   EXPECT_THAT(r.err, HasSubstr((dir / "cut.xml").string() + ":"));
   EXPECT_THAT(r.err, HasSubstr(": malformed XML: "));
   EXPECT_EQ(r.err.find("parse error 15"), std::string::npos) << r.err;
+  // A friction time constant the backend cannot apply.
+  std::string bad = robot;
+  const std::string declared = "data=\"0.00625 1\"";
+  const size_t at = bad.find(declared);
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, declared.size(), "data=\"-1 1\"");
+  write_file(dir / "bad_friction.xml", bad);
+  r = host_run("--set sim.robot=" + (dir / "bad_friction.xml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("bad_friction.xml': numeric 'solreffriction' needs a time constant above 0"));
   std::filesystem::remove_all(dir);
 }
 

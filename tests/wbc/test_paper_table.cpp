@@ -124,11 +124,11 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
 #ifndef WBC_TEST_BULLET
     // Bullet's heel rebounds for 3 ms on the 4 and 5 cm boxes (README "The paper's table").
     EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << h;
-#else
-    // Slip within the target (5 mm) in Bullet, which its friction anchors hold; MuJoCo's foot
-    // slides 5.4-8 mm on the 3-5 cm boxes (README "The paper's table").
-    EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.005) << h;
 #endif
+    // Slip within the target (5 mm): Bullet's friction anchors hold the foot; in MuJoCo the soles'
+    // friction settles with its own time constant (the robot file's solreffriction; at the
+    // normal's 12.5 ms the heel crept 5.4-8 mm on the 3-5 cm boxes, README "The paper's table").
+    EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.005) << h;
     std::printf("%s %.0f cm box: peak %.2f x weight, %g contact losses, slip %.1f mm\n", kBackend.c_str(), h * 100,
                 summary_number(g.summary, "landing_peak_over_weight_max"),
                 summary_number(g.summary, "landing_contact_losses_total"),

@@ -152,16 +152,20 @@ TEST(STEERING, AWiderGait) {
     GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "gait_" + kBackend,
                            "--set sim.backend=" + kBackend + " " + c.args, false);
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
-    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << c.args;
-    for (int i = 0; i < 2; ++i)
-      EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i),
-                  0.05) << c.args << " " << i;
     if (c.on_plan) {
+      EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << c.args;
+      for (int i = 0; i < 2; ++i)
+        EXPECT_NEAR(summary_number(g.summary, "base_final_pos", i), summary_number(g.summary, "planned_final_base_pos", i),
+                    0.05) << c.args << " " << i;
       EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << c.args;
       EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0) << c.args;
       EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.01) << c.args;  // no foot dragged
     } else {
-      EXPECT_GT(summary_number(g.summary, "landing_slip_max_m"), 0.02) << c.args;  // the dragging foot
+      // The dragging foot: in MuJoCo (the soles' friction at its own time constant) the drag
+      // trips the robot at the third step; Bullet walks on, off the plan.
+      EXPECT_GT(summary_number(g.summary, "landing_slip_max_m"), 0.02) << c.args;
+      EXPECT_FALSE(g.summary.find("\"success\": true") != std::string::npos &&
+                   summary_number(g.summary, "position_max_m") <= 0.02) << c.args;
     }
     std::printf("%s %s: footstep error max %.1f mm %.2f°, slip max %.1f mm, swing-knee ticks %.0f\n", kBackend.c_str(), c.args,
                 1000 * summary_number(g.summary, "position_max_m"), summary_number(g.summary, "yaw_max_deg"),

@@ -15,6 +15,7 @@
 #include "wbc/model/robot_description.hpp"
 #include "wbc/parameter.hpp"
 #include "wbc/summary.hpp"
+#include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
 
 using namespace wbc;
@@ -292,8 +293,9 @@ TEST(Landings, EveryTouchdownIsMeasured) {
 }
 
 // A foot that scuffs the ground right after lift-off has not landed: on the 0 cm box the right
-// foot re-touches for 2 ms 13 ms after it lifts (MuJoCo). Taken as the touchdown, that landing
-// read 0.004 x weight and one contact loss, and its real touchdown 0.58 s later went unmeasured.
+// foot re-touched for 2 ms 13 ms after it lifted (MuJoCo, before the soles' friction had a time
+// constant of its own). Taken as the touchdown, that landing read 0.004 x weight and one contact
+// loss, and its real touchdown 0.58 s later went unmeasured.
 TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
   auto landings_of = [](const std::string& summary) {
     std::vector<std::pair<double, double>> l;  // (contact time - planned time, peak)
@@ -312,15 +314,41 @@ TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
     EXPECT_GT(peak, 0.3);
   }
   EXPECT_EQ(summary_number(w.summary, "landing_contact_losses_total"), 0);
-  // The scuff is there: without the airborne time it is taken as a touchdown.
-  Walk any = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "scuff_any",
-                       "--set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0 "
-                       "--set landings.airborne_min=0",
-                       false);
-  ASSERT_EQ(any.r.exit_code, 0) << any.r.err;
-  const auto la = landings_of(any.summary);
-  ASSERT_EQ(la.size(), 6u);
-  EXPECT_TRUE(std::any_of(la.begin(), la.end(), [](const auto& x) { return x.first < -0.3 && x.second < 0.05; }));
+  // The monitor by hand (the scuff came and went with the contact model: MuJoCo's sole friction at
+  // its own time constant no longer scuffs there): the right foot lifts at 0.5 s, scuffs the
+  // ground on ticks 501–503 at 10 N, is in the air until its touchdown at 1.0 s (560 N).
+  const std::string robot_file = kRoot + "/configs/robots/humanoid28.xml";
+  const RobotDescription robot = load_robot_description(robot_file);
+  const double weight = robot.total_mass * -robot.gravity.z();
+  auto monitored = [&](const char* airborne_min) {
+    ComponentHarness m("LandingMonitor", WBC_TEST_PLUGIN_DIR);
+    EXPECT_EQ(m.set("robot", robot_file), "");
+    EXPECT_EQ(m.set("airborne_min", airborne_min), "");
+    RobotState state = standing_state(robot);
+    Support sup;
+    sup.valid = true;
+    m.wire("state", &state);
+    m.wire("support", &sup);
+    m.component->configure();
+    for (int k = 0; k < 1300; ++k) {
+      const bool scuff = k >= 501 && k <= 503, landed = k >= 1000;
+      sup.in_support = {true, k < 500 || landed};
+      state.foot_contact = {true, k < 500 || scuff || landed};
+      state.ground_wrench[1].force[2] = k < 500 ? 280.0 : scuff ? 10.0 : landed ? (k < 1010 ? 560.0 : 280.0) : 0.0;
+      m.tick(static_cast<std::uint64_t>(k));
+    }
+    Summary sum;
+    m.component->summarize(sum);
+    const std::string* v = sum.raw("landings");
+    return landings_of(v ? "{\"landings\": " + *v + "}" : std::string());
+  };
+  const auto held = monitored("0.02"), any = monitored("0");
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_NEAR(held[0].first, 0.0, 1e-9);  // the touchdown, on its planned tick
+  EXPECT_NEAR(held[0].second, 560.0 / weight, 1e-9);
+  ASSERT_EQ(any.size(), 1u);  // without the airborne time the scuff is taken as the touchdown
+  EXPECT_NEAR(any[0].first, -0.499, 1e-9);
+  EXPECT_NEAR(any[0].second, 10.0 / weight, 1e-9);
 }
 
 TEST(Walk, Deterministic) {
