@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -920,18 +921,38 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
       if (t.joinable()) t.join();
     }
   } joined{tool};
-  const auto simctl = [&tool](const char* what) {
-    tool = std::thread([what] { run_command(std::string(WBC_TEST_SIMCTL) + " " + what + " --domain 87"); });
+  // The tool in its own thread; one that gave up (its 10 s discovery, on a loaded machine) is run
+  // again, at most three times, its error kept for the failure message.
+  std::atomic<bool> tool_done{false};
+  std::atomic<int> tool_exit{0};
+  std::string tool_err;
+  const char* tool_what = nullptr;
+  int tool_runs = 0;
+  const auto simctl = [&](const char* what) {
+    if (tool.joinable()) tool.join();
+    tool_what = what;
+    tool_done = false;
+    ++tool_runs;
+    tool = std::thread([&, what] {
+      RunResult r = run_command(std::string(WBC_TEST_SIMCTL) + " " + what + " --domain 87");
+      tool_err = r.err;
+      tool_exit = r.exit_code;
+      tool_done = true;
+    });
+  };
+  const auto tool_said = [&] {
+    return tool_done ? "exit " + std::to_string(tool_exit) + ": " + tool_err : std::string("still running");
   };
   // Answers states until the simulator announces `want` (SIM_PAUSE or SIM_RESUME with a step).
   const auto until = [&](int want, unsigned long long& step) {
     const auto t0 = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - t0 < 20s) {
+    while (std::chrono::steady_clock::now() - t0 < 40s) {
       while (link.take(ctl, 0ns))
         if (ctl.command() == want && ctl.step() > 0) {
           step = ctl.step();
           return true;
         }
+      if (tool_done && tool_exit != 0 && tool_runs < 3) simctl(tool_what);
       if (!link.take(st, 20ms)) continue;
       const long long k = static_cast<long long>(st.step());
       if (k <= last) continue;
@@ -948,12 +969,13 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
     return false;
   };
   unsigned long long paused = 0, resumed = 0;
-  ASSERT_TRUE(until(msg::SIM_PAUSE, paused)) << p.sim_log();
+  ASSERT_TRUE(until(msg::SIM_PAUSE, paused)) << "wbc_simctl pause (" << tool_runs << " runs): " << tool_said() << p.sim_log();
   EXPECT_EQ(paused, static_cast<unsigned long long>(last) + 1) << "it holds back the state after the last one sent";
   EXPECT_THAT(ctl.reason(), HasSubstr("paused by a tool"));
   tool.join();
+  tool_runs = 0;
   simctl("resume");
-  ASSERT_TRUE(until(msg::SIM_RESUME, resumed)) << p.sim_log();
+  ASSERT_TRUE(until(msg::SIM_RESUME, resumed)) << "wbc_simctl resume (" << tool_runs << " runs): " << tool_said() << p.sim_log();
   EXPECT_EQ(resumed, paused);
   tool.join();
   say_goodbye(link);
