@@ -4,7 +4,8 @@
 // foot it lifts: at the standing height the trailing leg is then straight before the swing
 // starts. The reach of a lift-off is the distance from the planned CoM to the lifting sole,
 // √(d² + z²), d horizontal and z the LIPM height (the posture's fold under the CoM is the same
-// for every gait, so the shipped gaits' reach calibrates the limit; README "Long strides").
+// for every gait, so the shipped gaits' reach calibrates the limit; README "The planned CoM
+// height").
 
 #include <Eigen/Core>
 #include <algorithm>
