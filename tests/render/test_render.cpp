@@ -229,20 +229,32 @@ TEST(Render, BadInputIsOneLineAndNoFile) {
 }
 
 TEST(Viewer, ShowsTheRunLiveUnderXvfb) {
-  // wbc_host --viewer in a virtual X server: after 2 s of a 3 s real-time run, a screenshot of the
-  // screen shows the robot in the window; the run ends as usual, its summary counts the frames.
+  // wbc_host --viewer in a virtual X server: screenshots of the screen from 2 s into a 5 s
+  // real-time run, every 0.5 s (under the full suite's load the window can take longer than 2 s to
+  // come up: one screenshot at 2 s came out black once), show the robot in the window; the run
+  // ends as usual, its summary counts the frames.
   const fs::path dir = temp_dir("viewer_xvfb");
-  const fs::path shot = dir / "shot.png", summary = dir / "s.json";
+  const fs::path summary = dir / "s.json";
   RunResult r = run_command("cd " + kRoot + " && xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + kHost +
-                            " configs/graphs/walk_impedance.xml --viewer --quiet --duration 3 --summary " + summary.string() +
-                            " & sleep 2; ffmpeg -v error -f x11grab -video_size 1024x768 -i \"$DISPLAY\" -frames:v 1 -y " +
-                            shot.string() + "; wait'");
+                            " configs/graphs/walk_impedance.xml --viewer --quiet --duration 5 --summary " + summary.string() +
+                            " & sleep 2; for i in 1 2 3 4; do ffmpeg -v error -f x11grab -video_size 1024x768 -i \"$DISPLAY\" "
+                            "-frames:v 1 -y " + (dir / "shot").string() + "$i.png; sleep 0.5; done; wait'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string s = read_file(summary);
   EXPECT_THAT(s, HasSubstr("\"stop_reason\": null"));  // the duration ended it
-  EXPECT_GT(summary_number(s, "viewer_frames"), 30);      // ~28 a second
+  EXPECT_GT(summary_number(s, "viewer_frames"), 50);      // ~28 a second
   EXPECT_NEAR(summary_number(s, "realtime_factor"), 1.0, 0.05);  // paced to real time by default
-  const Image im = read_png(shot);
+  // The screenshot in which the robot's part of the window is brightest (an early one may show no
+  // window yet); every check below is on that one.
+  Image im;
+  double best = -1;
+  for (int i = 1; i <= 4; ++i) {
+    const fs::path shot = dir / ("shot" + std::to_string(i) + ".png");
+    ASSERT_TRUE(fs::exists(shot)) << shot;
+    Image one = read_png(shot);
+    const double b = bright_fraction(one, 440, 520, 150, 600);
+    if (b > best) best = b, im = std::move(one);
+  }
   ASSERT_EQ(im.width, 1024);
   EXPECT_GT(bright_fraction(im, 440, 520, 150, 600), 0.05);  // the robot, in the middle of the window
   EXPECT_LT(bright_fraction(im, 0, 120, 200, 600), 0.01);
