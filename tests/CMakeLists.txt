@@ -189,7 +189,9 @@ wbc_host_test(dds_tests SOURCES dds/test_dds.cpp LIBRARIES wbc_dds wbc_model LAB
   SERIAL Distributed.SpinningAndPinnedSameTrajectory)
 wbc_host_test(bullet_tests SOURCES wbc/test_bullet.cpp LIBRARIES wbc_model LABEL closed_loop_bullet)
 wbc_host_test(paper_table_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop)
-wbc_host_test(render_tests SOURCES render/test_render.cpp LABEL render)
+# The live viewer renders with llvmpipe on the CPU: beside two busy tests it drew one frame in a
+# 5 s run (measured with two spinning loops), so its tests run alone.
+wbc_host_test(render_tests SOURCES render/test_render.cpp LABEL render SERIAL Viewer.*)
 wbc_host_test(paper_table_bullet_tests SOURCES wbc/test_paper_table.cpp LABEL closed_loop_bullet)
 target_compile_definitions(paper_table_bullet_tests PRIVATE WBC_TEST_BULLET)
 wbc_host_test(steering_tests SOURCES wbc/test_steering.cpp LABEL closed_loop)
