@@ -15,7 +15,7 @@ wbc_add_plugin(task_set SOURCES task_set/task_set.cpp task_set/task_torque.cpp t
 add_library(wbc_lipm SHARED lipm_planner/preview_control.cpp lipm_planner/swing_trajectory.cpp
   lipm_planner/liftoff_reach.cpp)
 target_include_directories(wbc_lipm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lipm_planner)
-target_link_libraries(wbc_lipm PUBLIC Eigen3::Eigen)
+target_link_libraries(wbc_lipm PUBLIC Eigen3::Eigen PRIVATE wbc_footsteps)
 install(TARGETS wbc_lipm LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 wbc_add_plugin(lipm_planner SOURCES lipm_planner/lipm_planner.cpp lipm_planner/plugin.cpp
   LIBRARIES wbc_model wbc_lipm wbc_footsteps)

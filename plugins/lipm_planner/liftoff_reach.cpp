@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "straight_line.hpp"
+
 namespace wbc {
 
 double longest_liftoff_distance(const PreviewGains& g, const ZmpReference& zmp, const std::vector<LiftOff>& lifts) {
@@ -19,9 +21,14 @@ double longest_liftoff_distance(const PreviewGains& g, const ZmpReference& zmp, 
 
 StraightWalk straight_walk(double stride, double width, double step_time, double ds, double initial_ds, int steps, double dt) {
   StraightWalk w;
+  Footstep start[2];
+  start[0].pos = Eigen::Vector3d(0, width / 2, 0);
+  start[1].pos = Eigen::Vector3d(0, -width / 2, 0);
+  // One step more than walked: the straight line's last footstep closes the feet, and this walk goes on.
+  const std::vector<Footstep> plan = straight_line_footsteps(start, steps + 1, stride, 0, 0.0, step_time, ds);
   auto footstep = [&](int k) {  // footstep k (k < 0: the standing feet, −2 left, −1 right)
-    const int foot = (k + 2) % 2;
-    return Eigen::Vector2d(k < 0 ? 0.0 : (k + 1) * stride, foot == 0 ? width / 2 : -width / 2);
+    const Eigen::Vector3d& p = k < 0 ? start[k + 2].pos : plan[static_cast<size_t>(k)].pos;
+    return Eigen::Vector2d(p.x(), p.y());
   };
   const long n = std::lround((initial_ds + steps * step_time + 1.0) / dt);
   w.zmp.resize(static_cast<size_t>(n));

@@ -40,8 +40,8 @@ struct ZmpReference {
 double longest_liftoff_distance(const PreviewGains& g, const ZmpReference& zmp, const std::vector<LiftOff>& lifts);
 
 // A straight walk from standing at the origin, for a gait without footsteps (online commands):
-// feet `width` apart (the left at +width/2), the left stepping first, each footstep `stride` ahead
-// of the other foot's; the ZMP from the origin to the right sole over initial_ds, on the support
+// feet `width` apart (the left at +width/2), the left stepping first, footsteps as the straight
+// line puts them (footsteps/straight_line.hpp; no closing step); the ZMP from the origin to the right sole over initial_ds, on the support
 // sole in single support, moving linearly to the landed foot in double support, between the feet
 // after the last step. Ticks of dt.
 struct StraightWalk {
@@ -52,7 +52,7 @@ StraightWalk straight_walk(double stride, double width, double step_time, double
 
 struct ReachHeight {
   double z;      // the LIPM height chosen
-  double reach;  // the largest lift-off reach √(d² + z²) at the height it was chosen from
+  double reach;  // the plan's largest lift-off reach √(d² + z²) at the standing height
 };
 
 // The highest LIPM height, at most standing_z and at least standing_z − max_lowering, at which

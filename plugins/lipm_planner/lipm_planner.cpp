@@ -226,10 +226,6 @@ void LipmPlanner::make_plan(const RobotState& s) {
     start[k].yaw = yaw0_[k];
   }
   ground_z_ = 0.5 * (foot_pos_[0].z() + foot_pos_[1].z());
-  // A LIPM height other than the standing CoM's (planner.com_height, or lowered for reach): the CoM
-  // goes to it over the initial double support and walks there (a long stride needs it lower: the
-  // trailing leg's reach).
-  com_drop_ = com_height_ > 0 || reach_lowered_ ? (com0_.z() - ground_z_) - zc_ : 0.0;
   if (online_) {
     const Eigen::Vector3d mid = 0.5 * (foot_pos_[0] + foot_pos_[1]);
     const double yaw = yaw0_[1] + 0.5 * std::remainder(yaw0_[0] - yaw0_[1], 2 * M_PI);
@@ -276,10 +272,11 @@ void LipmPlanner::make_plan(const RobotState& s) {
   }
   if (!online_) publish_footsteps(0);  // online, replan_from did
   fill_zmp(0);
-  if (com_height_ <= 0 && max_com_reach_ > 0 && !online_) {
-    lower_for_reach();
-    if (reach_lowered_) com_drop_ = (com0_.z() - ground_z_) - zc_;
-  }
+  if (com_height_ <= 0 && max_com_reach_ > 0 && !online_) lower_for_reach();  // online: at configure
+  // A LIPM height other than the standing CoM's (planner.com_height, or lowered for reach): the CoM
+  // goes to it over the initial double support and walks there (a long stride needs it lower: the
+  // trailing leg's reach).
+  com_drop_ = com_height_ > 0 || reach_lowered_ ? (com0_.z() - ground_z_) - zc_ : 0.0;
   lipm_.x << com0_.x(), 0, 0;
   lipm_.y << com0_.y(), 0, 0;
   // Pre-roll: run the preview controller through `preview_time` of standing before t = 0, so it
@@ -541,8 +538,7 @@ void LipmPlanner::fill_zmp(size_t from) {
 }
 
 Eigen::Vector2d LipmPlanner::zmp_at(long i) const {
-  if (i < 0) return Eigen::Vector2d(com0_.x(), com0_.y());  // standing before the plan
-  return zmp_[std::min(i, static_cast<long>(filled_) - 1)];
+  return ZmpReference{zmp_, filled_, Eigen::Vector2d(com0_.x(), com0_.y())}(i);  // standing before the plan
 }
 
 // The LIPM state from the measured CoM (its acceleration so that the model's ZMP is the reference
