@@ -23,7 +23,7 @@ target_link_libraries(wbc_simbackend_mujoco PRIVATE wbc_mujoco_world)
 install(TARGETS wbc_plugin_simulator wbc_simbackend_mujoco LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # Bullet 3 in double precision (pkg-config bullet-float64).
-add_library(wbc_simbackend_bullet MODULE bullet/bullet_backend.cpp)
+add_library(wbc_simbackend_bullet MODULE bullet/bullet_backend.cpp bullet/contact_spring.cpp)
 set_target_properties(wbc_simbackend_bullet PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(wbc_simbackend_bullet PRIVATE wbc_model wbc_scene PkgConfig::BULLET)
 install(TARGETS wbc_simbackend_bullet LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

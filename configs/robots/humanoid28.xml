@@ -18,8 +18,13 @@
        applies it, sim_backends/mujoco/friction_reference.hpp; MuJoCo 2.2.2 has one solref per
        contact): TIMECONST s, DAMPRATIO. Half the soles' 12.5 ms: the normal stays soft (a low
        impact peak), the tangential give of a heel meeting a box at ~1 m/s is halved. -->
+  <!-- The Bullet backend's contact on the robot (MuJoCo ignores it): per contact point the spring
+       and damper that give an eighth of the robot's mass this time constant, critically damped
+       (sim_backends/bullet/contact_spring.hpp). 7.5 ms: at 5 ms a heel meeting a box struck with
+       several times the force the QP planned and rebounded; 6.25-8.75 ms all land softly. -->
   <custom>
     <numeric name="solreffriction" data="0.00625 1"/>
+    <numeric name="bullet_contact" data="0.0075 1"/>
   </custom>
 
   <default>

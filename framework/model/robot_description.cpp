@@ -30,6 +30,12 @@ int RobotDescription::joint_id(const std::string& name) const {
   return -1;
 }
 
+const NumericDesc* RobotDescription::numeric(const std::string& name) const {
+  for (const NumericDesc& n : numerics)
+    if (n.name == name) return &n;
+  return nullptr;
+}
+
 double RobotDescription::mass_above_ft_sensors() const {
   double below = 0;
   for (const auto& f : feet)
@@ -122,6 +128,11 @@ RobotDescription load_robot_description(const std::string& path) {
   r.nv = m->nv;
   r.timestep = m->opt.timestep;
   r.gravity = v3(m->opt.gravity);
+  for (int n = 0; n < m->nnumeric; ++n) {
+    const char* name = mj_id2name(m.get(), mjOBJ_NUMERIC, n);
+    const mjtNum* data = m->numeric_data + m->numeric_adr[n];
+    r.numerics.push_back({name ? name : "", std::vector<double>(data, data + m->numeric_size[n])});
+  }
   r.bodies.resize(m->nbody);
   for (int b = 0; b < m->nbody; ++b) {
     BodyDesc& d = r.bodies[b];

@@ -18,6 +18,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "contact_spring.hpp"
 #include "wbc/error.hpp"
 
 namespace wbc {
@@ -30,7 +31,6 @@ btQuaternion bt(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w(
 Eigen::Quaterniond eig(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
 constexpr int kRobotGroup = 2, kWorldGroup = 1;
-constexpr double kContactTimeConstant = 0.005;  // s, Bullet's own (see below)
 
 }  // namespace
 
@@ -163,6 +163,7 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
   }
 
   // Colliders: each body's colliding geoms in one compound shape in its link frame.
+  const ContactSpring spring = bullet_contact_spring(r);
   for (int b = 1; b < nb; ++b) {
     std::unique_ptr<btCompoundShape> compound;
     for (const GeomDesc& g : r.geoms) {
@@ -195,12 +196,8 @@ void BulletBackend::load(const RobotDescription& r, const Scene& scene, const Si
     // lets a loaded stance foot creep (4 mm over a flat walk's step, 12 mm after a box landing,
     // where MuJoCo's foot stays within 2 mm).
     col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
-    // Compliant contact: the stiffness and damping of a critically damped spring that gives an
-    // eighth of the robot's mass a 5 ms time constant. Not the MuJoCo soles' solref (12.5 ms on
-    // the foot's own constraint dynamics): the two contact models differ, and this value is the
-    // one Bullet's landings and margins were measured with (README, "The Bullet backend").
-    const double m = 0.125 * r.total_mass, tc = kContactTimeConstant;
-    col->setContactStiffnessAndDamping(m / (tc * tc), 2 * m / tc);
+    // Compliant contact: the robot file's (contact_spring.hpp).
+    col->setContactStiffnessAndDamping(spring.stiffness, spring.damping);
     world.addCollisionObject(col.get(), kRobotGroup, kWorldGroup);
     if (link_of(b) < 0) mb_->setBaseCollider(col.get());
     else mb_->getLink(link_of(b)).m_collider = col.get();

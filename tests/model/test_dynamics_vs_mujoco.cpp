@@ -86,6 +86,13 @@ TEST_F(DynamicsVsMujoco, DescriptionMatchesThePaper) {
   for (const auto& f : desc->feet)  // soles on the ground in the standing keyframe
     for (const auto& c : f.contacts)
       EXPECT_NEAR((d.x[f.body] + d.R[f.body] * c).z(), 0.0, 2e-4);
+  // The backends' settings the file declares as <custom><numeric>, by name, as written.
+  const NumericDesc* bullet = desc->numeric("bullet_contact");
+  ASSERT_NE(bullet, nullptr);
+  EXPECT_EQ(bullet->data, (std::vector<double>{0.0075, 1}));
+  ASSERT_NE(desc->numeric("solreffriction"), nullptr);
+  EXPECT_EQ(desc->numeric("solreffriction")->data, (std::vector<double>{0.00625, 1}));
+  EXPECT_EQ(desc->numeric("no_such_numeric"), nullptr);
 }
 
 TEST_F(DynamicsVsMujoco, RandomStates) {

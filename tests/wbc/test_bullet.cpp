@@ -1,5 +1,7 @@
 // The Bullet backend in closed loop, through the real host, against MuJoCo: standing with the
 // same foot forces, walking on flat ground, the paper's obstacle experiments; wbc_crossval.
+#include <map>
+
 #include "support/test_util.hpp"
 #include "support/walk_log.hpp"
 #include "wbc/model/robot_description.hpp"
@@ -61,6 +63,56 @@ TEST(Bullet, WalksOnFlatGroundWithImpedance) {
   ASSERT_EQ(b.r.exit_code, 0) << b.r.err;
   EXPECT_THAT(b.summary, HasSubstr("\"success\": true"));
   EXPECT_LT(summary_number(b.summary, "max_base_tilt_deg"), 5.0);
+}
+
+TEST(Bullet, TheRobotFilesContactSpringIsTheSolesGive) {
+  // The robot file's numeric bullet_contact (contact_spring.hpp): a spring per contact point that
+  // gives an eighth of the robot's mass the declared time constant, i.e. a stiffness ∝ 1/TIMECONST²,
+  // so standing on joint PD the soles sink ∝ TIMECONST². Declaring 5 ms is the same as none.
+  auto dir = temp_dir("bullet_contact");
+  const std::string robot = read_file(kRoot + "/configs/robots/humanoid28.xml");
+  const std::string declared = "<numeric name=\"bullet_contact\" data=\"0.0075 1\"/>";
+  const size_t at = robot.find(declared);
+  ASSERT_NE(at, std::string::npos);
+  auto variant = [&](const std::string& name, const std::string& decl) {
+    std::string text = robot;
+    text.replace(at, declared.size(), decl);
+    write_file(dir / (name + ".xml"), text);
+    return "--set sim.backend=bullet --duration 1.5 --set sim.robot=" + (dir / (name + ".xml")).string();
+  };
+  auto mean_base_z = [](const GraphRun& g) {
+    Columns c = read_csv((g.log / "sim.state.csv").string());
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < c["time"].size(); ++i)
+      if (c["time"][i] >= 0.5) sum += c["base_z"][i], ++n;
+    return sum / n;
+  };
+  std::map<std::string, double> z;
+  std::filesystem::path log_5ms;
+  for (const char* tc : {"0.005", "0.01", "0.015"}) {
+    GraphRun g = run("pd_hold.xml", std::string("spring_") + tc,
+                     variant(tc, std::string("<numeric name=\"bullet_contact\" data=\"") + tc + " 1\"/>"), true);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    z[tc] = mean_base_z(g);
+    if (z.size() == 1) log_5ms = g.log;
+  }
+  const double ratio = (z["0.005"] - z["0.015"]) / (z["0.005"] - z["0.01"]);
+  std::printf("base sinks %.2f mm (10 ms) and %.2f mm (15 ms) below the 5 ms stand: ratio %.2f (springs: 8/3)\n",
+              1000 * (z["0.005"] - z["0.01"]), 1000 * (z["0.005"] - z["0.015"]), ratio);
+  EXPECT_GT(z["0.005"] - z["0.01"], 2e-4);
+  EXPECT_NEAR(ratio, 8.0 / 3.0, 0.4);
+  GraphRun none = run("pd_hold.xml", "spring_none", variant("none", ""), true);
+  ASSERT_EQ(none.r.exit_code, 0) << none.r.err;
+  EXPECT_EQ(read_file(none.log / "sim.state.csv"), read_file(log_5ms / "sim.state.csv"));
+  // A declaration the backend cannot use: one line naming the robot file, nothing runs.
+  for (const std::string& bad : {std::string("0 1"), std::string("0.005 -1"), std::string("0.005 1 2")}) {
+    RunResult r = run_command("cd " + kRoot + " && " + kHost + " configs/graphs/pd_hold.xml --quiet " +
+                              variant("bad", "<numeric name=\"bullet_contact\" data=\"" + bad + "\"/>"));
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("bad.xml': numeric 'bullet_contact' needs ")) << bad;
+  }
 }
 
 // The paper's experiments in Bullet: tests/wbc/test_paper_table.cpp (paper_table_bullet_tests).

@@ -121,10 +121,9 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
     ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
     EXPECT_TRUE(succeeded(g)) << h;
     EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), kPeakLimit) << h;
-#ifndef WBC_TEST_BULLET
-    // Bullet's heel rebounds for 3 ms on the 4 and 5 cm boxes (README "The paper's table").
+    // Bullet's heel rebounded for 3 ms on the 4-5 cm boxes with its contact at 5 ms (the robot
+    // file's bullet_contact; README "The Bullet backend").
     EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << h;
-#endif
     // Slip within the target (5 mm): Bullet's friction anchors hold the foot; in MuJoCo the soles'
     // friction settles with its own time constant (the robot file's solreffriction; at the
     // normal's 12.5 ms the heel crept 5.4-8 mm on the 3-5 cm boxes, README "The paper's table").

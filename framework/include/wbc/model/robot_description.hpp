@@ -71,6 +71,12 @@ struct FootDesc {
   std::vector<Eigen::Vector3d> contacts;  // sole corner points, foot body frame
 };
 
+// A `<custom><numeric name=... data=.../>` of the robot file: settings a backend reads by name.
+struct NumericDesc {
+  std::string name;
+  std::vector<double> data;
+};
+
 struct RobotDescription {
   std::string file;
   std::vector<BodyDesc> bodies;  // [0] is the world
@@ -83,7 +89,9 @@ struct RobotDescription {
   Eigen::Vector3d gravity{0, 0, -9.81};
   int nq = 0, nv = 0;
   double total_mass = 0;
+  std::vector<NumericDesc> numerics;
 
+  const NumericDesc* numeric(const std::string& name) const;  // null if the file declares none
   int body_id(const std::string& name) const;  // -1 if none
   int site_id(const std::string& name) const;
   int joint_id(const std::string& name) const;
