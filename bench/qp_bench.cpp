@@ -125,6 +125,7 @@ struct WalkingQps {
     qps = wbc::read_qp_records(file);
     std::filesystem::remove(file);
     wbc::GoldfarbIdnani s;
+    s.crash_start = false;  // hard: the equality-constrained optimum violates an inequality
     s.resize(qps[0].problem.n(), qps[0].problem.b.size(), qps[0].problem.d.size());
     Eigen::VectorXd x(qps[0].problem.n());
     for (const auto& q : qps) {
@@ -143,12 +144,13 @@ Tail tail(std::vector<double> v) {
   return {v[v.size() / 2], v[std::min(v.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(v.size())))], v.back()};
 }
 
-enum class Config { PureGi, Cold, Warm, WarmBlock };
+enum class Config { PureGi, Cold, Warm, WarmBlock, ColdNoCrash, WarmBlockNoCrash };
 
 wbc::GoldfarbIdnani make_solver(const WalkingQps& w, Config c) {
   wbc::GoldfarbIdnani s;
   s.use_fast_path = c != Config::PureGi;
-  s.warm_block = c == Config::WarmBlock;
+  s.warm_block = c == Config::WarmBlock || c == Config::WarmBlockNoCrash;
+  s.crash_start = c != Config::ColdNoCrash && c != Config::WarmBlockNoCrash;
   const auto& p0 = w.qps[0].problem;
   s.resize(p0.n(), p0.b.size(), p0.d.size());
   return s;
@@ -156,11 +158,12 @@ wbc::GoldfarbIdnani make_solver(const WalkingQps& w, Config c) {
 
 // Per-QP median time (µs) over `passes` in recorded order for the config and, interleaved QP by
 // QP (the same moments of the machine), for pure Goldfarb–Idnani (us[0]) and the warm start that
-// only tries the last active set first (us[1], qp.warm_block=false: the controller's before the
-// block warm start); the config's in us[2]; per-QP iterations likewise.
+// only tries the last active set first (us[1], qp.warm_block=false and qp.crash_start=false: the
+// controller's before the block warm start); the config's in us[2]; per-QP iterations likewise.
 void time_qps(const WalkingQps& w, Config c, int passes, std::vector<double> us[3], std::vector<double> iters[3]) {
   wbc::GoldfarbIdnani s[3] = {make_solver(w, Config::PureGi), make_solver(w, Config::Warm), make_solver(w, c)};
-  const bool warm[3] = {false, true, c == Config::Warm || c == Config::WarmBlock};
+  s[1].crash_start = false;  // the baseline as it was: the last set tried first, nothing else
+  const bool warm[3] = {false, true, c == Config::Warm || c == Config::WarmBlock || c == Config::WarmBlockNoCrash};
   Eigen::VectorXd x(w.qps[0].problem.n());
   std::vector<std::vector<double>> t[3];
   for (int j = 0; j < 3; ++j) {
@@ -219,15 +222,18 @@ void BM_WalkingQpTail(benchmark::State& state) {
   state.counters["vs_tried_first_hard_iterations"] =
       tail(pick(iters[2], true)).median / std::max(1.0, tail(pick(iters[1], true)).median);
   state.SetLabel(std::string(walk == 1 ? "walk_uneven: " : "") +
-                 (c == Config::PureGi ? "pure Goldfarb-Idnani"
-                  : c == Config::Cold ? "cold, fast path"
-                  : c == Config::Warm ? "warm, the last set tried first (qp.warm_block=false)"
-                                      : "warm as a block (the controller's default)"));
+                 (c == Config::PureGi        ? "pure Goldfarb-Idnani"
+                  : c == Config::Cold        ? "cold, fast path and crash start"
+                  : c == Config::ColdNoCrash ? "cold, fast path (qp.crash_start=false)"
+                  : c == Config::Warm        ? "warm, the last set tried first (qp.warm_block=false)"
+                  : c == Config::WarmBlock   ? "warm as a block, crash start (the controller's default)"
+                                             : "warm as a block (qp.crash_start=false)"));
 }
 BENCHMARK(BM_WalkingQpTail)
     ->ArgNames({"config", "walk"})
-    ->ArgsProduct({{0, 1, 2, 3}, {0}})
+    ->ArgsProduct({{0, 1, 4, 2, 3, 5}, {0}})
     ->Args({3, 1})
+    ->Args({5, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -51,6 +51,8 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   warm_full_.clear();
   warm_full_.reserve(mi_);
   last_hard_ = false;
+  crash_starts_ = crash_failures_ = 0;
+  crash_block_ = false;
   active_.assign(n + 1, 0);
   is_active_.assign(mi_, 0);
   excluded_.assign(mi_, 0);
@@ -364,14 +366,16 @@ int GoldfarbIdnani::most_violated(const View& p, bool split) {
 
 // The guessed set (guess_ as columns, fixed_ as fixed variables) solved from the unconstrained
 // optimum x; true when the KKT conditions hold (xr_ then holds the solution, res_ the columns'
-// multipliers, fixed_mu_ the fixed bounds'). Repairs the set up to kGuessRepairs times.
-bool GoldfarbIdnani::solve_on_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke) {
-  const bool ok = guess_loop(p, llt, x, ke);
+// multipliers, fixed_mu_ the fixed bounds'). Repairs the set up to `repairs` times.
+bool GoldfarbIdnani::solve_on_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke,
+                                    int repairs) {
+  const bool ok = guess_loop(p, llt, x, ke, repairs);
   for (const int c : guess_) in_guess_[c] = 0;
   return ok;
 }
 
-bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke) {
+bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke,
+                                int repairs) {
   const int nd = dense_;
   auto x0 = x0f_.head(n_);
   for (const int c : guess_) in_guess_[c] = 1;
@@ -385,6 +389,7 @@ bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<
     for (const int c : fixed_) {
       const int i = bound_var(c);
       if (is_fixed_[i]) return false;  // both bounds of one variable: not an active set
+      if (!(p.lb[i] <= p.ub[i])) return false;  // crossed bounds: no point to fix it at (the dual method reports it)
       is_fixed_[i] = 1;
       x0[i] = c < mineq_ + n_ ? p.lb[i] : p.ub[i];
     }
@@ -449,7 +454,7 @@ bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<
     bool release = false;
     for (int f = 0; f < nf; ++f) release = release || fixed_mu_[f] < 0.0;
     if (drop >= 0 || release) {
-      if (rep >= kGuessRepairs) return false;
+      if (rep >= repairs) return false;
       if (drop >= 0) {
         in_guess_[guess_[drop]] = 0;
         guess_.erase(guess_.begin() + drop);
@@ -464,7 +469,7 @@ bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<
     // violated of the other constraints added as a column.
     int add = most_violated(p, true);
     if (add < 0 && add_fixed_.empty()) return true;  // primal and dual feasible: optimal
-    if (rep >= kGuessRepairs) return false;
+    if (rep >= repairs) return false;
     if (k + nf + static_cast<int>(add_fixed_.size()) + (add >= 0) > n_) {
       // More than the free variables can hold: only the most violated one.
       double worst = add >= 0 ? slack(p, add, xr_.head(n_)) : 0.0;
@@ -489,8 +494,47 @@ bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<
   }
 }
 
+// A crash start: every inequality that the equalities' optimum violates taken as active (its
+// bounds on the diagonal block's variables fixed, the rest as columns) and repaired up to
+// kCrashRepairs times — for a solve without a previous active set (the first tick, a relaxed
+// retry, warm start off). The repairs end on a KKT point (the solution), or the repaired set is
+// the dual method's starting block (crash_block_).
+bool GoldfarbIdnani::crash_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke) {
+  guess_.clear();
+  fixed_.clear();
+  std::fill(is_fixed_.begin(), is_fixed_.begin() + n_, 0);
+  if (!solve_set(p, x, ke, ke, false)) return false;
+  const auto xe = xr_.head(n_);
+  auto cx = ineq_.head(mineq_);
+  cx.noalias() = p.C * xe;
+  auto violated = [](double s, double rhs) { return s < -1e-12 * (1.0 + std::fabs(rhs)); };
+  for (int c = 0; c < mineq_; ++c)
+    if (std::isfinite(p.d[c]) && violated(cx[c] - p.d[c], p.d[c])) guess_.push_back(c);
+  for (int i = 0; i < n_; ++i) {
+    int c = -1;
+    if (std::isfinite(p.lb[i]) && violated(xe[i] - p.lb[i], p.lb[i])) c = mineq_ + i;
+    else if (std::isfinite(p.ub[i]) && violated(p.ub[i] - xe[i], p.ub[i])) c = mineq_ + n_ + i;
+    if (c < 0) continue;
+    if (i >= dense_) fixed_.push_back(c);
+    else guess_.push_back(c);
+  }
+  if (guess_.empty() && fixed_.empty()) return false;
+  const bool ok = solve_on_guess(p, llt, x, ke, kCrashRepairs);
+  ++crash_starts_;
+  if (!ok) {
+    // The repaired guess enters the dual method's factorisation at once (add_warm_block), so the
+    // repairs are not lost: cold walking QPs' p99 1.5 → 1.1 × pure Goldfarb–Idnani's.
+    ++crash_failures_;
+    warm_.clear();
+    for (const int c : guess_) warm_.push_back(c);
+    for (const int c : fixed_) warm_.push_back(c);
+    crash_block_ = true;
+  }
+  return ok;
+}
+
 bool GoldfarbIdnani::solve_equalities_only(const View& p, const Llt& llt, Eigen::Ref<Eigen::VectorXd> x,
-                                           bool with_warm) {
+                                           bool with_warm, bool cold) {
   eq_rows_.clear();
   if (meq_ > 0) {
     auto rowmax = res_.head(meq_);
@@ -519,14 +563,20 @@ bool GoldfarbIdnani::solve_equalities_only(const View& p, const Llt& llt, Eigen:
     // The previous active inequalities taken as equalities too, bounds on the diagonal block's
     // variables (the contact forces' β ≥ 0) as fixed variables (solve_on_guess); else the dual
     // method takes over.
-    if (!with_warm) return false;
-    for (const int c : warm_) {
-      if (c >= mi_ || !finite_rhs(p, c)) continue;
-      if (bound_var(c) >= dense_) fixed_.push_back(c);
-      else guess_.push_back(c);
+    // Without a previous set to go by, the crash start's guess (a failed warm guess is left to
+    // the dual method with that set: where the set churns a second guess cost more than it saved).
+    bool ok = false;
+    if (with_warm && !warm_.empty()) {
+      for (const int c : warm_) {
+        if (c >= mi_ || !finite_rhs(p, c)) continue;
+        if (bound_var(c) >= dense_) fixed_.push_back(c);
+        else guess_.push_back(c);
+      }
+      ok = (!guess_.empty() || !fixed_.empty()) && solve_on_guess(p, llt, x, ke, kGuessRepairs);
+    } else if (cold && crash_start) {
+      ok = crash_guess(p, llt, x, ke);
     }
-    if (guess_.empty() && fixed_.empty()) return false;
-    if (!solve_on_guess(p, llt, x, ke)) return false;
+    if (!ok) return false;
   }
   const int k = ke + static_cast<int>(guess_.size());
   x = xr_.head(n_);
@@ -790,13 +840,14 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   // solution (all inequality multipliers zero satisfy the KKT conditions); standing and most
   // walking ticks end here.
   fast_ = false;
+  crash_block_ = false;
   // The block warm start's set is kept by variable (warm_full_): mapped to this view, it survives
   // a change of the fixed variables.
   if (warm_block) {
     if (warm) load_warm();
     else warm_.clear();
   }
-  if (use_fast_path && solve_equalities_only(p, llt, x, warm && warm_block)) {
+  if (use_fast_path && solve_equalities_only(p, llt, x, warm && warm_block, !warm || warm_.empty())) {
     x_out = x;
     return QpStatus::Optimal;
   }
@@ -839,11 +890,12 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   };
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;
-  if (!warm || (!warm_block && warm_n_ != n_)) warm_set.clear();
-  if (warm_block && !warm_set.empty()) {
+  if (!crash_block_ && (!warm || (!warm_block && warm_n_ != n_))) warm_set.clear();
+  if ((warm_block || crash_block_) && !warm_set.empty()) {
     add_warm_block(p, x);
     warm_next = warm_set.size();  // taken, or left to the dual method's own choice
   }
+  crash_block_ = false;
 
   while (true) {
     if (iterations_ > max_iterations) return QpStatus::IterationLimit;

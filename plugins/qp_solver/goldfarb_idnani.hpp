@@ -40,6 +40,12 @@ class GoldfarbIdnani : public DenseQpSolver {
   // a wrong guess repaired a few times — and, failing that, enters the dual method's
   // factorisation at once. Off: its constraints are only tried first by the dual method.
   bool warm_block = false;
+  // A crash start (qp.crash_start): a solve with no previous active set (the first, a relaxed
+  // retry, warm start off) guesses as active every inequality the equalities' optimum violates and
+  // repairs that set (crash_guess); failing that, the dual method starts from the repaired set.
+  bool crash_start = true;
+  long long crash_starts() const { return crash_starts_; }    // crash guesses tried
+  long long crash_failures() const { return crash_failures_; }  // of those, left to the dual method
 
  private:
   // The problem the core works on: the caller's, or the free variables' when some are fixed.
@@ -63,8 +69,9 @@ class GoldfarbIdnani : public DenseQpSolver {
   void to_y(const View& p, const Llt& llt, int j0, int j1);
   bool solve_set(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x0, int ke, int k, bool refine);
   int most_violated(const View& p, bool split);
-  bool solve_on_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke);
-  bool guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke);
+  bool solve_on_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke, int repairs);
+  bool guess_loop(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke, int repairs);
+  bool crash_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke);
   // The variable a bound constraint k is on (−1: a row of C).
   int bound_var(int k) const { return k < mineq_ ? -1 : k < mineq_ + n_ ? k - mineq_ : k - mineq_ - n_; }
   // Constraint k of a view with `from` variables in one with `to`: rows of C keep their index, a
@@ -79,10 +86,12 @@ class GoldfarbIdnani : public DenseQpSolver {
   void store_warm_full();
   void load_warm();
   static constexpr int kGuessRepairs = 4;  // changes to a wrong guessed set before the dual method
+  static constexpr int kCrashRepairs = 8;  // to a crash guess (with 4, 2 of a walk's 12 were left to the dual method)
   bool add_constraint();
   // The equality-constrained optimum by a Schur complement on H's factor; true (and x set) when
   // it satisfies every inequality.
-  bool solve_equalities_only(const View& p, const Llt& llt, Eigen::Ref<Eigen::VectorXd> x, bool with_warm);
+  // cold: the solve has no previous set at all (warm start off, or none yet): the crash start's case.
+  bool solve_equalities_only(const View& p, const Llt& llt, Eigen::Ref<Eigen::VectorXd> x, bool with_warm, bool cold);
   // All equalities at once: QR of Jᵀ Aᵀ by Householder reflections (J follows); false when they
   // are rank deficient, and the caller falls back to adding them one by one.
   bool add_equalities_block(const View& p, Eigen::Ref<Eigen::VectorXd> x);
@@ -113,6 +122,8 @@ class GoldfarbIdnani : public DenseQpSolver {
   Eigen::MatrixXd Sd_;      // the equalities' S without the diagonal block's part
   std::vector<int> warm_full_;  // warm_ in the full problem's numbering (warm_block)
   bool last_hard_ = false;      // the last solve ended with active inequalities
+  long long crash_starts_ = 0, crash_failures_ = 0;
+  bool crash_block_ = false;  // a failed crash guess is the dual method's starting block (warm_)
   std::vector<int> active_;       // active set, in order; equality i is -1 - i
   std::vector<char> is_active_, excluded_;
   std::vector<int> warm_;         // the previous optimal active set (inequalities)

@@ -25,6 +25,9 @@ void QpSolver::declare(Interface& io) {
       .doc("warm start as a block: the last active set guessed by the fast path (the contact forces' bounds as "
            "fixed variables, a wrong guess repaired), else the dual method's start; false: its constraints are only "
            "tried first by the dual method");
+  io.param("crash_start", crash_start_, true)
+      .doc("with no usable warm set (the first tick, a relaxed retry) or a failed warm guess: guess as active the "
+           "inequalities the equality-constrained optimum violates, repaired a few times, before the dual method");
   io.param("relax", relax_, true)
       .doc("a problem with no solution whose producer marked rows soft (a landing's damping and force bounds) is "
            "solved again with those rows softened, then without its soft bounds (joint-limit bounds), counted as relaxed; "
@@ -38,6 +41,7 @@ void QpSolver::configure() {
   solver_.max_iterations = max_iterations_;
   solver_.use_fast_path = fast_path_;
   solver_.warm_block = warm_block_;
+  solver_.crash_start = crash_start_;
   solution_->x.setZero(p.n());
   relaxed_problem_ = p;  // sized once: the relaxed retry copies into it without allocating
   // A problem of the same size whose solve runs the dual method through every variable's bound
@@ -62,6 +66,10 @@ void QpSolver::configure() {
 void QpSolver::start() {
   // Before the loop, a solve that brings the solver's code and workspace into the caches; then
   // the solver is reset, so the first tick's solve is the one it would have been.
+  solution_->x.setZero();
+  solver_.crash_start = false;  // the dual method's code ...
+  solver_.solve(warmup_, solution_->x, false);
+  solver_.crash_start = crash_start_;  // ... and the crash start's
   solution_->x.setZero();
   solver_.solve(warmup_, solution_->x, false);
   solver_.resize(warmup_.n(), static_cast<int>(warmup_.b.size()), static_cast<int>(warmup_.d.size()));
@@ -152,6 +160,8 @@ void QpSolver::summarize(Summary& s) const {
                    ", \"iterations_median\": " + Summary::number(std::round(iterations_.quantile_us(0.5))) +
                    ", \"relaxed\": " + std::to_string(relaxed_) + ", \"relaxed_fully\": " + std::to_string(relaxed_fully_) +
                    ", \"relaxed_bounds\": " + std::to_string(relaxed_bounds_) +
+                   ", \"crash_starts\": " + std::to_string(solver_.crash_starts()) +
+                   ", \"crash_starts_failed\": " + std::to_string(solver_.crash_failures()) +
                    ", \"warm_start\": " + (warm_start_ ? "true" : "false");
   if (first_relaxed_step_ >= 0) qp += ", \"first_relaxed_step\": " + std::to_string(first_relaxed_step_);
   if (first_failure_step_ >= 0)

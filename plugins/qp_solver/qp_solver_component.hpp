@@ -29,7 +29,7 @@ class QpSolver : public Component {
   Output<QpSolution> solution_;
   QpStatus solve_relaxed(const QpProblem& p, QpSolution& s, int& iterations);
 
-  bool warm_start_ = true, fast_path_ = true, warm_block_ = true, relax_ = true;
+  bool warm_start_ = true, fast_path_ = true, warm_block_ = true, crash_start_ = true, relax_ = true;
   int max_iterations_ = 500;
   std::string record_;
   GoldfarbIdnani solver_;

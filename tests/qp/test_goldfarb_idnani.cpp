@@ -113,6 +113,7 @@ TEST(GoldfarbIdnani, ThousandRandomFeasibleQps) {
   GoldfarbIdnani s;
   double worst[4] = {0, 0, 0, 0};
   int total_active = 0;
+  long long crashes = 0, crash_failures = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const int n = r.i(10, 80);
     const int meq = r.i(0, n / 3);
@@ -121,6 +122,8 @@ TEST(GoldfarbIdnani, ThousandRandomFeasibleQps) {
     s.resize(n, meq, mineq);
     Eigen::VectorXd x(n);
     ASSERT_EQ(s.solve(p, x, false), QpStatus::Optimal) << "trial " << trial;
+    crashes += s.crash_starts();  // cold: the crash start's guess first (resize() resets the count)
+    crash_failures += s.crash_failures();
     Kkt k = kkt(p, s, x);
     worst[0] = std::max(worst[0], k.stationarity);
     worst[1] = std::max(worst[1], k.primal);
@@ -134,8 +137,14 @@ TEST(GoldfarbIdnani, ThousandRandomFeasibleQps) {
   EXPECT_LT(worst[2], 1e-9) << "complementarity";
   EXPECT_LT(worst[3], 1e-12) << "dual feasibility";
   EXPECT_GT(total_active, 5000);  // the inequalities do bind: the test exercises the active set
-  std::printf("worst: stationarity %.2g, primal %.2g, complementarity %.2g; %d active inequalities\n",
-              worst[0], worst[1], worst[2], total_active);
+  // Both ends of the crash start: solved on its repaired guess, and left to the dual method.
+  // (91 and 884 of 975: random QPs are far from their equality optimum; walking QPs are not,
+  // WarmBlockOnRecordedWalkingQps.)
+  EXPECT_GT(crashes - crash_failures, 50);
+  EXPECT_GT(crash_failures, 50);
+  std::printf("worst: stationarity %.2g, primal %.2g, complementarity %.2g; %d active inequalities; crash starts %lld "
+              "(%lld left to the dual method)\n",
+              worst[0], worst[1], worst[2], total_active, crashes, crash_failures);
 }
 
 TEST(GoldfarbIdnani, FastPathGivesTheSameSolution) {
@@ -338,6 +347,7 @@ TEST(GoldfarbIdnani, WarmStartSameSolutionFewerIterations) {
     const int n = r.i(20, 60);
     QpProblem p = random_qp(r, n, n / 5, n);
     GoldfarbIdnani warm, cold;
+    warm.crash_start = cold.crash_start = false;  // the dual method's own iterations, warm vs cold
     warm.resize(n, n / 5, n);
     cold.resize(n, n / 5, n);
     Eigen::VectorXd xw(n), xc(n);
@@ -406,27 +416,41 @@ TEST(GoldfarbIdnani, WarmBlockOnRecordedWalkingQps) {
   std::filesystem::remove(file);
   ASSERT_EQ(qps.size(), 2600u);
   const QpProblem& p0 = qps[0].problem;
-  GoldfarbIdnani block, pure, eq;
+  GoldfarbIdnani block, pure, eq, crash;
   block.warm_block = true;
   pure.use_fast_path = false;
-  for (GoldfarbIdnani* s : {&block, &pure, &eq}) s->resize(p0.n(), p0.b.size(), p0.d.size());
-  Eigen::VectorXd xb(p0.n()), xp(p0.n()), xe(p0.n());
-  int hard = 0, guessed = 0;
-  double worst = 0;
+  eq.crash_start = false;  // hard: the equality optimum itself violates an inequality
+  for (GoldfarbIdnani* s : {&block, &pure, &eq, &crash}) s->resize(p0.n(), p0.b.size(), p0.d.size());
+  Eigen::VectorXd xb(p0.n()), xp(p0.n()), xe(p0.n()), xc(p0.n());
+  int hard = 0, guessed = 0, crashed = 0;
+  long long iterations_cold = 0, iterations_crash = 0;
+  double worst = 0, worst_crash = 0;
   for (size_t k = 0; k < qps.size(); ++k) {
     ASSERT_EQ(block.solve(qps[k].problem, xb, true), QpStatus::Optimal) << k;
     ASSERT_EQ(pure.solve(qps[k].problem, xp, false), QpStatus::Optimal) << k;
     eq.solve(qps[k].problem, xe, false);
+    // Cold (no warm set): the crash start's guess, the violated inequalities, repaired.
+    ASSERT_EQ(crash.solve(qps[k].problem, xc, false), QpStatus::Optimal) << k;
     worst = std::max(worst, (xb - xp).cwiseAbs().maxCoeff() / (1.0 + xp.cwiseAbs().maxCoeff()));
+    worst_crash = std::max(worst_crash, (xc - xp).cwiseAbs().maxCoeff() / (1.0 + xp.cwiseAbs().maxCoeff()));
     if (!eq.fast_path()) {
       ++hard;
       guessed += block.fast_path();
+      crashed += crash.fast_path();
+      iterations_cold += eq.iterations();
+      iterations_crash += crash.iterations();
     }
   }
   std::printf("recorded QPs: %zu, hard %d, solved on the guessed active set %d; largest difference %.2g\n", qps.size(), hard,
               guessed, worst);
+  std::printf("cold: the crash start solves %d of the hard ones on its guess (dual iterations %lld -> %lld); largest "
+              "difference %.2g\n",
+              crashed, iterations_cold, iterations_crash, worst_crash);
   EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_crash, 1e-9);
   EXPECT_GT(hard, 500);
+  EXPECT_GT(crashed, hard * 9 / 10);
+  EXPECT_LT(iterations_crash * 5, iterations_cold);  // 3,677 against 34,153
   // With the contact forces' bounds fixed instead of added as columns and a wrong guess repaired
   // in place, nearly all of them (1,600 of 1,613; 1,359 when the bounds were columns and a wrong
   // guess went straight to the dual method).
