@@ -13,6 +13,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <optional>
 #include <thread>
 #include <tuple>
 
@@ -906,10 +907,16 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
   // Here a controller written against the raw link answers every state and reads the control
   // topic: the simulator's announcements carry the step it holds back (a tool's carry none).
   Pair p{temp_dir("dds_pause_announced")};
-  p.sim = start_sim(p.dir, 87, "--duration 60");
+  p.sim = start_sim(p.dir, 87, "--duration 60 --set dds.wait_s=90");
   DdsSettings s;
   s.domain = 87;
-  DdsLink link(s, Side::Controller);
+  // In full-suite runs (2 of 3 on 2026-12-25, never alone, nor beside two spinning loops or the
+  // other DDS tests) this raw link took the simulator's states while its command writer never
+  // matched the simulator's reader within 30 s: a join that is half done. Not understood; the
+  // join is not what this test is about, so a link whose writer has not matched within 10 s of
+  // the first state is made anew (at most twice), and how often is printed.
+  std::optional<DdsLink> link(std::in_place, s, Side::Controller);
+  int rejoins = 0;
   msg::RobotState st;
   msg::SimControl ctl;
   msg::JointCommand c;
@@ -947,20 +954,25 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
   const auto until = [&](int want, unsigned long long& step) {
     const auto t0 = std::chrono::steady_clock::now();
     while (std::chrono::steady_clock::now() - t0 < 40s) {
-      while (link.take(ctl, 0ns))
+      while (link->take(ctl, 0ns))
         if (ctl.command() == want && ctl.step() > 0) {
           step = ctl.step();
           return true;
         }
       if (tool_done && tool_exit != 0 && tool_runs < 3) simctl(tool_what);
-      if (!link.take(st, 20ms)) continue;
+      if (!link->take(st, 20ms)) continue;
       const long long k = static_cast<long long>(st.step());
       if (k <= last) continue;
-      if (last < 0 && !link.wait_for_peers(1, 30s)) return false;
+      if (last < 0 && !link->wait_for_peers(1, 10s)) {
+        if (++rejoins > 2) return false;
+        link.reset();
+        link.emplace(s, Side::Controller);
+        continue;
+      }
       last = k;
       c.step(st.step());
       c.tau(std::vector<double>(st.q().size(), 0.0));
-      link.write(c);
+      link->write(c);
       if (k == 100 && !tool.joinable()) simctl("pause");
       // At about real time: the tool takes its time to discover both peers on a loaded machine,
       // and the run must still be going when its pause comes.
@@ -969,7 +981,9 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
     return false;
   };
   unsigned long long paused = 0, resumed = 0;
-  ASSERT_TRUE(until(msg::SIM_PAUSE, paused)) << "wbc_simctl pause (" << tool_runs << " runs): " << tool_said() << p.sim_log();
+  ASSERT_TRUE(until(msg::SIM_PAUSE, paused)) << "wbc_simctl pause (" << tool_runs << " runs, " << rejoins
+                                             << " rejoins): " << tool_said() << p.sim_log();
+  std::printf("joined after %d rejoins of the raw link\n", rejoins);
   EXPECT_EQ(paused, static_cast<unsigned long long>(last) + 1) << "it holds back the state after the last one sent";
   EXPECT_THAT(ctl.reason(), HasSubstr("paused by a tool"));
   tool.join();
@@ -978,7 +992,7 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
   ASSERT_TRUE(until(msg::SIM_RESUME, resumed)) << "wbc_simctl resume (" << tool_runs << " runs): " << tool_said() << p.sim_log();
   EXPECT_EQ(resumed, paused);
   tool.join();
-  say_goodbye(link);
+  say_goodbye(*link);
   p.sim->kill(SIGINT);
   EXPECT_EQ(p.sim->wait(10s), 0) << p.sim_log();
   EXPECT_THAT(p.sim_log(), HasSubstr("[dds] resumed at t="));
