@@ -346,7 +346,7 @@ int GoldfarbIdnani::most_violated(const View& p, bool split) {
   int worst = -1;
   double most = 0.0;
   auto consider = [&](int k, double s, double rhs) {
-    if (!(s < -1e-12 * (1.0 + std::fabs(rhs)))) return;
+    if (!(s < -violation_tolerance(rhs))) return;
     if (split && bound_var(k) >= dense_) {
       add_fixed_.push_back(k);
     } else if (s < most) {
@@ -498,22 +498,19 @@ bool GoldfarbIdnani::guess_loop(const View& p, const Llt& llt, const Eigen::Ref<
 // bounds on the diagonal block's variables fixed, the rest as columns) and repaired up to
 // kCrashRepairs times — for a solve without a previous active set (the first tick, a relaxed
 // retry, warm start off). The repairs end on a KKT point (the solution), or the repaired set is
-// the dual method's starting block (crash_block_).
+// the dual method's starting block (crash_block_). Called after the equalities' solve and
+// most_violated(): xr_ is their optimum, ineq_ its C x, guess_ and fixed_ empty. (An infinite
+// right-hand side is never violated: its tolerance is infinite.)
 bool GoldfarbIdnani::crash_guess(const View& p, const Llt& llt, const Eigen::Ref<const Eigen::VectorXd>& x, int ke) {
-  guess_.clear();
-  fixed_.clear();
-  std::fill(is_fixed_.begin(), is_fixed_.begin() + n_, 0);
-  if (!solve_set(p, x, ke, ke, false)) return false;
   const auto xe = xr_.head(n_);
-  auto cx = ineq_.head(mineq_);
-  cx.noalias() = p.C * xe;
-  auto violated = [](double s, double rhs) { return s < -1e-12 * (1.0 + std::fabs(rhs)); };
+  const auto cx = ineq_.head(mineq_);
+  auto violated = [](double s, double rhs) { return s < -violation_tolerance(rhs); };
   for (int c = 0; c < mineq_; ++c)
-    if (std::isfinite(p.d[c]) && violated(cx[c] - p.d[c], p.d[c])) guess_.push_back(c);
+    if (violated(cx[c] - p.d[c], p.d[c])) guess_.push_back(c);
   for (int i = 0; i < n_; ++i) {
     int c = -1;
-    if (std::isfinite(p.lb[i]) && violated(xe[i] - p.lb[i], p.lb[i])) c = mineq_ + i;
-    else if (std::isfinite(p.ub[i]) && violated(p.ub[i] - xe[i], p.ub[i])) c = mineq_ + n_ + i;
+    if (violated(xe[i] - p.lb[i], p.lb[i])) c = mineq_ + i;
+    else if (violated(p.ub[i] - xe[i], p.ub[i])) c = mineq_ + n_ + i;
     if (c < 0) continue;
     if (i >= dense_) fixed_.push_back(c);
     else guess_.push_back(c);
@@ -561,10 +558,9 @@ bool GoldfarbIdnani::solve_equalities_only(const View& p, const Llt& llt, Eigen:
   }
   if (!equalities_only) {
     // The previous active inequalities taken as equalities too, bounds on the diagonal block's
-    // variables (the contact forces' β ≥ 0) as fixed variables (solve_on_guess); else the dual
-    // method takes over.
-    // Without a previous set to go by, the crash start's guess (a failed warm guess is left to
-    // the dual method with that set: where the set churns a second guess cost more than it saved).
+    // variables (the contact forces' β ≥ 0) as fixed variables (solve_on_guess); without a
+    // previous set, the crash start's guess. Failing that the dual method takes over (a failed warm
+    // guess gets no crash guess: where the set churns a second guess cost more than it saved).
     bool ok = false;
     if (with_warm && !warm_.empty()) {
       for (const int c : warm_) {
@@ -882,8 +878,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   }
 
   auto violation_tol = [&](int k) {
-    const double rhs = k < mineq_ ? p.d[k] : k < mineq_ + n_ ? p.lb[k - mineq_] : p.ub[k - mineq_ - n_];
-    return 1e-12 * (1.0 + std::fabs(rhs));
+    return violation_tolerance(k < mineq_ ? p.d[k] : k < mineq_ + n_ ? p.lb[k - mineq_] : p.ub[k - mineq_ - n_]);
   };
   auto considered = [&](int k) {
     return !is_active_[k] && !excluded_[k] && finite_rhs(p, k);

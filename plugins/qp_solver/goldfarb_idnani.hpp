@@ -11,6 +11,7 @@
 
 #include <Eigen/Cholesky>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "dense_qp_solver.hpp"
@@ -63,6 +64,8 @@ class GoldfarbIdnani : public DenseQpSolver {
   double normal_dot(const View& p, int k, const V& v) const;
   void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
   bool finite_rhs(const View& p, int k) const;  // a bound at ±inf is no constraint
+  // How far below 0 a slack must be for the constraint to count as violated.
+  static double violation_tolerance(double rhs) { return 1e-12 * (1.0 + std::fabs(rhs)); }
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
   using Llt = Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>>;
   // The fast path's pieces (goldfarb_idnani.cpp says what each does).
