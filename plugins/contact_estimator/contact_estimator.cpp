@@ -1,6 +1,7 @@
 #include "contact_estimator.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "wbc/error.hpp"
@@ -35,6 +36,10 @@ void ContactEstimator::configure() {
     foot.sole = model_.frame(r.sites[f.sole_site].name);
     if (foot.ft.body != f.body || foot.sole.body != f.body)
       throw ParamError("robot", "the F/T and sole sites of foot '" + f.side + "' must be on the foot body");
+    Eigen::Vector2d mid, half;
+    sole_footprint(r, k, mid, half);
+    foot.sole_lo = mid - half;
+    foot.sole_hi = mid + half;
   }
   have_last_ = false;
   out_->valid = false;
@@ -77,6 +82,15 @@ void ContactEstimator::update(const Tick& tick) {
     }
     const Eigen::Quaterniond qs(Rsole);
     e.sole_quat = {qs.w(), qs.x(), qs.y(), qs.z()};
+    e.cop_valid = Fl.z() > force_threshold_;
+    if (e.cop_valid) {
+      const Eigen::Vector2d cop = Eigen::Vector2d(-Tl.y(), Tl.x()) / Fl.z();
+      e.cop[0] = std::clamp(cop.x(), f.sole_lo.x(), f.sole_hi.x());
+      e.cop[1] = std::clamp(cop.y(), f.sole_lo.y(), f.sole_hi.y());
+      e.cop_inside = std::min((cop - f.sole_lo).minCoeff(), (f.sole_hi - cop).minCoeff());
+    } else {
+      e.cop_inside = 0;
+    }
     const bool over = Fl.z() > force_threshold_ || std::fabs(Tl.x()) > torque_threshold_ ||
                       std::fabs(Tl.y()) > torque_threshold_;
     f.over = over ? f.over + 1 : 0;

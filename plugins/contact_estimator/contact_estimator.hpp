@@ -8,7 +8,8 @@
 // backward difference over one tick.
 // A foot is in contact when F_z or |τ_x|, |τ_y| exceed the thresholds on `confirm_ticks`
 // consecutive ticks, and out of contact after as many ticks below them: single noisy samples
-// neither make nor break a contact.
+// neither make nor break a contact. The centre of pressure, (−τ_y, τ_x) / F_z at the sole centre,
+// is clamped to the sole's footprint (its contact points' box).
 
 #include <memory>
 #include <string>
@@ -42,6 +43,7 @@ class ContactEstimator : public Component {
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the CoM, foot body frame
     Eigen::Vector3d last_vel = Eigen::Vector3d::Zero(), last_omega = Eigen::Vector3d::Zero();
     int over = 0, under = 0;        // consecutive ticks over / under the thresholds
+    Eigen::Vector2d sole_lo = Eigen::Vector2d::Zero(), sole_hi = Eigen::Vector2d::Zero();  // footprint
   };
   Foot feet_[2];
   bool have_last_ = false;

@@ -23,6 +23,12 @@ void ImpedanceCompensator::declare(Interface& io) {
   io.param("b_rot", b_rot_, 3.0).unit("N m s/rad").min(0).doc("B_d on roll and pitch");
   io.param("k_rot", k_rot_, 30.0).unit("N m/rad").min(0).doc("K_d on roll and pitch");
   io.param("hold", hold_, true).doc("a swing foot in contact becomes a support foot (output task_support)");
+  io.param("pivot", pivot_, true)
+      .doc("roll and pitch turn the foot about its centre of pressure (false: about the sole centre, as the paper)");
+  io.param("rehold_rate", rehold_rate_, 10.0).unit("deg/s").range(0, 1e4)
+      .doc("a foot let go on an edge that turns slower than this in contact lies on the surface: held again (0: never)");
+  io.param("rehold_margin", rehold_margin_, 0.01).unit("m").range(0, 0.1)
+      .doc("... and while the ground pushes it at least this far inside the sole's border (not on an edge)");
   io.param("hold_force", hold_force_, 40.0).unit("N").range(0, 1e4)
       .doc("normal force the task set keeps on a held foot until the plan puts it down");
   io.param("hold_damping", hold_damping_, 60.0).unit("1/s").range(0, 1e4)
@@ -43,6 +49,7 @@ void ImpedanceCompensator::declare(Interface& io) {
 
 void ImpedanceCompensator::configure() {
   hold_tilt_rad_ = hold_tilt_ * M_PI / 180.0;
+  rehold_rate_rad_ = rehold_rate_ * M_PI / 180.0;
   filter_[0].configure(m_z_, b_z_, k_z_, period());
   filter_[1].configure(m_rot_, b_rot_, k_rot_, period());
   filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
@@ -51,6 +58,10 @@ void ImpedanceCompensator::configure() {
 
 void ImpedanceCompensator::reset_landing(int foot) {
   for (auto& f : filter_) f.reset();
+  pivot_point_.setZero();
+  released_ = false;
+  still_ticks_ = 0;
+  pivot_offset_.setZero();
   mode_ = Mode::Free;
   swing_foot_ = foot;
   trip_.reset();
@@ -97,6 +108,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
   if (trip_.tripped() && !tripped) ++trips_;
   if (mode_ == Mode::Free && plan.phase >= detect_after_ && contact_->valid && c.contact) {
     mode_ = hold_ ? Mode::Held : Mode::Engaged;
+    hold_quat_ = plan.touchdown_quat;
     contact_time_ = tick.time;
     landed_touched_ = true;
     ++contacts_detected_;
@@ -107,7 +119,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
     // The sole's tilt from the orientation it was to land with, and its rate, in that frame. A
     // held foot turning away from it (more than hold_tilt) is on an edge or a corner of a tilted
     // surface: it is let go, and the roll and pitch impedance turns it onto the surface (eq. 2).
-    const auto& qt = plan.touchdown_quat;
+    const auto& qt = hold_quat_;
     const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
     const Eigen::Quaterniond qs(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]);
     const Eigen::AngleAxisd tilt(Rt.transpose() * qs.normalized().toRotationMatrix());
@@ -115,9 +127,33 @@ void ImpedanceCompensator::update(const Tick& tick) {
     const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
     const bool away = (std::fabs(e.x()) > hold_tilt_rad_ && e.x() * w.x() > 0) ||
                       (std::fabs(e.y()) > hold_tilt_rad_ && e.y() * w.y() > 0);
-    if (away) {
+    // A held foot whose ground has gone from under it (it slid off an edge, it bounced) is let go
+    // as well, and held again once it touches.
+    const bool lost = !(contact_->valid && c.contact);
+    if (lost || away) {
       mode_ = Mode::Engaged;
+      released_ = true;
+      still_ticks_ = 0;
+      release_dir_ = lost ? Eigen::Vector2d::Zero() : Eigen::Vector2d(e.normalized());
       ++holds_released_;
+    }
+  } else if (released_ && rehold_rate_rad_ > 0) {
+    // Let go on an edge, the foot turns onto the surface and stops there: once it turns on
+    // (along the way it turned away) slower than rehold_rate, in contact, on kReholdTicks ticks,
+    // it lies on the surface and is held again, checked from then on against the orientation it
+    // has come to rest in. Let go without ground, it is held again once it touches.
+    const auto& qt = hold_quat_;
+    const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
+    const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
+    const bool edge_released = release_dir_.squaredNorm() > 0;
+    const bool still = contact_->valid && c.contact && w.dot(release_dir_) < rehold_rate_rad_ &&
+                       (!edge_released || (c.cop_valid && c.cop_inside > rehold_margin_));
+    still_ticks_ = still ? still_ticks_ + 1 : 0;
+    if (still_ticks_ >= kReholdTicks) {
+      mode_ = Mode::Held;
+      released_ = false;
+      hold_quat_ = c.sole_quat;
+      ++holds_retaken_;
     }
   }
   if (mode_ == Mode::Held) {
@@ -128,6 +164,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
     support_out_->max_force[k] = force_bound(tick.time);
   }
 
+  if (pivot_ && c.cop_valid) pivot_point_ = Eigen::Vector3d(c.cop[0], c.cop[1], 0);
   double delta[3], rate[3], acc[3];
   for (int a = 0; a < 3; ++a) {
     delta[a] = filter_[a].offset();
@@ -140,20 +177,37 @@ void ImpedanceCompensator::update(const Tick& tick) {
   // Roll and pitch about the contact frame's x and y axes.
   const Eigen::Quaterniond qd(plan.quat[0], plan.quat[1], plan.quat[2], plan.quat[3]);
   const Eigen::Matrix3d Rd = qd.normalized().toRotationMatrix();
-  const Eigen::Quaterniond qm(Rd * Eigen::AngleAxisd(delta[1], Eigen::Vector3d::UnitX()) *
-                              Eigen::AngleAxisd(delta[2], Eigen::Vector3d::UnitY()));
+  auto turn = [](double roll, double pitch) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+  };
+  const Eigen::Matrix3d Rm = turn(delta[1], delta[2]);
+  const Eigen::Quaterniond qm(Rd * Rm);
   out.quat = {qm.w(), qm.x(), qm.y(), qm.z()};
-  const Eigen::Vector3d w_add = Rd * Eigen::Vector3d(rate[1], rate[2], 0);
-  const Eigen::Vector3d a_add = Rd * Eigen::Vector3d(acc[1], acc[2], 0);
+  const Eigen::Vector3d w_rot(rate[1], rate[2], 0), a_rot(acc[1], acc[2], 0);
+  const Eigen::Vector3d w_add = Rd * w_rot, a_add = Rd * a_rot;
   for (int i = 0; i < 3; ++i) {
     out.ang_vel[i] += w_add[i];
     out.ang_acc[i] += a_add[i];
   }
+  if (!pivot_) return;
+  // Turned about the pivot r, the sole centre moves by r − R r: its rate −ω × r, its
+  // acceleration −α × r (the pivot held over the tick). The offset is summed over the ticks so
+  // that a centre of pressure moving across the sole moves no reference.
+  const Eigen::Vector3d& r = pivot_point_;
+  const Eigen::Vector3d p_add = Rd * pivot_offset_, v_add = Rd * (-w_rot.cross(r)), pa_add = Rd * (-a_rot.cross(r));
+  for (int i = 0; i < 3; ++i) {
+    out.pos[i] += p_add[i];
+    out.vel[i] += v_add[i];
+    out.acc[i] += pa_add[i];
+  }
+  pivot_offset_ += Rm * r - turn(filter_[1].offset(), filter_[2].offset()) * r;
 }
 
 void ImpedanceCompensator::summarize(Summary& s) const {
   s.set("impedance_contacts_detected", contacts_detected_);
   s.set("impedance_holds_released", holds_released_);
+  s.set("impedance_holds_retaken", holds_retaken_);
   s.set("impedance_trips", trips_);
 }
 

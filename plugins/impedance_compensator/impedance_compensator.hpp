@@ -16,7 +16,12 @@
 // remaining velocity damped out (`hold_damping`), until the plan puts it down; through the double
 // support that follows, the foot that landed keeps `hold_force`. A held foot that turns away from
 // the orientation it was to land with (more than `hold_tilt`) is on the edge of a tilted surface:
-// it is let go, and the roll and pitch impedance turns it onto the surface as in the paper.
+// it is let go, and the roll and pitch impedance turns it onto the surface as in the paper; once it
+// has stopped turning there (`rehold_rate`) it lies on the surface and is held again. A held foot
+// that loses its contact is let go too, and held again when it touches.
+// It turns the foot about the centre of pressure (`pivot`, beyond the paper): the corner or edge
+// the ground pushes stays where it is and the rest of the sole comes down onto the surface;
+// turned about the sole centre (the paper, `pivot` false), the edge in contact rises off it.
 //
 // A contact that begins earlier in the swing, after the foot was free 3 cm up, is a trip
 // (trip_reflex.hpp): the foot stops moving across while it rises by `trip_lift`, then goes on.
@@ -56,7 +61,17 @@ class ImpedanceCompensator : public Component {
   double m_rot_ = 0.05, b_rot_ = 3, k_rot_ = 30;
   double detect_after_ = 0.5, hold_force_ = 40.0, hold_damping_ = 60.0, hold_tilt_ = 1.0, hold_tilt_rad_ = 0;
   double hold_force_rate_ = 10000, contact_time_ = 0;
-  bool hold_ = true;
+  bool hold_ = true, pivot_ = true;
+  double rehold_rate_ = 10, rehold_rate_rad_ = 0, rehold_margin_ = 0.01;
+  static constexpr int kReholdTicks = 3;  // a released foot at rest this many ticks is held again
+  Eigen::Vector2d release_dir_ = Eigen::Vector2d::Zero();  // the way it turned away when let go (roll, pitch; 0: lost its ground)
+  bool released_ = false;  // let go on an edge in this swing, not held again yet
+  int still_ticks_ = 0;    // consecutive ticks the released foot has turned slower than rehold_rate in contact
+  std::array<double, 4> hold_quat_{1, 0, 0, 0};  // the orientation a held foot is checked against
+  // The landing's roll and pitch offsets turn the sole about the centre of pressure: its last
+  // measured place on the sole, and the sole centre's displacement that rotation has made so far
+  // (both in the plan's sole frame).
+  Eigen::Vector3d pivot_point_ = Eigen::Vector3d::Zero(), pivot_offset_ = Eigen::Vector3d::Zero();
   bool landed_touched_ = false;  // the landing foot has touched (at contact_time_): its force bound ramps from there
   ImpedanceFilter filter_[3];  // z, roll, pitch
   TripReflexParams trip_params_;
@@ -68,7 +83,7 @@ class ImpedanceCompensator : public Component {
   Mode mode_ = Mode::Free;
   int swing_foot_ = -1;
   int landed_foot_ = -1;  // the foot of the last swing, through the double support after it
-  long long contacts_detected_ = 0, holds_released_ = 0, trips_ = 0;
+  long long contacts_detected_ = 0, holds_released_ = 0, holds_retaken_ = 0, trips_ = 0;
 };
 
 }  // namespace wbc::plugins

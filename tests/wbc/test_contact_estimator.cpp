@@ -1,7 +1,8 @@
 // The contact estimator alone (the real plugin, its state wired by hand): a foot hanging still
 // has no contact wrench although its F/T reads its weight; a ground force under the sole comes
 // back as itself at the sole centre; the contact flag needs `confirm_ticks` samples over the
-// thresholds and as many under them to end.
+// thresholds and as many under them to end; the centre of pressure is where the force acts, kept on
+// the sole.
 #include <gtest/gtest.h>
 
 #include "support/component_harness.hpp"
@@ -29,8 +30,8 @@ struct Estimator : ComponentHarness {
     component->start();
   }
   // The F/T reading (sensor frame, the foot's push on the leg) of foot k hanging still with a
-  // ground force f (world) applied at the sole centre.
-  void hang(int k, const Eigen::Vector3d& f) {
+  // ground force f (world) applied at the sole centre, or `at` (world) from it.
+  void hang(int k, const Eigen::Vector3d& f, const Eigen::Vector3d& at = Eigen::Vector3d::Zero()) {
     const RobotDescription& r = model.description;
     const FootDesc& foot = r.feet[k];
     const FrameRef ft = model.frame(r.sites[foot.ft_site].name), sole = model.frame(r.sites[foot.sole_site].name);
@@ -39,7 +40,7 @@ struct Estimator : ComponentHarness {
                           p = frame_position(model, data, sole);
     const Eigen::Vector3d weight = r.bodies[foot.body].mass * model.gravity;
     // The leg holds the foot against its weight and f: the foot pushes on the leg with both.
-    const Eigen::Vector3d F = weight + f, T = (c - s).cross(weight) + (p - s).cross(f);
+    const Eigen::Vector3d F = weight + f, T = (c - s).cross(weight) + (p + at - s).cross(f);
     const Eigen::Matrix3d Rs = frame_rotation(model, data, ft);
     const Eigen::Vector3d Fs = Rs.transpose() * F, Ts = Rs.transpose() * T;
     for (int i = 0; i < 3; ++i) {
@@ -103,4 +104,28 @@ TEST(ContactEstimator, ATorqueAboutTheSoleIsAContactToo) {
   for (int i = 0; i < 3; ++i) e.tick();
   EXPECT_TRUE(e.out().foot[1].contact);
   EXPECT_NEAR(std::fabs(e.out().foot[1].torque[1]), 4.0, 1e-6);
+}
+
+TEST(ContactEstimator, TheCentreOfPressureIsWhereTheGroundPushesKeptOnTheSole) {
+  Estimator e;
+  e.hang(0, Eigen::Vector3d::Zero());
+  // 200 N up at 5 cm ahead of and 3 cm right of the sole centre (the footprint: the sole
+  // corners' box, ±0.10 m along x and ±0.05 m across from the sole centre).
+  e.hang(1, Eigen::Vector3d(0, 0, 200), Eigen::Vector3d(0.05, -0.03, 0));
+  e.tick();
+  const FootContactEstimate& r = e.out().foot[1];
+  ASSERT_TRUE(r.cop_valid);
+  EXPECT_NEAR(r.cop[0], 0.05, 1e-9);
+  EXPECT_NEAR(r.cop[1], -0.03, 1e-9);
+  EXPECT_NEAR(r.cop_inside, 0.02, 1e-9);  // 2 cm from the right edge
+  EXPECT_FALSE(e.out().foot[0].cop_valid);  // no force: no centre of pressure
+  // Beyond the toe (a torque the sole cannot take from the ground alone): kept on its border.
+  e.hang(1, Eigen::Vector3d(0, 0, 200), Eigen::Vector3d(0.2, 0.0, 0));
+  e.tick();
+  EXPECT_NEAR(e.out().foot[1].cop[0], 0.10, 1e-9);
+  EXPECT_NEAR(e.out().foot[1].cop_inside, -0.10, 1e-9);
+  // Under the force threshold (10 N) there is none.
+  e.hang(1, Eigen::Vector3d(0, 0, 8), Eigen::Vector3d(0.05, 0, 0));
+  e.tick();
+  EXPECT_FALSE(e.out().foot[1].cop_valid);
 }

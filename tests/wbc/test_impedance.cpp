@@ -9,6 +9,7 @@
 #include "wbc/types/references.hpp"
 #include "support/component_harness.hpp"
 #include "wbc/parameter.hpp"
+#include "wbc/summary.hpp"
 #include "support/test_util.hpp"
 
 using namespace wbc;
@@ -59,6 +60,11 @@ struct Compensator : ComponentHarness {
     component->configure();
   }
   const SwingFootReference& out() const { return output<SwingFootReference>("swing_ref"); }
+  std::string summary() const {
+    Summary sum;
+    component->summarize(sum);
+    return sum.to_json();
+  }
   const Support& task_support() const { return output<Support>("task_support"); }
   // The right sole turned by roll, pitch (rad) from flat, turning at rate (rad/s) about x, y.
   void sole(double roll, double pitch, double roll_rate, double pitch_rate) {
@@ -70,6 +76,29 @@ struct Compensator : ComponentHarness {
   void touch(double fz) {
     contact.foot[1].force = {0, 0, fz};
     contact.foot[1].contact = true;
+  }
+  // fz pushing at (x, y) on the sole (its centre of pressure), `inside` from the sole's border.
+  void edge_push(double fz, double x, double y, double inside) {
+    touch(fz);
+    contact.foot[1].torque = {fz * y, -fz * x, 0};
+    contact.foot[1].cop = {x, y};
+    contact.foot[1].cop_inside = inside;
+    contact.foot[1].cop_valid = true;
+  }
+  // Held (in support for the task set), then let go rolling past hold_tilt about x; returns the
+  // next tick.
+  int hold_then_roll_off() {
+    plan.phase = 0.7;
+    touch(200);
+    sole(0, 0, 0, 0);
+    tick(0);
+    int k = 1;
+    for (double a = 0.004; task_support().in_support[1]; a += 0.004, ++k) {
+      sole(a, 0, 2.0, 0);
+      edge_push(200, 0, 0.05, 0);
+      tick(k);
+    }
+    return k + 1;
   }
 };
 
@@ -142,6 +171,125 @@ TEST(ImpedanceCompensator, TorqueAboutTheSoleTiltsTheFoot) {
 }
 
 // The held landing (impedance.hold, the default).
+TEST(ImpedanceCompensator, ALetGoFootThatComesToRestOnTheSurfaceIsHeldAgain) {
+  Compensator c;
+  int k = c.hold_then_roll_off();
+  ASSERT_FALSE(c.task_support().in_support[1]);
+  // It rolls on onto the surface (5°) and stops there, the ground now pushing inside the sole.
+  for (double a = 0.03; a < 0.087; a += 0.004) {
+    c.sole(a, 0, 2.0, 0);
+    c.tick(k++);
+    EXPECT_FALSE(c.task_support().in_support[1]) << a;  // still turning away
+  }
+  c.sole(0.087, 0, 0.0, 0);
+  c.edge_push(200, 0.0, 0.01, 0.04);
+  c.tick(k++);
+  c.tick(k++);
+  EXPECT_FALSE(c.task_support().in_support[1]);  // at rest for 2 ticks: not yet
+  c.tick(k++);
+  EXPECT_TRUE(c.task_support().in_support[1]);   // 3: held again
+  EXPECT_EQ(c.task_support().min_force[1], 40.0);
+  EXPECT_NE(c.summary().find("\"impedance_holds_retaken\": 1"), std::string::npos) << c.summary();
+  // Checked from now on against the orientation it came to rest in: 0.5° more is no edge...
+  c.sole(0.087 + 0.0087, 0, 1.0, 0);
+  c.tick(k++);
+  EXPECT_TRUE(c.task_support().in_support[1]);
+  // ...1.5° more, turning on, is.
+  c.sole(0.087 + 0.026, 0, 1.0, 0);
+  c.tick(k++);
+  EXPECT_FALSE(c.task_support().in_support[1]);
+}
+
+TEST(ImpedanceCompensator, ALetGoFootAtRestOnAnEdgeIsNotHeldAgain) {
+  // impedance.rehold_margin (1 cm): at rest, but pushed at the sole's border (or 5 mm inside it)
+  // it still stands on an edge.
+  for (double inside : {0.0, 0.005}) {
+    Compensator c;
+    int k = c.hold_then_roll_off();
+    c.sole(0.05, 0, 0, 0);
+    c.edge_push(200, 0, 0.05 - inside, inside);
+    for (int i = 0; i < 30; ++i) {
+      c.tick(k++);
+      EXPECT_FALSE(c.task_support().in_support[1]) << inside << " " << i;
+    }
+  }
+  {
+    Compensator c;  // rehold_rate 0: never held again
+    EXPECT_EQ(assign_param(*c.io.find_param("rehold_rate"), "rehold_rate", "0"), "");
+    c.component->configure();
+    int k = c.hold_then_roll_off();
+    c.sole(0.05, 0, 0, 0);
+    c.edge_push(200, 0, 0.0, 0.05);
+    for (int i = 0; i < 30; ++i) c.tick(k++);
+    EXPECT_FALSE(c.task_support().in_support[1]);
+  }
+}
+
+TEST(ImpedanceCompensator, AHeldFootThatLosesItsGroundIsLetGoAndHeldAgainWhenItTouches) {
+  Compensator c;
+  c.plan.phase = 0.7;
+  c.touch(200);
+  c.tick(0);
+  ASSERT_TRUE(c.task_support().in_support[1]);
+  c.contact.foot[1] = FootContactEstimate{};  // slid off the edge it was held on
+  c.tick(1);
+  EXPECT_FALSE(c.task_support().in_support[1]);
+  EXPECT_EQ(c.task_support().min_force[1], 0.0);
+  EXPECT_NE(c.summary().find("\"impedance_holds_released\": 1"), std::string::npos) << c.summary();
+  for (int k = 2; k < 20; ++k) {
+    c.tick(k);
+    EXPECT_FALSE(c.task_support().in_support[1]) << k;  // no ground: not held
+  }
+  // It touches again, at its edge: held again on the third tick (it was let go without ground,
+  // not for an edge).
+  c.edge_push(150, 0.10, 0, 0);
+  for (int k = 20; k < 22; ++k) {
+    c.tick(k);
+    EXPECT_FALSE(c.task_support().in_support[1]) << k;
+  }
+  c.tick(22);
+  EXPECT_TRUE(c.task_support().in_support[1]);
+}
+
+TEST(ImpedanceCompensator, TheFootTurnsAboutItsCentreOfPressure) {
+  // The ground pushes the right sole's outer edge (y = −5 cm) while it is let go (the paper's
+  // compensator: hold false): the roll impedance turns the foot about that edge, which stays where
+  // the plan has it but for the z impedance's offset; the opposite edge comes down. About the sole
+  // centre (impedance.pivot false) the edge in contact rises.
+  for (bool pivot : {true, false}) {
+    Compensator c(false);
+    EXPECT_EQ(assign_param(*c.io.find_param("pivot"), "pivot", pivot ? "true" : "false"), "");
+    c.component->configure();
+    c.plan.phase = 0.9;
+    c.plan.vel = {0, 0, 0};
+    c.plan.acc = {0, 0, 0};
+    ImpedanceFilter z;
+    z.configure(5, 300, 2000, 1e-3);
+    const Eigen::Vector3d edge(0, -0.05, 0), other(0, 0.05, 0);
+    for (int k = 0; k < 60; ++k) {
+      c.edge_push(100, 0, -0.05, 0);
+      c.tick(k);
+      const SwingFootReference& o = c.out();
+      const Eigen::Quaterniond q(o.quat[0], o.quat[1], o.quat[2], o.quat[3]);
+      const Eigen::Vector3d p(o.pos[0], o.pos[1], o.pos[2]), p0(c.plan.pos[0], c.plan.pos[1], c.plan.pos[2]);
+      const Eigen::Vector3d lifted = p + q * edge - (p0 + edge) - Eigen::Vector3d(0, 0, z.offset());
+      if (pivot) EXPECT_LT(lifted.norm(), 1e-12) << k;
+      if (k == 59) {
+        const double roll = 2 * std::atan2(o.quat[1], o.quat[0]);
+        EXPECT_LT(roll, -0.02) << pivot;  // the +y side comes down, the −y edge lifted by the torque
+        const double other_z = (p + q * other).z() - (p0 + other).z() - z.offset();
+        if (pivot) {
+          EXPECT_NEAR(other_z, 0.1 * std::sin(roll), 1e-9);  // the far edge comes down by the turn
+        } else {
+          EXPECT_GT(lifted.z(), 0.001);  // turned about the centre: the edge in contact rises
+          EXPECT_NEAR(other_z, 0.05 * std::sin(roll), 1e-9);
+        }
+      }
+      z.step(100);
+    }
+  }
+}
+
 TEST(ImpedanceCompensator, AFootInContactIsHeldInSupportPressedAndDamped) {
   Compensator c;
   c.plan.phase = 0.7;
@@ -189,10 +337,14 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnAnEdgeIsLetGo) {
     }
     EXPECT_FALSE(c.task_support().in_support[1]) << axis;  // let go past 1°
     EXPECT_EQ(c.task_support().min_force[1], 0) << axis;
-    // It stays let go for the rest of the swing, with the impedance-modified reference.
+    // It stays let go while it is on the edge (the ground pushing it at its border), with the
+    // impedance-modified reference.
     c.sole(0, 0, 0, 0);
-    c.tick(k);
-    EXPECT_FALSE(c.task_support().in_support[1]) << axis;
+    c.edge_push(200, axis == 0 ? 0.0 : 0.10, axis == 0 ? 0.05 : 0.0, 0.0);
+    for (int i = 0; i < 20; ++i) {
+      c.tick(k + i);
+      EXPECT_FALSE(c.task_support().in_support[1]) << axis << " " << i;
+    }
     EXPECT_GT(c.out().pos[2], c.plan.pos[2]) << axis;
   }
 }

@@ -19,6 +19,12 @@ struct FootContactEstimate {
   // angular velocity, world frame; how a landing foot turns tells an edge from a flat contact.
   std::array<double, 4> sole_quat{1, 0, 0, 0};
   std::array<double, 3> sole_ang_vel{};
+  // The centre of pressure: where on the sole (x, y from its centre, sole frame) the ground's
+  // force acts, kept inside the sole's footprint; meaningful only while cop_valid (F_z over the
+  // contact force threshold).
+  std::array<double, 2> cop{};
+  double cop_inside = 0;  // how far the centre of pressure lies inside the footprint's border (m, ≤ 0 on it)
+  bool cop_valid = false;
 };
 
 struct ContactWrenches {
