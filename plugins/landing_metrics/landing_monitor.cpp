@@ -20,6 +20,8 @@ void LandingMonitor::declare(Interface& io) {
   io.param("airborne_min", airborne_min_, 0.02).unit("s").range(0, 1)
       .doc("a touchdown follows at least this long off the ground since the swing began (a foot "
            "that scuffs the ground right after lift-off has not landed)");
+  io.param("graze_flight", graze_flight_, 0.1).unit("s").range(0.001, 10)
+      .doc("a contact the foot then leaves for this long while it still swings in the plan was no touchdown (a graze)");
   io.param("max_landings", max_landings_, 10000).range(1, 10000000).doc("landings recorded at most");
 }
 
@@ -96,6 +98,15 @@ void LandingMonitor::update(const Tick& tick) {
           f.loss_counted = true;
         }
         f.last_sole = sole;
+        if (!contact && swinging && t - f.off_since >= graze_flight_ - eps) {
+          // Flown on from it in swing: that contact was a graze; the touchdown is still to come.
+          ++l.swing_contacts;
+          l.contact_time = -1;
+          l.peak = l.slip = 0;
+          l.losses = 0;
+          f.had_contact = false;
+          f.off_since = -1;
+        }
       }
     }
     f.swinging = swinging;
@@ -106,7 +117,7 @@ void LandingMonitor::summarize(Summary& s) const {
   std::ostringstream js;
   js << "[";
   double peak_max = 0, slip_max = 0;
-  long long losses = 0;
+  long long losses = 0, swing_contacts = 0;
   for (size_t i = 0; i < landings_.size(); ++i) {
     const Landing& l = landings_[i];
     const bool landed = l.contact_time >= 0;
@@ -115,18 +126,20 @@ void LandingMonitor::summarize(Summary& s) const {
        << ", \"planned_time_s\": " << num_or_null(l.planned_time >= 0, l.planned_time)
        << ", \"contact_time_s\": " << num_or_null(landed, l.contact_time)
        << ", \"peak_fz_over_weight\": " << num_or_null(landed, l.peak) << ", \"contact_losses\": " << l.losses
-       << ", \"slip_m\": " << num_or_null(landed, l.slip) << "}";
+       << ", \"slip_m\": " << num_or_null(landed, l.slip) << ", \"swing_contacts\": " << l.swing_contacts << "}";
     if (landed) {
       peak_max = std::max(peak_max, l.peak);
       slip_max = std::max(slip_max, l.slip);
     }
     losses += l.losses;
+    swing_contacts += l.swing_contacts;
   }
   js << (landings_.empty() ? "]" : "\n  ]");
   s.set_json("landings", js.str());
   s.set("landing_peak_over_weight_max", peak_max);
   s.set("landing_contact_losses_total", losses);
   s.set("landing_slip_max_m", slip_max);
+  s.set("landing_swing_contacts_total", swing_contacts);
   if (dropped_) s.set("landings_not_recorded", dropped_);
 }
 

@@ -7,8 +7,11 @@
 // time, the largest ground z force within `peak_window` of first contact over the robot's weight,
 // the contact losses (contact lost for at least `loss_min` after first contact, before the plan
 // lifts that foot again) and the slip (sole-centre travel in the ground plane while in contact).
+// A contact that the foot leaves for `graze_flight` or longer while the plan still swings it was no
+// touchdown either (the foot grazed an obstacle, or chattered on the one it lifted off): it is
+// counted as the landing's `swing_contacts` and the touchdown is the next contact.
 // Summary: `landings` (one object per touchdown) and the aggregates `landing_peak_over_weight_max`,
-// `landing_contact_losses_total`, `landing_slip_max_m`.
+// `landing_contact_losses_total`, `landing_slip_max_m`, `landing_swing_contacts_total`.
 
 #include <memory>
 #include <string>
@@ -33,6 +36,7 @@ class LandingMonitor : public Component {
     int foot = 0, step = 0;
     double planned_time = -1, contact_time = -1, peak = 0, slip = 0;
     int losses = 0;
+    int swing_contacts = 0;  // contacts the foot flew on from before its touchdown
   };
   struct FootTrack {
     int open = -1;          // index of the landing being measured, or -1
@@ -48,7 +52,7 @@ class LandingMonitor : public Component {
   Input<RobotState> state_;
   Input<Support> support_;
   std::string robot_file_;
-  double peak_window_ = 0.1, loss_min_ = 0.002, airborne_min_ = 0.02;
+  double peak_window_ = 0.1, loss_min_ = 0.002, airborne_min_ = 0.02, graze_flight_ = 0.1;
   int max_landings_ = 10000;
 
   Model model_;

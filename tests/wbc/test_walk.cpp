@@ -295,7 +295,9 @@ TEST(Landings, EveryTouchdownIsMeasured) {
 // A foot that scuffs the ground right after lift-off has not landed: on the 0 cm box the right
 // foot re-touched for 2 ms 13 ms after it lifted (MuJoCo, before the soles' friction had a time
 // constant of its own). Taken as the touchdown, that landing read 0.004 x weight and one contact
-// loss, and its real touchdown 0.58 s later went unmeasured.
+// loss, and its real touchdown 0.58 s later went unmeasured. Nor is a contact the foot then flies on
+// from for landings.graze_flight (0.1 s): on the tilted boxes the foot chattered on the box it left
+// for 60-90 ms and that landing's peak was 0 (its touchdown unmeasured) with 3-14 losses.
 TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
   auto landings_of = [](const std::string& summary) {
     std::vector<std::pair<double, double>> l;  // (contact time - planned time, peak)
@@ -320,10 +322,11 @@ TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
   const std::string robot_file = kRoot + "/configs/robots/humanoid28.xml";
   const RobotDescription robot = load_robot_description(robot_file);
   const double weight = robot.total_mass * -robot.gravity.z();
-  auto monitored = [&](const char* airborne_min) {
+  auto monitored = [&](const char* airborne_min, const char* graze_flight) {
     ComponentHarness m("LandingMonitor", WBC_TEST_PLUGIN_DIR);
     EXPECT_EQ(m.set("robot", robot_file), "");
     EXPECT_EQ(m.set("airborne_min", airborne_min), "");
+    EXPECT_EQ(m.set("graze_flight", graze_flight), "");
     RobotState state = standing_state(robot);
     Support sup;
     sup.valid = true;
@@ -342,11 +345,43 @@ TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
     const std::string* v = sum.raw("landings");
     return landings_of(v ? "{\"landings\": " + *v + "}" : std::string());
   };
-  const auto held = monitored("0.02"), any = monitored("0");
+  const auto held = monitored("0.02", "0.1"), flown = monitored("0", "0.1"), any = monitored("0", "10");
+  // A foot that chatters on what it lifts off from (on and off for 60 ms, from 40 ms after lift-off,
+  // past airborne_min) and then flies on to its touchdown: the chatter is no touchdown either.
+  {
+    ComponentHarness m("LandingMonitor", WBC_TEST_PLUGIN_DIR);
+    EXPECT_EQ(m.set("robot", robot_file), "");
+    RobotState state = standing_state(robot);
+    Support sup;
+    sup.valid = true;
+    m.wire("state", &state);
+    m.wire("support", &sup);
+    m.component->configure();
+    for (int k = 0; k < 1300; ++k) {
+      const bool chatter = k >= 540 && k < 600 && (k / 5) % 2 == 0, landed = k >= 1000;
+      sup.in_support = {true, k < 500 || landed};
+      state.foot_contact = {true, k < 500 || chatter || landed};
+      state.ground_wrench[1].force[2] = k < 500 ? 280.0 : chatter ? 30.0 : landed ? (k < 1010 ? 560.0 : 280.0) : 0.0;
+      m.tick(static_cast<std::uint64_t>(k));
+    }
+    Summary sum;
+    m.component->summarize(sum);
+    const std::string js = sum.to_json();
+    const auto l = landings_of("{\"landings\": " + *sum.raw("landings") + "}");
+    ASSERT_EQ(l.size(), 1u) << js;
+    EXPECT_NEAR(l[0].first, 0.0, 1e-9) << js;  // the touchdown, on its planned tick
+    EXPECT_NEAR(l[0].second, 560.0 / weight, 1e-9) << js;
+    EXPECT_THAT(js, HasSubstr("\"contact_losses\": 0, \"slip_m\": 0, \"swing_contacts\": 1"));
+    EXPECT_THAT(js, HasSubstr("\"landing_swing_contacts_total\": 1"));
+    EXPECT_THAT(js, HasSubstr("\"landing_contact_losses_total\": 0"));
+  }
   ASSERT_EQ(held.size(), 1u);
   EXPECT_NEAR(held[0].first, 0.0, 1e-9);  // the touchdown, on its planned tick
   EXPECT_NEAR(held[0].second, 560.0 / weight, 1e-9);
-  ASSERT_EQ(any.size(), 1u);  // without the airborne time the scuff is taken as the touchdown
+  ASSERT_EQ(flown.size(), 1u);  // without the airborne time, the flight after the scuff tells it
+  EXPECT_NEAR(flown[0].first, 0.0, 1e-9);
+  EXPECT_NEAR(flown[0].second, 560.0 / weight, 1e-9);
+  ASSERT_EQ(any.size(), 1u);  // without either the scuff is taken as the touchdown
   EXPECT_NEAR(any[0].first, -0.499, 1e-9);
   EXPECT_NEAR(any[0].second, 10.0 / weight, 1e-9);
 }
