@@ -135,6 +135,25 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
   }
 }
 
+#ifdef WBC_TEST_BULLET
+TEST(PAPER_TABLE, AFootLetGoOnARolledBoxIsHeldAgainOnItsSurface) {
+  // The held foot meets a 3 cm box rolled ±5° with its raised edge, rolls past hold_tilt and is let
+  // go; the roll impedance turns it about that edge onto the box, where it comes to rest with the
+  // ground pushing inside its sole: held again (impedance.rehold_rate, rehold_margin). Bullet only:
+  // in MuJoCo the foot's corner spheres chatter on the edge and its centre of pressure stays on the
+  // sole's border, so it is not held again there (README "The impedance compensator").
+  for (double roll : {5.0, -5.0}) {
+    GraphRun g = on_box("walk_impedance", Box{0.03, roll, 0});
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << roll;
+    EXPECT_GE(summary_number(g.summary, "impedance_holds_released"), 1) << roll;
+    EXPECT_GE(summary_number(g.summary, "impedance_holds_retaken"), 1) << roll;
+    EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << roll;
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), kPeakLimit) << roll;
+  }
+}
+#endif
+
 TEST(PAPER_TABLE, TwentyFlatStepsLandAtLessThanOnePointOneOneWeights) {
   for (const char* graph : {"walk_qp_only", "walk_impedance"}) {
     GraphRun g = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph + ".xml",
