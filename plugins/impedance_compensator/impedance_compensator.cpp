@@ -115,26 +115,27 @@ void ImpedanceCompensator::update(const Tick& tick) {
   }
   if (mode_ == Mode::Free) return;  // no contact in swing: the plan goes in unchanged
 
+  // The sole's rate in the frame of the orientation a held foot is checked against (the one it
+  // was to land with, or the one it came to rest in when held again).
+  const auto& qt = hold_quat_;
+  const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
+  const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
+  const bool in_contact = contact_->valid && c.contact;
   if (mode_ == Mode::Held) {
-    // The sole's tilt from the orientation it was to land with, and its rate, in that frame. A
-    // held foot turning away from it (more than hold_tilt) is on an edge or a corner of a tilted
-    // surface: it is let go, and the roll and pitch impedance turns it onto the surface (eq. 2).
-    const auto& qt = hold_quat_;
-    const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
+    // The sole's tilt from that orientation. A held foot turning away from it (more than
+    // hold_tilt) is on an edge or a corner of a tilted surface: it is let go, and the roll and
+    // pitch impedance turns it onto the surface (eq. 2). One whose ground has gone from under it
+    // (it slid off an edge, it bounced) is let go as well, and held again once it touches.
     const Eigen::Quaterniond qs(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]);
     const Eigen::AngleAxisd tilt(Rt.transpose() * qs.normalized().toRotationMatrix());
     const Eigen::Vector2d e = (tilt.angle() * tilt.axis()).head<2>();
-    const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
     const bool away = (std::fabs(e.x()) > hold_tilt_rad_ && e.x() * w.x() > 0) ||
                       (std::fabs(e.y()) > hold_tilt_rad_ && e.y() * w.y() > 0);
-    // A held foot whose ground has gone from under it (it slid off an edge, it bounced) is let go
-    // as well, and held again once it touches.
-    const bool lost = !(contact_->valid && c.contact);
-    if (lost || away) {
+    if (!in_contact || away) {
       mode_ = Mode::Engaged;
       released_ = true;
       still_ticks_ = 0;
-      release_dir_ = lost ? Eigen::Vector2d::Zero() : Eigen::Vector2d(e.normalized());
+      release_dir_ = in_contact ? Eigen::Vector2d(e.normalized()) : Eigen::Vector2d::Zero();
       ++holds_released_;
     }
   } else if (released_ && rehold_rate_rad_ > 0) {
@@ -142,11 +143,8 @@ void ImpedanceCompensator::update(const Tick& tick) {
     // (along the way it turned away) slower than rehold_rate, in contact, on kReholdTicks ticks,
     // it lies on the surface and is held again, checked from then on against the orientation it
     // has come to rest in. Let go without ground, it is held again once it touches.
-    const auto& qt = hold_quat_;
-    const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
-    const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
     const bool edge_released = release_dir_.squaredNorm() > 0;
-    const bool still = contact_->valid && c.contact && w.dot(release_dir_) < rehold_rate_rad_ &&
+    const bool still = in_contact && w.dot(release_dir_) < rehold_rate_rad_ &&
                        (!edge_released || (c.cop_valid && c.cop_inside > rehold_margin_));
     still_ticks_ = still ? still_ticks_ + 1 : 0;
     if (still_ticks_ >= kReholdTicks) {

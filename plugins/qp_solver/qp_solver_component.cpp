@@ -26,7 +26,7 @@ void QpSolver::declare(Interface& io) {
            "fixed variables, a wrong guess repaired), else the dual method's start; false: its constraints are only "
            "tried first by the dual method");
   io.param("crash_start", crash_start_, true)
-      .doc("with no usable warm set (the first tick, a relaxed retry) or a failed warm guess: guess as active the "
+      .doc("with no previous active set (the first tick, a relaxed retry, warm_start false): guess as active the "
            "inequalities the equality-constrained optimum violates, repaired a few times, before the dual method");
   io.param("relax", relax_, true)
       .doc("a problem with no solution whose producer marked rows soft (a landing's damping and force bounds) is "

@@ -322,7 +322,9 @@ TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
   const std::string robot_file = kRoot + "/configs/robots/humanoid28.xml";
   const RobotDescription robot = load_robot_description(robot_file);
   const double weight = robot.total_mass * -robot.gravity.z();
-  auto monitored = [&](const char* airborne_min, const char* graze_flight) {
+  // The monitor over 1.3 s: the right foot in support until 0.5 s, then swinging with the ground
+  // force swing_force(k) (0: in the air) until its touchdown at 1.0 s (560 N); the summary's JSON.
+  auto monitor_json = [&](const char* airborne_min, const char* graze_flight, double (*swing_force)(int)) {
     ComponentHarness m("LandingMonitor", WBC_TEST_PLUGIN_DIR);
     EXPECT_EQ(m.set("robot", robot_file), "");
     EXPECT_EQ(m.set("airborne_min", airborne_min), "");
@@ -334,40 +336,30 @@ TEST(Landings, AScuffAfterLiftOffIsNotATouchdown) {
     m.wire("support", &sup);
     m.component->configure();
     for (int k = 0; k < 1300; ++k) {
-      const bool scuff = k >= 501 && k <= 503, landed = k >= 1000;
+      const bool landed = k >= 1000;
+      const double f = k < 500 ? 280.0 : landed ? (k < 1010 ? 560.0 : 280.0) : swing_force(k);
       sup.in_support = {true, k < 500 || landed};
-      state.foot_contact = {true, k < 500 || scuff || landed};
-      state.ground_wrench[1].force[2] = k < 500 ? 280.0 : scuff ? 10.0 : landed ? (k < 1010 ? 560.0 : 280.0) : 0.0;
+      state.foot_contact = {true, f > 0};
+      state.ground_wrench[1].force[2] = f;
       m.tick(static_cast<std::uint64_t>(k));
     }
     Summary sum;
     m.component->summarize(sum);
-    const std::string* v = sum.raw("landings");
-    return landings_of(v ? "{\"landings\": " + *v + "}" : std::string());
+    return sum.to_json();
   };
-  const auto held = monitored("0.02", "0.1"), flown = monitored("0", "0.1"), any = monitored("0", "10");
+  auto landings_in = [&](const std::string& js) {
+    const auto at = js.find("\"landings\":");
+    return landings_of(at == std::string::npos ? std::string() : js.substr(at));
+  };
+  auto scuff = [](int k) { return k >= 501 && k <= 503 ? 10.0 : 0.0; };
+  const auto held = landings_in(monitor_json("0.02", "0.1", scuff)), flown = landings_in(monitor_json("0", "0.1", scuff)),
+             any = landings_in(monitor_json("0", "10", scuff));
   // A foot that chatters on what it lifts off from (on and off for 60 ms, from 40 ms after lift-off,
   // past airborne_min) and then flies on to its touchdown: the chatter is no touchdown either.
   {
-    ComponentHarness m("LandingMonitor", WBC_TEST_PLUGIN_DIR);
-    EXPECT_EQ(m.set("robot", robot_file), "");
-    RobotState state = standing_state(robot);
-    Support sup;
-    sup.valid = true;
-    m.wire("state", &state);
-    m.wire("support", &sup);
-    m.component->configure();
-    for (int k = 0; k < 1300; ++k) {
-      const bool chatter = k >= 540 && k < 600 && (k / 5) % 2 == 0, landed = k >= 1000;
-      sup.in_support = {true, k < 500 || landed};
-      state.foot_contact = {true, k < 500 || chatter || landed};
-      state.ground_wrench[1].force[2] = k < 500 ? 280.0 : chatter ? 30.0 : landed ? (k < 1010 ? 560.0 : 280.0) : 0.0;
-      m.tick(static_cast<std::uint64_t>(k));
-    }
-    Summary sum;
-    m.component->summarize(sum);
-    const std::string js = sum.to_json();
-    const auto l = landings_of("{\"landings\": " + *sum.raw("landings") + "}");
+    const std::string js =
+        monitor_json("0.02", "0.1", [](int k) { return k >= 540 && k < 600 && (k / 5) % 2 == 0 ? 30.0 : 0.0; });
+    const auto l = landings_in(js);
     ASSERT_EQ(l.size(), 1u) << js;
     EXPECT_NEAR(l[0].first, 0.0, 1e-9) << js;  // the touchdown, on its planned tick
     EXPECT_NEAR(l[0].second, 560.0 / weight, 1e-9) << js;
