@@ -914,9 +914,19 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
   // other DDS tests) this raw link took the simulator's states while its command writer never
   // matched the simulator's reader within 30 s: a join that is half done. Not understood; the
   // join is not what this test is about, so a link whose writer has not matched within 10 s of
-  // the first state is made anew (at most twice), and how often is printed.
+  // the first state is made anew (at most twice), and how often is printed. So is one that has
+  // taken no state at all 10 s after it was made (the other half: once, in a full local run on
+  // 2026-12-25, the tool never ran, no state having come in 40 s).
   std::optional<DdsLink> link(std::in_place, s, Side::Controller);
+  auto link_made = std::chrono::steady_clock::now();
   int rejoins = 0;
+  const auto rejoin = [&] {
+    if (++rejoins > 2) return false;
+    link.reset();
+    link.emplace(s, Side::Controller);
+    link_made = std::chrono::steady_clock::now();
+    return true;
+  };
   msg::RobotState st;
   msg::SimControl ctl;
   msg::JointCommand c;
@@ -960,13 +970,14 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
           return true;
         }
       if (tool_done && tool_exit != 0 && tool_runs < 3) simctl(tool_what);
-      if (!link->take(st, 20ms)) continue;
+      if (!link->take(st, 20ms)) {
+        if (last < 0 && std::chrono::steady_clock::now() - link_made > 10s && !rejoin()) return false;
+        continue;
+      }
       const long long k = static_cast<long long>(st.step());
       if (k <= last) continue;
       if (last < 0 && !link->wait_for_peers(1, 10s)) {
-        if (++rejoins > 2) return false;
-        link.reset();
-        link.emplace(s, Side::Controller);
+        if (!rejoin()) return false;
         continue;
       }
       last = k;
