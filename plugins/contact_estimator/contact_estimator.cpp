@@ -87,9 +87,14 @@ void ContactEstimator::update(const Tick& tick) {
       const Eigen::Vector2d cop = Eigen::Vector2d(-Tl.y(), Tl.x()) / Fl.z();
       e.cop[0] = std::clamp(cop.x(), f.sole_lo.x(), f.sole_hi.x());
       e.cop[1] = std::clamp(cop.y(), f.sole_lo.y(), f.sole_hi.y());
-      e.cop_inside = std::min((cop - f.sole_lo).minCoeff(), (f.sole_hi - cop).minCoeff());
+      for (int i = 0; i < 2; ++i) {
+        e.cop_gap_lo[i] = cop[i] - f.sole_lo[i];
+        e.cop_gap_hi[i] = f.sole_hi[i] - cop[i];
+      }
+      e.cop_inside = std::min(std::min(e.cop_gap_lo[0], e.cop_gap_lo[1]), std::min(e.cop_gap_hi[0], e.cop_gap_hi[1]));
     } else {
       e.cop_inside = 0;
+      e.cop_gap_lo = e.cop_gap_hi = {0, 0};
     }
     const bool over = Fl.z() > force_threshold_ || std::fabs(Tl.x()) > torque_threshold_ ||
                       std::fabs(Tl.y()) > torque_threshold_;

@@ -118,6 +118,11 @@ TEST(ContactEstimator, TheCentreOfPressureIsWhereTheGroundPushesKeptOnTheSole) {
   EXPECT_NEAR(r.cop[0], 0.05, 1e-9);
   EXPECT_NEAR(r.cop[1], -0.03, 1e-9);
   EXPECT_NEAR(r.cop_inside, 0.02, 1e-9);  // 2 cm from the right edge
+  // Per border: back 15 cm, front 5, right 2, left 8.
+  EXPECT_NEAR(r.cop_gap_lo[0], 0.15, 1e-9);
+  EXPECT_NEAR(r.cop_gap_hi[0], 0.05, 1e-9);
+  EXPECT_NEAR(r.cop_gap_lo[1], 0.02, 1e-9);
+  EXPECT_NEAR(r.cop_gap_hi[1], 0.08, 1e-9);
   EXPECT_FALSE(e.out().foot[0].cop_valid);  // no force: no centre of pressure
   // Beyond the toe (a torque the sole cannot take from the ground alone): kept on its border.
   e.hang(1, Eigen::Vector3d(0, 0, 200), Eigen::Vector3d(0.2, 0.0, 0));

@@ -24,6 +24,8 @@ struct FootContactEstimate {
   // contact force threshold).
   std::array<double, 2> cop{};
   double cop_inside = 0;  // how far the centre of pressure lies inside the footprint's border (m, ≤ 0 on it)
+  // ... per border: how far inside the low (back, right) and the high (front, left) border in x, y.
+  std::array<double, 2> cop_gap_lo{}, cop_gap_hi{};
   bool cop_valid = false;
 };
 

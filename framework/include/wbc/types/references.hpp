@@ -38,6 +38,11 @@ struct Support {
   // Extra velocity damping k of a support foot's contact rows, J ξ̈ + J̇ ξ̇ = −k J ξ̇ (1/s), on top
   // of the task set's contact_damping: a held foot's landing velocity is taken out.
   std::array<double, 2> damping{0, 0};
+  // A support foot resting on an edge or a corner of its sole, per foot and sole axis (x, y): −1
+  // on its low (back, right) border, +1 on its high (front, left) one, 0 across. Only the sole's
+  // corners on those borders carry force; the foot turns freely about them, that rotation
+  // following the swing-foot reference's orientation.
+  std::array<std::array<int, 2>, 2> edge{};
 };
 
 struct SwingFootReference {
@@ -113,7 +118,7 @@ struct wbc::PortTraits<wbc::Support> {
   static constexpr const char* name = "Support";
   static void columns(const wbc::Support&, std::vector<std::string>& c) {
     for (const char* n : {"phase", "left_support", "right_support", "step", "left_min_force", "right_min_force",
-                          "left_max_force", "right_max_force"})
+                          "left_max_force", "right_max_force", "left_edge_x", "left_edge_y", "right_edge_x", "right_edge_y"})
       c.push_back(n);
   }
   static void write(const wbc::Support& s, double* o) {
@@ -125,6 +130,8 @@ struct wbc::PortTraits<wbc::Support> {
     o[5] = s.min_force[1];
     o[6] = s.max_force[0];
     o[7] = s.max_force[1];
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < 2; ++i) o[8 + 2 * k + i] = s.edge[k][i];
   }
 };
 
