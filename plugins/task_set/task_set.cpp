@@ -26,6 +26,9 @@ void TaskSet::declare(Interface& io) {
   io.output("status", status_).doc("measured CoM, reference, ZMP, foot forces");
   io.param("robot", robot_file_, "configs/robots/humanoid28.xml").doc("robot MJCF");
   io.param("mu", mu_, 0.7).range(0.01, 5).doc("friction coefficient of the pyramids (eq. 8)");
+  io.param("edge_mu", edge_mu_, 0.25).range(0.0, 5)
+      .doc("friction coefficient of the pyramids of a foot resting on an edge (Support::edge): the surface it rolls onto "
+           "is unknown, its normal up to atan(mu) - atan(edge_mu) from the sole's");
   io.param("edges", edges_, 4).range(3, 16).doc("pyramid edges m per contact point (eq. 8)");
   io.param("cop_margin", cop_margin_, 0.0).unit("m").min(0)
       .doc("the contact points the QP puts forces on, moved this far inside the sole's in x and y: the centre of "
@@ -92,6 +95,7 @@ void TaskSet::configure() {
         p[i] -= std::copysign(cop_margin_, p[i] - mid[i]);
       }
       corner_[k][c] = FrameRef{f.body, p, Eigen::Matrix3d::Identity()};
+      for (int i = 0; i < 2; ++i) corner_side_[k][c][i] = f.contacts[c][i] > mid[i] ? 1 : -1;
     }
   }
   knee_ = limited_joint_pair(r, knees_, "knees");
@@ -103,12 +107,15 @@ void TaskSet::configure() {
   for (int j = 0; j < nj_; ++j)
     if (r.joints[j].vadr != torque_row0_ + j) torque_row0_ = -1;
   J6_.setZero(6, nv_);
+  for (auto& J : Jrot_) J.setZero(3, nv_);
   Jc_.setZero(3, nv_);
   JcU_.setZero(nv_, nb_);
   edges_local_.resize(3, edges_);
+  edge_edges_local_.resize(3, edges_);
   for (int e = 0; e < edges_; ++e) {
     const double th = 2.0 * std::numbers::pi * e / edges_;
     edges_local_.col(e) = Eigen::Vector3d(mu_ * std::cos(th), mu_ * std::sin(th), 1.0).normalized();
+    edge_edges_local_.col(e) = Eigen::Vector3d(edge_mu_ * std::cos(th), edge_mu_ * std::sin(th), 1.0).normalized();
   }
   for (int k = 0; k < 2; ++k) {
     edges_world_[k].resize(3, edges_);
@@ -225,6 +232,72 @@ void TaskSet::early_update(const Tick&) {
   }
 }
 
+bool TaskSet::on_edge_corner(const std::array<int, 2>& edge, int k, int c) const {
+  return (edge[0] == 0 || corner_side_[k][c][0] == edge[0]) && (edge[1] == 0 || corner_side_[k][c][1] == edge[1]);
+}
+
+// The contact rows of foot k resting on an edge or a corner (Support::edge): the point between
+// the corners on it does not move (J_p ξ̈ = −J̇_p ξ̇ − k J_p ξ̇), nor does the sole turn about its
+// other axes; about the edge (x on a side border, y on the heel or the toe, both on a corner) it
+// turns freely, tracking the swing-foot reference's orientation (in update()).
+void TaskSet::edge_contact(int k, const std::array<int, 2>& edge, double damping, double extra) {
+  QpProblem& p = *problem_;
+  const Model& m = model_;
+  const Data& d = *data_;
+  FrameRef pivot = corner_[k][0];
+  pivot.pos.setZero();
+  int n = 0;
+  for (int c = 0; c < 4; ++c)
+    if (on_edge_corner(edge, k, c)) {
+      pivot.pos += corner_[k][c].pos;
+      ++n;
+    }
+  pivot.pos /= n;
+  frame_jacobian(m, d, pivot, J6_);
+  const Vector6d drift = frame_jdot_v(m, d, pivot);
+  const Vector6d vel = J6_ * v_;
+  const Eigen::Matrix3d& R = Rsole_[k];
+  auto rows = p.A.middleRows(6 + 6 * k, 6);
+  auto b = p.b.segment<6>(6 + 6 * k);
+  rows.topRows(3).leftCols(nv_) = J6_.topRows<3>();
+  b.head<3>() = -drift.head<3>() - damping * vel.head<3>();
+  Jrot_[k].noalias() = R.transpose() * J6_.bottomRows<3>();
+  rows.bottomRows(3).leftCols(nv_) = Jrot_[k];
+  b.tail<3>() = R.transpose() * (-drift.tail<3>() - damping * vel.tail<3>());
+  // Free: roll (axis x) on a side border, pitch (axis y) on the heel or the toe.
+  for (int i = 0; i < 2; ++i)
+    if (edge[1 - i] != 0) {
+      rows.row(3 + i).leftCols(nv_).setZero();
+      b[3 + i] = 0;
+    }
+  p.b_relaxed.segment<6>(6 + 6 * k) = b;
+  if (extra > 0) {
+    p.b_relaxed.segment<3>(6 + 6 * k) += extra * vel.head<3>();
+    for (int i = 0; i < 3; ++i)
+      if (i == 2 || edge[1 - i] == 0) p.b_relaxed[6 + 6 * k + 3 + i] += extra * R.col(i).dot(vel.tail<3>());
+  }
+}
+
+// Foot k's force columns (floating-base, torque and force-bound rows) with the narrower edge_mu
+// pyramids; early_update() writes the mu ones again next tick.
+void TaskSet::edge_pyramids(int k) {
+  QpProblem& p = *problem_;
+  edges_world_[k].noalias() = Rsole_[k] * edge_edges_local_;
+  for (int c = 0; c < 4; ++c) {
+    const int col = (4 * k + c) * edges_;
+    frame_jacobian(model_, *data_, corner_[k][c], J6_);
+    auto G = JcU_.middleCols(col, edges_);
+    G.noalias() = J6_.topRows<3>().transpose() * edges_world_[k];
+    p.A.topRows(6).middleCols(nv_ + col, edges_) = -G.topRows(6);
+    for (int j = 0; j < nj_; ++j) {
+      const int r = model_.description.joints[j].vadr;
+      p.T.row(j).segment(nv_ + col, edges_) = -G.row(r);
+    }
+    p.C.topRows(nj_).middleCols(nv_ + col, edges_) = p.T.middleCols(nv_ + col, edges_);
+    p.C.middleRows(nj_, nj_).middleCols(nv_ + col, edges_) = -p.T.middleCols(nv_ + col, edges_);
+  }
+}
+
 void TaskSet::update(const Tick& tick) {
   const RobotState& s = *state_;
   const Model& m = model_;
@@ -246,6 +319,8 @@ void TaskSet::update(const Tick& tick) {
 
   p.d.tail(4).setZero();
   p.relaxable = false;  // set below where a foot's landing asks for more than the physics
+  for (int k = 0; k < 2; ++k)
+    if (support_->valid && supported[k] && (support_->edge[k][0] || support_->edge[k][1])) edge_pyramids(k);
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d& Rsole = Rsole_[k];
     // A support foot's smallest and largest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k) and
@@ -281,8 +356,13 @@ void TaskSet::update(const Tick& tick) {
       continue;
     }
     const double extra = support_->valid ? support_->damping[k] : 0.0;
-    rows.leftCols(nv_) = Jsole_[k];
     contact_rows_[k] = true;
+    if (support_->valid && (support_->edge[k][0] || support_->edge[k][1])) {
+      edge_contact(k, support_->edge[k], contact_damping_ + extra, extra);
+      if (extra > 0) p.relaxable = true;
+      continue;
+    }
+    rows.leftCols(nv_) = Jsole_[k];
     p.b.segment<6>(6 + 6 * k) = -sole_drift_[k] - (contact_damping_ + extra) * (Jsole_[k] * v_);
     // Relaxed: the landing's extra damping dropped, the task set's own contact damping kept.
     p.b_relaxed.segment<6>(6 + 6 * k) =
@@ -295,6 +375,9 @@ void TaskSet::update(const Tick& tick) {
     p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();
     p.ub.segment(nv_ + 4 * edges_ * k, 4 * edges_)
         .setConstant(supported[k] ? std::numeric_limits<double>::infinity() : 0.0);
+    if (supported[k] && support_->valid && (support_->edge[k][0] || support_->edge[k][1]))
+      for (int c = 0; c < 4; ++c)  // on an edge: the corners off it carry nothing
+        if (!on_edge_corner(support_->edge[k], k, c)) p.ub.segment(nv_ + (4 * k + c) * edges_, edges_).setZero();
     p.lb_relaxed.segment(nv_ + 4 * edges_ * k, 4 * edges_) = p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_);
     p.ub_relaxed.segment(nv_ + 4 * edges_ * k, 4 * edges_) = p.ub.segment(nv_ + 4 * edges_ * k, 4 * edges_);
   }
@@ -344,6 +427,27 @@ void TaskSet::update(const Tick& tick) {
                       swing_kp_ * err.angle() * err.axis();
     bvec_ -= drift;
     add_task(Jsole_[sw.foot], bvec_, w_swing_);
+  }
+
+  // A foot on an edge turns about it as the swing-foot reference does (without one, it is damped).
+  for (int k = 0; k < 2; ++k) {
+    if (!support_->valid || !supported[k] || !(support_->edge[k][0] || support_->edge[k][1])) continue;
+    const Eigen::Vector3d w = sole_vel_[k].tail<3>();
+    Eigen::Vector3d acc = -swing_kd_ * w;
+    if (sw.foot == k) {
+      const Eigen::Quaterniond qd(sw.quat[0], sw.quat[1], sw.quat[2], sw.quat[3]);
+      const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * Rsole_[k].transpose());
+      acc = Eigen::Vector3d(sw.ang_acc.data()) + swing_kd_ * (Eigen::Vector3d(sw.ang_vel.data()) - w) +
+            swing_kp_ * err.angle() * err.axis();
+    }
+    acc -= sole_drift_[k].tail<3>();
+    for (int i = 0; i < 2; ++i) {
+      if (support_->edge[k][1 - i] == 0) continue;
+      const auto row = Jrot_[k].row(i);  // this foot's: edge_contact() has just written it
+      const double target = Rsole_[k].col(i).dot(acc);
+      p.H.topLeftCorner(nv_, nv_).noalias() += w_swing_ * row.transpose() * row;
+      p.g.head(nv_).noalias() -= (w_swing_ * target) * row.transpose();
+    }
   }
 
   // A rising swing leg's knee kept off its straight, singular pose (swing_knee.hpp).

@@ -2,7 +2,9 @@
 // Builds the whole-body QP of eq. 10 each tick. Variables x = [ξ̈ (nv); β (2 feet x 4 corners x m
 // pyramid edges)].
 //   equalities  : floating-base rows of eq. 5 with λ = R U β (eq. 6, 8);  support feet
-//                 J ξ̈ + J̇ ξ̇ = −k_c J ξ̇ (k_c = contact_damping, 0 = the paper's Φ ξ̈ + Φ̇ ξ̇ = 0)
+//                 J ξ̈ + J̇ ξ̇ = −k_c J ξ̇ (k_c = contact_damping, 0 = the paper's Φ ξ̈ + Φ̇ ξ̇ = 0);
+//                 a foot on an edge (Support::edge): the point between its corners there, and
+//                 its turning but about the edge (which the swing reference's orientation drives)
 //   inequalities: joint torques of eq. 9 within the robot's limits; β ≥ 0; β = 0 off support;
 //                 joint accelerations that keep the joints inside their position limits
 //   cost        : centroidal momentum (CoM with K_h, K_I feedback), pelvis and torso orientation,
@@ -94,6 +96,15 @@ class TaskSet : public Component {
   // one block of M and JcU, copied column by column), else −1 (copied row by row).
   int torque_row0_ = -1;
   bool contact_rows_[2] = {false, false};  // the foot's contact rows of A hold its Jacobian
+  // A foot on an edge (Support::edge): each corner's side of the sole centre in x and y (±1), and
+  // the rows of such a foot (its turning in its sole frame, 3 x nv).
+  int corner_side_[2][4][2] = {};
+  Eigen::Matrix3Xd Jrot_[2];
+  bool on_edge_corner(const std::array<int, 2>& edge, int k, int c) const;
+  void edge_contact(int k, const std::array<int, 2>& edge, double damping, double extra);
+  void edge_pyramids(int k);  // foot k's force columns with the edge_mu pyramids
+  double edge_mu_ = 0.25;
+  Eigen::Matrix3Xd edge_edges_local_;  // those pyramids' edges in the foot frame
 };
 
 }  // namespace wbc::plugins

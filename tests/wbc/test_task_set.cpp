@@ -9,6 +9,7 @@
 #include "support/counting_new.hpp"
 #include "support/standing_state.hpp"
 #include "support/test_util.hpp"
+#include "wbc/model/model.hpp"
 #include "wbc/model/robot_description.hpp"
 #include "wbc/parameter.hpp"
 #include "wbc/types/contact.hpp"
@@ -175,6 +176,61 @@ TEST(TaskSet, TheContactRowsFollowTheSupportFeet) {
   rig.support.in_support = {true, true};
   rig.tick(3);
   EXPECT_EQ(p.A, both);  // the state has not moved: the same rows
+}
+
+TEST(TaskSet, AFootOnAnEdgeCarriesForceThereAndTurnsFreelyAboutIt) {
+  // Support::edge: the right foot resting on its heel (x −1). Its toe corners carry no force; the
+  // point between its heel corners does not move (A's linear rows: that point's Jacobian); the sole
+  // does not turn about its x and z axes (rows: Rᵀ J_ω), it turns freely about y (a zero row).
+  TaskSetRig plain, rig;
+  for (TaskSetRig* r : {&plain, &rig}) {
+    r->support.valid = true;
+    r->support.in_support = {true, true};
+  }
+  rig.support.edge[1] = {-1, 0};
+  plain.tick(0);
+  rig.tick(0);
+  const QpProblem& p = rig.problem();
+  const Model m = build_model(rig.robot);
+  Data d(m);
+  Eigen::VectorXd q(m.nq), v(m.nv);
+  state_to_configuration(rig.robot, rig.state, q, &v);
+  compute_all(m, d, q, v);
+  const FootDesc& f = rig.robot.feet[1];
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero(), heel = Eigen::Vector3d::Zero();
+  for (const auto& c : f.contacts) mid += c / 4;
+  for (const auto& c : f.contacts)
+    if (c.x() < mid.x()) heel += c / 2;
+  Matrix6Xd J(6, m.nv);
+  frame_jacobian(m, d, FrameRef{f.body, heel, Eigen::Matrix3d::Identity()}, J);
+  const Eigen::Matrix3d R = frame_rotation(m, d, m.frame(rig.robot.sites[f.sole_site].name));
+  const Eigen::MatrixXd Jr = R.transpose() * J.bottomRows<3>();
+  const auto rows = p.A.middleRows(12, 6).leftCols(m.nv);
+  EXPECT_LT((rows.topRows(3) - J.topRows<3>()).norm(), 1e-9);
+  EXPECT_LT((rows.row(3) - Jr.row(0)).norm(), 1e-9);
+  EXPECT_EQ(rows.row(4).norm(), 0);
+  EXPECT_EQ(p.b[16], 0);
+  EXPECT_LT((rows.row(5) - Jr.row(2)).norm(), 1e-9);
+  EXPECT_GT((rows.topRows(3) - plain.problem().A.middleRows(15, 3).leftCols(m.nv)).norm(), 1e-3);  // not the sole centre's
+  EXPECT_EQ(p.A.middleRows(6, 6), plain.problem().A.middleRows(6, 6));  // the left foot: as ever
+  const int edges = 4;
+  for (int c = 0; c < 4; ++c) {
+    const auto ub = p.ub.segment(m.nv + (4 + c) * edges, edges);
+    if (f.contacts[c].x() > mid.x()) EXPECT_EQ(ub.norm(), 0) << c;
+    else EXPECT_TRUE(std::isinf(ub.minCoeff())) << c;
+  }
+  // The heel's pyramids: tasks.edge_mu (0.25) instead of mu (0.7), in the floating-base rows.
+  const auto heel_cols = p.A.topRows(3).middleCols(m.nv + 4 * edges, 4 * edges);
+  for (int col = 0; col < 4 * edges; ++col) {
+    const Eigen::Vector3d u = -heel_cols.col(col);  // the edge's direction, world (the sole flat)
+    if (f.contacts[col / edges].x() > mid.x()) continue;
+    EXPECT_NEAR(std::hypot(u.x(), u.y()) / u.z(), 0.25, 1e-3) << col;
+  }
+  // Back on the whole sole: the plain rows again.
+  rig.support.edge[1] = {0, 0};
+  rig.tick(1);
+  EXPECT_EQ(p.A, plain.problem().A);
+  EXPECT_EQ(p.ub, plain.problem().ub);
 }
 
 TEST(TaskSet, ACopMarginMovesTheContactPointsInsideTheSole) {
