@@ -29,6 +29,13 @@ void ImpedanceCompensator::declare(Interface& io) {
       .doc("a foot let go on an edge that turns slower than this in contact lies on the surface: held again (0: never)");
   io.param("rehold_margin", rehold_margin_, 0.01).unit("m").range(0, 0.1)
       .doc("... and while the ground pushes it at least this far inside the sole's border (not on an edge)");
+  io.param("edge_rate", edge_rate_, 60.0).unit("deg/s").range(0, 1e4)
+      .doc("a held foot turning onto the surface about an edge or corner of its sole (its centre of pressure on the "
+           "border) is held on that edge and rolls onto the surface at this rate (0: let go instead)");
+  io.param("edge_band", edge_band_, 0.005).unit("m").range(0, 0.05)
+      .doc("a centre of pressure this close to the sole's border is on that edge");
+  io.param("edge_max", edge_max_, 30.0).unit("deg").range(0, 90)
+      .doc("the foot held on an edge rolls at most this far from where it came onto it");
   io.param("hold_force", hold_force_, 40.0).unit("N").range(0, 1e4)
       .doc("normal force the task set keeps on a held foot until the plan puts it down");
   io.param("hold_damping", hold_damping_, 60.0).unit("1/s").range(0, 1e4)
@@ -50,6 +57,8 @@ void ImpedanceCompensator::declare(Interface& io) {
 void ImpedanceCompensator::configure() {
   hold_tilt_rad_ = hold_tilt_ * M_PI / 180.0;
   rehold_rate_rad_ = rehold_rate_ * M_PI / 180.0;
+  edge_rate_rad_ = edge_rate_ * M_PI / 180.0;
+  edge_max_rad_ = edge_max_ * M_PI / 180.0;
   filter_[0].configure(m_z_, b_z_, k_z_, period());
   filter_[1].configure(m_rot_, b_rot_, k_rot_, period());
   filter_[2].configure(m_rot_, b_rot_, k_rot_, period());
@@ -62,6 +71,7 @@ void ImpedanceCompensator::reset_landing(int foot) {
   released_ = false;
   still_ticks_ = 0;
   pivot_offset_.setZero();
+  edge_ = {0, 0};
   mode_ = Mode::Free;
   swing_foot_ = foot;
   trip_.reset();
@@ -71,6 +81,32 @@ void ImpedanceCompensator::reset_landing(int foot) {
 double ImpedanceCompensator::force_bound(double time) const {
   if (hold_force_rate_ <= 0) return std::numeric_limits<double>::infinity();
   return hold_force_ + hold_force_rate_ * std::max(0.0, time - contact_time_);
+}
+
+// Held on an edge: rolls the reference on; false once the centre of pressure has been at least
+// rehold_margin inside each border the foot rested on for kReholdTicks ticks (it lies on the
+// surface: the edge is let go, the foot stays held).
+bool ImpedanceCompensator::update_edge(const FootContactEstimate& c, double dt) {
+  auto inside = [&](int axis) {
+    return edge_[axis] == 0 || (edge_[axis] < 0 ? c.cop_gap_lo[axis] : c.cop_gap_hi[axis]) >= rehold_margin_;
+  };
+  edge_off_ticks_ = c.cop_valid && inside(0) && inside(1) ? edge_off_ticks_ + 1 : 0;
+  if (edge_off_ticks_ >= kReholdTicks) {
+    edge_ = {0, 0};
+    return false;
+  }
+  edge_angle_ = std::min(edge_angle_ + edge_rate_rad_ * dt, edge_max_rad_);
+  return true;
+}
+
+// Held on an edge: the sole rolls about it from where it came onto it, at edge_rate.
+void ImpedanceCompensator::edge_reference(SwingFootReference& out) const {
+  const double rate = edge_angle_ < edge_max_rad_ ? edge_rate_rad_ : 0.0;
+  const Eigen::Quaterniond qe(edge_R0_ * Eigen::AngleAxisd(edge_angle_, edge_axis_));
+  const Eigen::Vector3d we = edge_R0_ * edge_axis_ * rate;
+  out.quat = {qe.w(), qe.x(), qe.y(), qe.z()};
+  out.ang_vel = {we.x(), we.y(), we.z()};
+  out.ang_acc = {0, 0, 0};
 }
 
 void ImpedanceCompensator::update(const Tick& tick) {
@@ -85,7 +121,22 @@ void ImpedanceCompensator::update(const Tick& tick) {
     // the foot that landed stays pressed down until the shift of the weight loads it (it would
     // otherwise float off the ground at a few newtons).
     if (swing_foot_ >= 0) landed_foot_ = swing_foot_;
-    if (swing_foot_ >= 0 || mode_ != Mode::Free) reset_landing(-1);
+    if (swing_foot_ >= 0 || mode_ != Mode::Free) {
+      // A foot still held on an edge when the plan puts it down rolls on onto the surface.
+      const std::array<int, 2> edge = mode_ == Mode::Held ? edge_ : std::array<int, 2>{0, 0};
+      reset_landing(-1);
+      edge_ = edge;
+    }
+    if ((edge_[0] || edge_[1]) && landed_foot_ >= 0 && support_->valid && support_->in_support[landed_foot_]) {
+      const FootContactEstimate& c = contact_->foot[landed_foot_];
+      if (contact_->valid && c.contact && update_edge(c, tick.dt)) {
+        support_out_->edge[landed_foot_] = edge_;
+        out.foot = landed_foot_;
+        edge_reference(out);
+      } else {
+        edge_ = {0, 0};
+      }
+    }
     if (hold_ && k < 0 && landed_foot_ >= 0 && support_->valid && support_->in_support[landed_foot_]) {
       support_out_->min_force[landed_foot_] = std::max(support_out_->min_force[landed_foot_], hold_force_);
       if (!landed_touched_ && contact_->valid && contact_->foot[landed_foot_].contact) {
@@ -131,7 +182,26 @@ void ImpedanceCompensator::update(const Tick& tick) {
     const Eigen::Vector2d e = (tilt.angle() * tilt.axis()).head<2>();
     const bool away = (std::fabs(e.x()) > hold_tilt_rad_ && e.x() * w.x() > 0) ||
                       (std::fabs(e.y()) > hold_tilt_rad_ && e.y() * w.y() > 0);
-    if (!in_contact || away) {
+    // Turning away on an edge or a corner (the centre of pressure on the sole's border), onto the
+    // surface about it faster than a foot at rest: held on that edge. (A foot coming back to the
+    // orientation it was to land with, a heel strike, rolls onto the ground held as it is.)
+    const Eigen::Quaterniond qn = qs.normalized();
+    const int sx = !c.cop_valid ? 0 : c.cop_gap_lo[0] < edge_band_ ? -1 : c.cop_gap_hi[0] < edge_band_ ? 1 : 0;
+    const int sy = !c.cop_valid ? 0 : c.cop_gap_lo[1] < edge_band_ ? -1 : c.cop_gap_hi[1] < edge_band_ ? 1 : 0;
+    const Eigen::Vector3d ws = qn.toRotationMatrix().transpose() * Eigen::Vector3d(c.sole_ang_vel.data());
+    const double onto = (sx ? -sx * ws.y() : 0.0) + (sy ? sy * ws.x() : 0.0);
+    const bool on_edge = edge_[0] || edge_[1];
+    if (in_contact && on_edge) {
+      if (!update_edge(c, tick.dt)) hold_quat_ = c.sole_quat;  // it lies on the surface now
+    } else if (in_contact && away && edge_rate_rad_ > 0 && (sx || sy) && onto > rehold_rate_rad_) {
+      edge_ = {sx, sy};
+      edge_R0_ = qn.toRotationMatrix();
+      edge_axis_ = Eigen::Vector3d(sy, -sx, 0).normalized();
+      edge_angle_ = 0;
+      edge_off_ticks_ = 0;
+      ++edge_holds_;
+    } else if (!in_contact || away) {
+      edge_ = {0, 0};
       mode_ = Mode::Engaged;
       released_ = true;
       still_ticks_ = 0;
@@ -160,6 +230,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
     support_out_->min_force[k] = std::max(support_out_->min_force[k], hold_force_);
     support_out_->damping[k] = hold_damping_;
     support_out_->max_force[k] = force_bound(tick.time);
+    support_out_->edge[k] = edge_;
   }
 
   if (pivot_ && c.cop_valid) pivot_point_ = Eigen::Vector3d(c.cop[0], c.cop[1], 0);
@@ -188,6 +259,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
     out.ang_vel[i] += w_add[i];
     out.ang_acc[i] += a_add[i];
   }
+  if (mode_ == Mode::Held && (edge_[0] || edge_[1])) edge_reference(out);
   if (!pivot_) return;
   // Turned about the pivot r, the sole centre moves by r − R r: its rate −ω × r, its
   // acceleration −α × r (the pivot held over the tick). The offset is summed over the ticks so
@@ -206,6 +278,7 @@ void ImpedanceCompensator::summarize(Summary& s) const {
   s.set("impedance_contacts_detected", contacts_detected_);
   s.set("impedance_holds_released", holds_released_);
   s.set("impedance_holds_retaken", holds_retaken_);
+  s.set("impedance_edge_holds", edge_holds_);
   s.set("impedance_trips", trips_);
 }
 

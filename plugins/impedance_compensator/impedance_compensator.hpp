@@ -19,6 +19,13 @@
 // it is let go, and the roll and pitch impedance turns it onto the surface as in the paper; once it
 // has stopped turning there (`rehold_rate`) it lies on the surface and is held again. A held foot
 // that loses its contact is let go too, and held again when it touches.
+// A held foot that turns away so about an edge or a corner of its sole (its centre of pressure on
+// the sole's border: a tilted box's raised edge; not a heel strike, which turns back to flat) is
+// instead held on that edge (`edge_rate`, beyond the paper): only the corners there carry force
+// and the sole rolls onto
+// the surface at `edge_rate`, its orientation a task of the QP; once the ground pushes the sole
+// inside its border again it lies on the surface and is held there. Still on its edge when the
+// plan puts it down, it rolls on in the support (swing_ref then names that foot).
 // It turns the foot about the centre of pressure (`pivot`, beyond the paper): the corner or edge
 // the ground pushes stays where it is and the rest of the sole comes down onto the surface;
 // turned about the sole centre (the paper, `pivot` false), the edge in contact rises off it.
@@ -63,6 +70,14 @@ class ImpedanceCompensator : public Component {
   double hold_force_rate_ = 10000, contact_time_ = 0;
   bool hold_ = true, pivot_ = true;
   double rehold_rate_ = 10, rehold_rate_rad_ = 0, rehold_margin_ = 0.01;
+  double edge_rate_ = 60, edge_rate_rad_ = 0, edge_band_ = 0.005, edge_max_ = 30, edge_max_rad_ = 0;
+  std::array<int, 2> edge_{0, 0};      // held on an edge: Support::edge of the foot, {0, 0} off
+  Eigen::Matrix3d edge_R0_ = Eigen::Matrix3d::Identity();  // the sole's orientation when it came onto the edge
+  Eigen::Vector3d edge_axis_ = Eigen::Vector3d::UnitY();   // the axis it rolls about (sole frame)
+  double edge_angle_ = 0;              // how far the reference has rolled
+  int edge_off_ticks_ = 0;             // consecutive ticks the centre of pressure has been off the edge
+  bool update_edge(const FootContactEstimate& c, double dt);
+  void edge_reference(SwingFootReference& out) const;  // the orientation of a foot held on an edge  // false: the foot has come off its edge
   static constexpr int kReholdTicks = 3;  // a released foot at rest this many ticks is held again
   Eigen::Vector2d release_dir_ = Eigen::Vector2d::Zero();  // the way it turned away when let go (roll, pitch; 0: lost its ground)
   bool released_ = false;  // let go on an edge in this swing, not held again yet
@@ -83,7 +98,7 @@ class ImpedanceCompensator : public Component {
   Mode mode_ = Mode::Free;
   int swing_foot_ = -1;
   int landed_foot_ = -1;  // the foot of the last swing, through the double support after it
-  long long contacts_detected_ = 0, holds_released_ = 0, holds_retaken_ = 0, trips_ = 0;
+  long long contacts_detected_ = 0, holds_released_ = 0, holds_retaken_ = 0, edge_holds_ = 0, trips_ = 0;
 };
 
 }  // namespace wbc::plugins

@@ -84,10 +84,23 @@ struct Compensator : ComponentHarness {
     contact.foot[1].cop = {x, y};
     contact.foot[1].cop_inside = inside;
     contact.foot[1].cop_valid = true;
+    // The right sole's footprint about its centre: x ±0.10, y ±0.05 (configs/robots/humanoid28.xml).
+    contact.foot[1].cop_gap_lo = {x + 0.10, y + 0.05};
+    contact.foot[1].cop_gap_hi = {0.10 - x, 0.05 - y};
+  }
+  // Flat on the ground at 200 N late in the swing (tick 0): held.
+  void land_flat() {
+    plan.phase = 0.7;
+    touch(200);
+    sole(0, 0, 0, 0);
+    tick(0);
   }
   // Held (in support for the task set), then let go rolling past hold_tilt about x; returns the
   // next tick.
   int hold_then_roll_off() {
+    // Let go, not held on its edge (impedance.edge_rate 0): the path these tests follow.
+    EXPECT_EQ(set("edge_rate", "0"), "");
+    component->configure();
     plan.phase = 0.7;
     touch(200);
     sole(0, 0, 0, 0);
@@ -323,10 +336,7 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnAnEdgeIsLetGo) {
   // Rolling away from flat past hold_tilt (1°): an edge of a tilted surface.
   for (int axis = 0; axis < 2; ++axis) {
     Compensator c;
-    c.plan.phase = 0.7;
-    c.touch(200);
-    c.sole(0, 0, 0, 0);
-    c.tick(0);
+    c.land_flat();
     ASSERT_TRUE(c.task_support().in_support[1]);
     int k = 1;
     for (double angle = 0.002; angle < 0.04 && c.task_support().in_support[1]; angle += 0.002, ++k) {
@@ -346,6 +356,81 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnAnEdgeIsLetGo) {
       EXPECT_FALSE(c.task_support().in_support[1]) << axis << " " << i;
     }
     EXPECT_GT(c.out().pos[2], c.plan.pos[2]) << axis;
+  }
+}
+
+TEST(ImpedanceCompensator, AHeldFootTurningAwayOnItsEdgeIsHeldOnThatEdgeAndRollsOntoTheSurface) {
+  // Rolling away from flat past hold_tilt with the ground pushing its left edge (the centre of
+  // pressure on the sole's border): held on that edge (impedance.edge_rate, 60°/s), its reference
+  // rolling about the sole's x axis from where it came onto it; once the ground pushes it 1 cm
+  // inside the border (rehold_margin) for 3 ticks it lies on the surface: held, the edge let go.
+  Compensator c;
+  c.land_flat();
+  ASSERT_TRUE(c.task_support().in_support[1]);
+  int k = 1;
+  double angle = 0;
+  while (c.task_support().edge[1] == std::array<int, 2>{0, 0} && angle < 0.04) {
+    angle += 0.004;
+    c.sole(angle, 0, 2.0, 0);
+    c.edge_push(200, 0, 0.05, 0);
+    c.tick(k++);
+    ASSERT_TRUE(c.task_support().in_support[1]) << angle;  // never let go
+  }
+  EXPECT_GT(angle, 0.0174);  // not before hold_tilt (1°)
+  EXPECT_EQ(c.task_support().edge[1], (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(c.task_support().edge[0], (std::array<int, 2>{0, 0}));
+  EXPECT_EQ(c.task_support().min_force[1], 40.0);
+  EXPECT_NE(c.summary().find("\"impedance_edge_holds\": 1"), std::string::npos) << c.summary();
+  EXPECT_NE(c.summary().find("\"impedance_holds_released\": 0"), std::string::npos) << c.summary();
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()));
+  const double rate = 60 * M_PI / 180;
+  for (int i = 1; i <= 20; ++i) {
+    c.sole(angle + 0.002 * i, 0, 2.0, 0);
+    c.tick(k++);
+    ASSERT_EQ(c.task_support().edge[1], (std::array<int, 2>{0, 1})) << i;
+    // The reference: from where it came onto the edge, turned about the sole's x by rate × time.
+    const auto& o = c.out();
+    const Eigen::Quaterniond qr(o.quat[0], o.quat[1], o.quat[2], o.quat[3]);
+    const Eigen::AngleAxisd turned(q0.inverse() * qr);
+    EXPECT_NEAR(turned.angle(), rate * 1e-3 * i, 1e-9) << i;
+    EXPECT_NEAR(std::fabs(turned.axis().x()), 1.0, 1e-9) << i;
+    EXPECT_NEAR(o.ang_vel[0], rate, 1e-9) << i;
+  }
+  // Flat on the surface: pushed inside its border.
+  c.edge_push(200, 0, 0.03, 0.02);
+  c.sole(angle + 0.04, 0, 0.1, 0);
+  c.tick(k++);
+  c.tick(k++);
+  EXPECT_EQ(c.task_support().edge[1], (std::array<int, 2>{0, 1}));  // 2 ticks: not yet
+  c.tick(k++);
+  EXPECT_EQ(c.task_support().edge[1], (std::array<int, 2>{0, 0}));
+  EXPECT_TRUE(c.task_support().in_support[1]);
+  // A corner: both borders.
+  Compensator d;
+  d.land_flat();
+  for (int i = 1; i < 12; ++i) {
+    d.sole(0.004 * i, -0.004 * i, 2.0, -2.0);
+    d.edge_push(200, 0.10, 0.05, 0);
+    d.tick(i);
+  }
+  EXPECT_EQ(d.task_support().edge[1], (std::array<int, 2>{1, 1}));
+}
+
+TEST(ImpedanceCompensator, AHeelStrikeRollingBackToFlatIsHeldWithoutAnEdge) {
+  // Landing on its heel, toe up (the planner's heel_pitch), the foot rolls back toward the
+  // orientation it was to land with: held as it is, on the whole sole.
+  Compensator c;
+  c.plan.phase = 0.7;
+  const double p0 = -0.07;
+  c.sole(0, p0, 0, 0);
+  c.edge_push(300, -0.10, 0, 0);
+  c.tick(0);
+  for (int i = 1; i < 30; ++i) {
+    c.sole(0, p0 + 0.002 * i, 0, 2.0);
+    c.edge_push(300, -0.10, 0, 0);
+    c.tick(i);
+    EXPECT_TRUE(c.task_support().in_support[1]) << i;
+    EXPECT_EQ(c.task_support().edge[1], (std::array<int, 2>{0, 0})) << i;
   }
 }
 

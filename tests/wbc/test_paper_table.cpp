@@ -154,6 +154,30 @@ TEST(PAPER_TABLE, AFootLetGoOnARolledBoxIsHeldAgainOnItsSurface) {
 }
 #endif
 
+TEST(PAPER_TABLE, AFootLandingOnTheRaisedEdgeOfARolledBoxIsHeldOnThatEdge) {
+  // 5 cm boxes rolled 10° either way: the held foot meets the box with its raised side edge, turns
+  // away from flat with the ground pushing that edge (the centre of pressure on the sole's border):
+  // it is held on the edge (impedance.edge_rate), only the corners there carrying force, and rolls
+  // onto the box. No contact is lost and the sole does not slide. Let go instead (edge_rate 0, the
+  // paper's roll impedance on an unloaded foot) MuJoCo's foot chatters on the box (6 and 7 losses,
+  // 11-21 mm of slip), Bullet's slides 13-16 mm.
+  for (double roll : {10.0, -10.0}) {
+    GraphRun g = on_box("walk_impedance", Box{0.05, roll, 0});
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << roll;
+    EXPECT_GE(summary_number(g.summary, "impedance_edge_holds"), 1) << roll;
+    EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0) << roll;
+    EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.008) << roll;
+    EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), kPeakLimit) << roll;
+#ifndef WBC_TEST_BULLET
+    GraphRun off = on_box("walk_impedance", Box{0.05, roll, 0}, " --set impedance.edge_rate=0");
+    ASSERT_EQ(off.r.exit_code, 0) << off.r.err;
+    EXPECT_GE(summary_number(off.summary, "landing_contact_losses_total"), 3) << roll;
+    EXPECT_GE(summary_number(off.summary, "landing_slip_max_m"), 0.010) << roll;
+#endif
+  }
+}
+
 TEST(PAPER_TABLE, TwentyFlatStepsLandAtLessThanOnePointOneOneWeights) {
   for (const char* graph : {"walk_qp_only", "walk_impedance"}) {
     GraphRun g = run_graph(kRoot, kHost, std::string("configs/graphs/") + graph + ".xml",
