@@ -239,6 +239,17 @@ TEST(Walk, NoAllocationWhileALandingIsRelaxed) {
   EXPECT_LT(summary_number(qp, "first_relaxed_step"), 2300) << qp;
 }
 
+TEST(Walk, NoAllocationWhileAFootIsHeldOnItsEdge) {
+  // walk_impedance.xml on the 5 cm box tilted 10° about x: the right foot, held, turns away on its
+  // heel-left corner (t = 2.143 s) and is held on it, rolling onto the box (impedance.edge_rate) with
+  // its corner's contact rows and narrow pyramids in the task set, until 2.299 s; t = 2.0 ... 2.4 s.
+  InProcessGraph w("configs/graphs/walk_impedance.xml",
+                   set_params("sim", {{"scene", "configs/scenes/step_obstacle.xml"}, {"scene.obstacle.height", "0.05"},
+                                      {"scene.obstacle.tilt_x_deg", "10"}}));
+  EXPECT_EQ(allocations_in_run(w, 2000, 400), 0) << "allocations in 400 ticks around a foot held on its edge";
+  EXPECT_EQ(summary_entry(w, "impedance", "impedance_edge_holds"), "1");  // it was, in those ticks
+}
+
 TEST(Walk, NoAllocationWhileTurningOnAPlanOrWalkingByCommands) {
   // turn90.xml's turning swings and heading; walk_command.xml's footsteps made online at every
   // step start (command sampled, footsteps and ZMP reference made again), through the turn (t = 5
