@@ -30,7 +30,7 @@ void ImpedanceCompensator::declare(Interface& io) {
   io.param("rehold_margin", rehold_margin_, 0.01).unit("m").range(0, 0.1)
       .doc("... and while the ground pushes it at least this far inside the sole's border (not on an edge)");
   io.param("edge_rate", edge_rate_, 60.0).unit("deg/s").range(0, 1e4)
-      .doc("a held foot turning onto the surface about an edge or corner of its sole (its centre of pressure on the "
+      .doc("a held foot turning away (hold_tilt) about an edge or corner of its sole (its centre of pressure on the "
            "border) is held on that edge and rolls onto the surface at this rate (0: let go instead)");
   io.param("edge_band", edge_band_, 0.005).unit("m").range(0, 0.05)
       .doc("a centre of pressure this close to the sole's border is on that edge");
