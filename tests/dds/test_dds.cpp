@@ -910,13 +910,12 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
   p.sim = start_sim(p.dir, 87, "--duration 60 --set dds.wait_s=90");
   DdsSettings s;
   s.domain = 87;
-  // In full-suite runs (2 of 3 on 2026-12-25, never alone, nor beside two spinning loops or the
-  // other DDS tests) this raw link took the simulator's states while its command writer never
-  // matched the simulator's reader within 30 s: a join that is half done. Not understood; the
-  // join is not what this test is about, so a link whose writer has not matched within 10 s of
-  // the first state is made anew (at most twice), and how often is printed. So is one that has
-  // taken no state at all 10 s after it was made (the other half: once, in a full local run on
-  // 2026-12-25, the tool never ran, no state having come in 40 s).
+  // The simulator writes a state again every dds.resend_ms until it is answered; this link
+  // answers such a state again, as the controller does (it once skipped it: a first answer
+  // written before its writer had matched the simulator's reader was lost and the run stalled at
+  // its first step for the 40 s, "0 runs, 0 rejoins" in fresh-clone CI on 2026-12-25). Besides,
+  // a link whose writer has not matched within 10 s of the first state is made anew (at most
+  // twice), and how often is printed; so is one that has taken no state 10 s after it was made.
   std::optional<DdsLink> link(std::in_place, s, Side::Controller);
   auto link_made = std::chrono::steady_clock::now();
   int rejoins = 0;
@@ -975,7 +974,11 @@ TEST(DistributedFaults, ThePauseOfAToolIsAnnouncedByTheSimulatorToo) {
         continue;
       }
       const long long k = static_cast<long long>(st.step());
-      if (k <= last) continue;
+      if (k < last) continue;
+      if (k == last) {  // written again (dds.resend_ms): its answer was lost, answered again
+        link->write(c);
+        continue;
+      }
       if (last < 0 && !link->wait_for_peers(1, 10s)) {
         if (!rejoin()) return false;
         continue;
