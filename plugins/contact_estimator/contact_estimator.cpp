@@ -91,9 +91,7 @@ void ContactEstimator::update(const Tick& tick) {
         e.cop_gap_lo[i] = cop[i] - f.sole_lo[i];
         e.cop_gap_hi[i] = f.sole_hi[i] - cop[i];
       }
-      e.cop_inside = std::min(std::min(e.cop_gap_lo[0], e.cop_gap_lo[1]), std::min(e.cop_gap_hi[0], e.cop_gap_hi[1]));
     } else {
-      e.cop_inside = 0;
       e.cop_gap_lo = e.cop_gap_hi = {0, 0};
     }
     const bool over = Fl.z() > force_threshold_ || std::fabs(Tl.x()) > torque_threshold_ ||

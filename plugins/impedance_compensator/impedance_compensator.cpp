@@ -83,13 +83,18 @@ double ImpedanceCompensator::force_bound(double time) const {
   return hold_force_ + hold_force_rate_ * std::max(0.0, time - contact_time_);
 }
 
+// The axis (sole frame) a foot on the borders `edge` (Support::edge) rolls about onto the rest of
+// its sole: +x on the right border, −x on the left, +y on the heel, −y on the toe, summed on a corner.
+Eigen::Vector3d ImpedanceCompensator::edge_axis(const std::array<int, 2>& edge, bool unit) {
+  const Eigen::Vector3d a(edge[1], -edge[0], 0);
+  return unit ? Eigen::Vector3d(a.normalized()) : a;
+}
+
 // Held on an edge: rolls the reference on; false once the centre of pressure has been at least
 // rehold_margin inside each border the foot rested on for kReholdTicks ticks (it lies on the
 // surface: the edge is let go, the foot stays held).
 bool ImpedanceCompensator::update_edge(const FootContactEstimate& c, double dt) {
-  auto inside = [&](int axis) {
-    return edge_[axis] == 0 || (edge_[axis] < 0 ? c.cop_gap_lo[axis] : c.cop_gap_hi[axis]) >= rehold_margin_;
-  };
+  auto inside = [&](int axis) { return edge_[axis] == 0 || c.cop_gap(axis, edge_[axis]) >= rehold_margin_; };
   edge_off_ticks_ = c.cop_valid && inside(0) && inside(1) ? edge_off_ticks_ + 1 : 0;
   if (edge_off_ticks_ >= kReholdTicks) {
     edge_ = {0, 0};
@@ -102,8 +107,9 @@ bool ImpedanceCompensator::update_edge(const FootContactEstimate& c, double dt) 
 // Held on an edge: the sole rolls about it from where it came onto it, at edge_rate.
 void ImpedanceCompensator::edge_reference(SwingFootReference& out) const {
   const double rate = edge_angle_ < edge_max_rad_ ? edge_rate_rad_ : 0.0;
-  const Eigen::Quaterniond qe(edge_R0_ * Eigen::AngleAxisd(edge_angle_, edge_axis_));
-  const Eigen::Vector3d we = edge_R0_ * edge_axis_ * rate;
+  const Eigen::Vector3d axis = edge_axis(edge_, true);
+  const Eigen::Quaterniond qe(edge_R0_ * Eigen::AngleAxisd(edge_angle_, axis));
+  const Eigen::Vector3d we = edge_R0_ * axis * rate;
   out.quat = {qe.w(), qe.x(), qe.y(), qe.z()};
   out.ang_vel = {we.x(), we.y(), we.z()};
   out.ang_acc = {0, 0, 0};
@@ -177,26 +183,27 @@ void ImpedanceCompensator::update(const Tick& tick) {
     // hold_tilt) is on an edge or a corner of a tilted surface: it is let go, and the roll and
     // pitch impedance turns it onto the surface (eq. 2). One whose ground has gone from under it
     // (it slid off an edge, it bounced) is let go as well, and held again once it touches.
-    const Eigen::Quaterniond qs(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]);
-    const Eigen::AngleAxisd tilt(Rt.transpose() * qs.normalized().toRotationMatrix());
+    const Eigen::Matrix3d Rs =
+        Eigen::Quaterniond(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]).normalized().toRotationMatrix();
+    const Eigen::AngleAxisd tilt(Rt.transpose() * Rs);
     const Eigen::Vector2d e = (tilt.angle() * tilt.axis()).head<2>();
     const bool away = (std::fabs(e.x()) > hold_tilt_rad_ && e.x() * w.x() > 0) ||
                       (std::fabs(e.y()) > hold_tilt_rad_ && e.y() * w.y() > 0);
     // Turning away on an edge or a corner (the centre of pressure on the sole's border), onto the
     // surface about it faster than a foot at rest: held on that edge. (A foot coming back to the
     // orientation it was to land with, a heel strike, rolls onto the ground held as it is.)
-    const Eigen::Quaterniond qn = qs.normalized();
-    const int sx = !c.cop_valid ? 0 : c.cop_gap_lo[0] < edge_band_ ? -1 : c.cop_gap_hi[0] < edge_band_ ? 1 : 0;
-    const int sy = !c.cop_valid ? 0 : c.cop_gap_lo[1] < edge_band_ ? -1 : c.cop_gap_hi[1] < edge_band_ ? 1 : 0;
-    const Eigen::Vector3d ws = qn.toRotationMatrix().transpose() * Eigen::Vector3d(c.sole_ang_vel.data());
-    const double onto = (sx ? -sx * ws.y() : 0.0) + (sy ? sy * ws.x() : 0.0);
+    auto border = [&](int axis) {
+      return !c.cop_valid ? 0 : c.cop_gap(axis, -1) < edge_band_ ? -1 : c.cop_gap(axis, 1) < edge_band_ ? 1 : 0;
+    };
+    const std::array<int, 2> sides{border(0), border(1)};
+    // Its rate about that edge's axis (not normalised: a corner's two axes summed), sole frame.
+    const double onto = edge_axis(sides, false).dot(Rs.transpose() * Eigen::Vector3d(c.sole_ang_vel.data()));
     const bool on_edge = edge_[0] || edge_[1];
     if (in_contact && on_edge) {
       if (!update_edge(c, tick.dt)) hold_quat_ = c.sole_quat;  // it lies on the surface now
-    } else if (in_contact && away && edge_rate_rad_ > 0 && (sx || sy) && onto > rehold_rate_rad_) {
-      edge_ = {sx, sy};
-      edge_R0_ = qn.toRotationMatrix();
-      edge_axis_ = Eigen::Vector3d(sy, -sx, 0).normalized();
+    } else if (in_contact && away && edge_rate_rad_ > 0 && (sides[0] || sides[1]) && onto > rehold_rate_rad_) {
+      edge_ = sides;
+      edge_R0_ = Rs;
       edge_angle_ = 0;
       edge_off_ticks_ = 0;
       ++edge_holds_;
@@ -215,7 +222,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
     // has come to rest in. Let go without ground, it is held again once it touches.
     const bool edge_released = release_dir_.squaredNorm() > 0;
     const bool still = in_contact && w.dot(release_dir_) < rehold_rate_rad_ &&
-                       (!edge_released || (c.cop_valid && c.cop_inside > rehold_margin_));
+                       (!edge_released || (c.cop_valid && c.cop_inside() > rehold_margin_));
     still_ticks_ = still ? still_ticks_ + 1 : 0;
     if (still_ticks_ >= kReholdTicks) {
       mode_ = Mode::Held;

@@ -73,11 +73,11 @@ class ImpedanceCompensator : public Component {
   double edge_rate_ = 60, edge_rate_rad_ = 0, edge_band_ = 0.005, edge_max_ = 30, edge_max_rad_ = 0;
   std::array<int, 2> edge_{0, 0};      // held on an edge: Support::edge of the foot, {0, 0} off
   Eigen::Matrix3d edge_R0_ = Eigen::Matrix3d::Identity();  // the sole's orientation when it came onto the edge
-  Eigen::Vector3d edge_axis_ = Eigen::Vector3d::UnitY();   // the axis it rolls about (sole frame)
   double edge_angle_ = 0;              // how far the reference has rolled
   int edge_off_ticks_ = 0;             // consecutive ticks the centre of pressure has been off the edge
-  bool update_edge(const FootContactEstimate& c, double dt);
-  void edge_reference(SwingFootReference& out) const;  // the orientation of a foot held on an edge  // false: the foot has come off its edge
+  bool update_edge(const FootContactEstimate& c, double dt);  // false: the foot has come off its edge
+  void edge_reference(SwingFootReference& out) const;         // the orientation of a foot held on an edge
+  static Eigen::Vector3d edge_axis(const std::array<int, 2>& edge, bool unit);
   static constexpr int kReholdTicks = 3;  // a released foot at rest this many ticks is held again
   Eigen::Vector2d release_dir_ = Eigen::Vector2d::Zero();  // the way it turned away when let go (roll, pitch; 0: lost its ground)
   bool released_ = false;  // let go on an edge in this swing, not held again yet

@@ -298,6 +298,15 @@ void TaskSet::edge_pyramids(int k) {
   }
 }
 
+// Eq. 3 on the orientation of sole k: the swing reference's angular acceleration with K_V, K_P
+// feedback (swing_kd, swing_kp).
+Eigen::Vector3d TaskSet::swing_ang_acc(const SwingFootReference& sw, int k) const {
+  const Eigen::Quaterniond qd(sw.quat[0], sw.quat[1], sw.quat[2], sw.quat[3]);
+  const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * Rsole_[k].transpose());
+  return Eigen::Vector3d(sw.ang_acc.data()) + swing_kd_ * (Eigen::Vector3d(sw.ang_vel.data()) - sole_vel_[k].tail<3>()) +
+         swing_kp_ * err.angle() * err.axis();
+}
+
 void TaskSet::update(const Tick& tick) {
   const RobotState& s = *state_;
   const Model& m = model_;
@@ -319,8 +328,12 @@ void TaskSet::update(const Tick& tick) {
 
   p.d.tail(4).setZero();
   p.relaxable = false;  // set below where a foot's landing asks for more than the physics
-  for (int k = 0; k < 2; ++k)
-    if (support_->valid && supported[k] && (support_->edge[k][0] || support_->edge[k][1])) edge_pyramids(k);
+  // The support feet resting on an edge of their sole (Support::edge).
+  bool on_edge[2];
+  for (int k = 0; k < 2; ++k) {
+    on_edge[k] = support_->valid && supported[k] && (support_->edge[k][0] || support_->edge[k][1]);
+    if (on_edge[k]) edge_pyramids(k);
+  }
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d& Rsole = Rsole_[k];
     // A support foot's smallest and largest normal force: Σ nᵀ U β ≥ f_min (row 2 nj + k) and
@@ -357,7 +370,7 @@ void TaskSet::update(const Tick& tick) {
     }
     const double extra = support_->valid ? support_->damping[k] : 0.0;
     contact_rows_[k] = true;
-    if (support_->valid && (support_->edge[k][0] || support_->edge[k][1])) {
+    if (on_edge[k]) {
       edge_contact(k, support_->edge[k], contact_damping_ + extra, extra);
       if (extra > 0) p.relaxable = true;
       continue;
@@ -375,7 +388,7 @@ void TaskSet::update(const Tick& tick) {
     p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_).setZero();
     p.ub.segment(nv_ + 4 * edges_ * k, 4 * edges_)
         .setConstant(supported[k] ? std::numeric_limits<double>::infinity() : 0.0);
-    if (supported[k] && support_->valid && (support_->edge[k][0] || support_->edge[k][1]))
+    if (on_edge[k])
       for (int c = 0; c < 4; ++c)  // on an edge: the corners off it carry nothing
         if (!on_edge_corner(support_->edge[k], k, c)) p.ub.segment(nv_ + (4 * k + c) * edges_, edges_).setZero();
     p.lb_relaxed.segment(nv_ + 4 * edges_ * k, 4 * edges_) = p.lb.segment(nv_ + 4 * edges_ * k, 4 * edges_);
@@ -420,26 +433,17 @@ void TaskSet::update(const Tick& tick) {
     const Eigen::Vector3d& x = sole_pos_[sw.foot];
     bvec_.head<3>() = Eigen::Vector3d(sw.acc.data()) + swing_kd_ * (Eigen::Vector3d(sw.vel.data()) - vel.head<3>()) +
                       swing_kp_ * (Eigen::Vector3d(sw.pos.data()) - x);
-    const Eigen::Quaterniond qd(sw.quat[0], sw.quat[1], sw.quat[2], sw.quat[3]);
-    const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * Rsole_[sw.foot].transpose());
-    bvec_.tail<3>() = Eigen::Vector3d(sw.ang_acc.data()) +
-                      swing_kd_ * (Eigen::Vector3d(sw.ang_vel.data()) - vel.tail<3>()) +
-                      swing_kp_ * err.angle() * err.axis();
+    bvec_.tail<3>() = swing_ang_acc(sw, sw.foot);
     bvec_ -= drift;
     add_task(Jsole_[sw.foot], bvec_, w_swing_);
   }
 
   // A foot on an edge turns about it as the swing-foot reference does (without one, it is damped).
   for (int k = 0; k < 2; ++k) {
-    if (!support_->valid || !supported[k] || !(support_->edge[k][0] || support_->edge[k][1])) continue;
+    if (!on_edge[k]) continue;
     const Eigen::Vector3d w = sole_vel_[k].tail<3>();
     Eigen::Vector3d acc = -swing_kd_ * w;
-    if (sw.foot == k) {
-      const Eigen::Quaterniond qd(sw.quat[0], sw.quat[1], sw.quat[2], sw.quat[3]);
-      const Eigen::AngleAxisd err(qd.normalized().toRotationMatrix() * Rsole_[k].transpose());
-      acc = Eigen::Vector3d(sw.ang_acc.data()) + swing_kd_ * (Eigen::Vector3d(sw.ang_vel.data()) - w) +
-            swing_kp_ * err.angle() * err.axis();
-    }
+    if (sw.foot == k) acc = swing_ang_acc(sw, k);
     acc -= sole_drift_[k].tail<3>();
     for (int i = 0; i < 2; ++i) {
       if (support_->edge[k][1 - i] == 0) continue;

@@ -103,6 +103,7 @@ class TaskSet : public Component {
   bool on_edge_corner(const std::array<int, 2>& edge, int k, int c) const;
   void edge_contact(int k, const std::array<int, 2>& edge, double damping, double extra);
   void edge_pyramids(int k);  // foot k's force columns with the edge_mu pyramids
+  Eigen::Vector3d swing_ang_acc(const SwingFootReference& sw, int k) const;
   double edge_mu_ = 0.25;
   Eigen::Matrix3Xd edge_edges_local_;  // those pyramids' edges in the foot frame
 };

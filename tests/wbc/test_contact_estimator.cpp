@@ -117,7 +117,7 @@ TEST(ContactEstimator, TheCentreOfPressureIsWhereTheGroundPushesKeptOnTheSole) {
   ASSERT_TRUE(r.cop_valid);
   EXPECT_NEAR(r.cop[0], 0.05, 1e-9);
   EXPECT_NEAR(r.cop[1], -0.03, 1e-9);
-  EXPECT_NEAR(r.cop_inside, 0.02, 1e-9);  // 2 cm from the right edge
+  EXPECT_NEAR(r.cop_inside(), 0.02, 1e-9);  // 2 cm from the right edge
   // Per border: back 15 cm, front 5, right 2, left 8.
   EXPECT_NEAR(r.cop_gap_lo[0], 0.15, 1e-9);
   EXPECT_NEAR(r.cop_gap_hi[0], 0.05, 1e-9);
@@ -128,7 +128,7 @@ TEST(ContactEstimator, TheCentreOfPressureIsWhereTheGroundPushesKeptOnTheSole) {
   e.hang(1, Eigen::Vector3d(0, 0, 200), Eigen::Vector3d(0.2, 0.0, 0));
   e.tick();
   EXPECT_NEAR(e.out().foot[1].cop[0], 0.10, 1e-9);
-  EXPECT_NEAR(e.out().foot[1].cop_inside, -0.10, 1e-9);
+  EXPECT_NEAR(e.out().foot[1].cop_inside(), -0.10, 1e-9);
   // Under the force threshold (10 N) there is none.
   e.hang(1, Eigen::Vector3d(0, 0, 8), Eigen::Vector3d(0.05, 0, 0));
   e.tick();

@@ -77,12 +77,11 @@ struct Compensator : ComponentHarness {
     contact.foot[1].force = {0, 0, fz};
     contact.foot[1].contact = true;
   }
-  // fz pushing at (x, y) on the sole (its centre of pressure), `inside` from the sole's border.
-  void edge_push(double fz, double x, double y, double inside) {
+  // fz pushing at (x, y) on the sole (its centre of pressure).
+  void edge_push(double fz, double x, double y) {
     touch(fz);
     contact.foot[1].torque = {fz * y, -fz * x, 0};
     contact.foot[1].cop = {x, y};
-    contact.foot[1].cop_inside = inside;
     contact.foot[1].cop_valid = true;
     // The right sole's footprint about its centre: x ±0.10, y ±0.05 (configs/robots/humanoid28.xml).
     contact.foot[1].cop_gap_lo = {x + 0.10, y + 0.05};
@@ -108,7 +107,7 @@ struct Compensator : ComponentHarness {
     int k = 1;
     for (double a = 0.004; task_support().in_support[1]; a += 0.004, ++k) {
       sole(a, 0, 2.0, 0);
-      edge_push(200, 0, 0.05, 0);
+      edge_push(200, 0, 0.05);
       tick(k);
     }
     return k + 1;
@@ -195,7 +194,7 @@ TEST(ImpedanceCompensator, ALetGoFootThatComesToRestOnTheSurfaceIsHeldAgain) {
     EXPECT_FALSE(c.task_support().in_support[1]) << a;  // still turning away
   }
   c.sole(0.087, 0, 0.0, 0);
-  c.edge_push(200, 0.0, 0.01, 0.04);
+  c.edge_push(200, 0.0, 0.01);
   c.tick(k++);
   c.tick(k++);
   EXPECT_FALSE(c.task_support().in_support[1]);  // at rest for 2 ticks: not yet
@@ -220,7 +219,7 @@ TEST(ImpedanceCompensator, ALetGoFootAtRestOnAnEdgeIsNotHeldAgain) {
     Compensator c;
     int k = c.hold_then_roll_off();
     c.sole(0.05, 0, 0, 0);
-    c.edge_push(200, 0, 0.05 - inside, inside);
+    c.edge_push(200, 0, 0.05 - inside);
     for (int i = 0; i < 30; ++i) {
       c.tick(k++);
       EXPECT_FALSE(c.task_support().in_support[1]) << inside << " " << i;
@@ -232,7 +231,7 @@ TEST(ImpedanceCompensator, ALetGoFootAtRestOnAnEdgeIsNotHeldAgain) {
     c.component->configure();
     int k = c.hold_then_roll_off();
     c.sole(0.05, 0, 0, 0);
-    c.edge_push(200, 0, 0.0, 0.05);
+    c.edge_push(200, 0, 0.0);
     for (int i = 0; i < 30; ++i) c.tick(k++);
     EXPECT_FALSE(c.task_support().in_support[1]);
   }
@@ -255,7 +254,7 @@ TEST(ImpedanceCompensator, AHeldFootThatLosesItsGroundIsLetGoAndHeldAgainWhenItT
   }
   // It touches again, at its edge: held again on the third tick (it was let go without ground,
   // not for an edge).
-  c.edge_push(150, 0.10, 0, 0);
+  c.edge_push(150, 0.10, 0);
   for (int k = 20; k < 22; ++k) {
     c.tick(k);
     EXPECT_FALSE(c.task_support().in_support[1]) << k;
@@ -280,7 +279,7 @@ TEST(ImpedanceCompensator, TheFootTurnsAboutItsCentreOfPressure) {
     z.configure(5, 300, 2000, 1e-3);
     const Eigen::Vector3d edge(0, -0.05, 0), other(0, 0.05, 0);
     for (int k = 0; k < 60; ++k) {
-      c.edge_push(100, 0, -0.05, 0);
+      c.edge_push(100, 0, -0.05);
       c.tick(k);
       const SwingFootReference& o = c.out();
       const Eigen::Quaterniond q(o.quat[0], o.quat[1], o.quat[2], o.quat[3]);
@@ -350,7 +349,7 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnAnEdgeIsLetGo) {
     // It stays let go while it is on the edge (the ground pushing it at its border), with the
     // impedance-modified reference.
     c.sole(0, 0, 0, 0);
-    c.edge_push(200, axis == 0 ? 0.0 : 0.10, axis == 0 ? 0.05 : 0.0, 0.0);
+    c.edge_push(200, axis == 0 ? 0.0 : 0.10, axis == 0 ? 0.05 : 0.0);
     for (int i = 0; i < 20; ++i) {
       c.tick(k + i);
       EXPECT_FALSE(c.task_support().in_support[1]) << axis << " " << i;
@@ -372,7 +371,7 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnItsEdgeIsHeldOnThatEdgeAndRolls
   while (c.task_support().edge[1] == std::array<int, 2>{0, 0} && angle < 0.04) {
     angle += 0.004;
     c.sole(angle, 0, 2.0, 0);
-    c.edge_push(200, 0, 0.05, 0);
+    c.edge_push(200, 0, 0.05);
     c.tick(k++);
     ASSERT_TRUE(c.task_support().in_support[1]) << angle;  // never let go
   }
@@ -397,7 +396,7 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnItsEdgeIsHeldOnThatEdgeAndRolls
     EXPECT_NEAR(o.ang_vel[0], rate, 1e-9) << i;
   }
   // Flat on the surface: pushed inside its border.
-  c.edge_push(200, 0, 0.03, 0.02);
+  c.edge_push(200, 0, 0.03);
   c.sole(angle + 0.04, 0, 0.1, 0);
   c.tick(k++);
   c.tick(k++);
@@ -410,7 +409,7 @@ TEST(ImpedanceCompensator, AHeldFootTurningAwayOnItsEdgeIsHeldOnThatEdgeAndRolls
   d.land_flat();
   for (int i = 1; i < 12; ++i) {
     d.sole(0.004 * i, -0.004 * i, 2.0, -2.0);
-    d.edge_push(200, 0.10, 0.05, 0);
+    d.edge_push(200, 0.10, 0.05);
     d.tick(i);
   }
   EXPECT_EQ(d.task_support().edge[1], (std::array<int, 2>{1, 1}));
@@ -423,11 +422,11 @@ TEST(ImpedanceCompensator, AHeelStrikeRollingBackToFlatIsHeldWithoutAnEdge) {
   c.plan.phase = 0.7;
   const double p0 = -0.07;
   c.sole(0, p0, 0, 0);
-  c.edge_push(300, -0.10, 0, 0);
+  c.edge_push(300, -0.10, 0);
   c.tick(0);
   for (int i = 1; i < 30; ++i) {
     c.sole(0, p0 + 0.002 * i, 0, 2.0);
-    c.edge_push(300, -0.10, 0, 0);
+    c.edge_push(300, -0.10, 0);
     c.tick(i);
     EXPECT_TRUE(c.task_support().in_support[1]) << i;
     EXPECT_EQ(c.task_support().edge[1], (std::array<int, 2>{0, 0})) << i;

@@ -8,7 +8,7 @@ namespace wbc {
 
 // Bump on any change of a type that crosses the plugin boundary (Component, Interface, port types,
 // SimBackend).
-#define WBC_ABI_VERSION_NUMBER 12
+#define WBC_ABI_VERSION_NUMBER 13
 inline constexpr std::uint32_t kAbiVersion = WBC_ABI_VERSION_NUMBER;
 
 #define WBC_STR_(x) #x

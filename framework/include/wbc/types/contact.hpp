@@ -3,6 +3,7 @@
 // the sensor wrench minus the foot's own gravity and inertia below the sensor
 // (plugins/contact_estimator). Index 0 left, 1 right.
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -23,10 +24,16 @@ struct FootContactEstimate {
   // force acts, kept inside the sole's footprint; meaningful only while cop_valid (F_z over the
   // contact force threshold).
   std::array<double, 2> cop{};
-  double cop_inside = 0;  // how far the centre of pressure lies inside the footprint's border (m, ≤ 0 on it)
-  // ... per border: how far inside the low (back, right) and the high (front, left) border in x, y.
+  // How far it lies inside the footprint's low (back, right) and high (front, left) border in x, y
+  // (m, ≤ 0 on or beyond it; 0 without a centre of pressure).
   std::array<double, 2> cop_gap_lo{}, cop_gap_hi{};
   bool cop_valid = false;
+  // ... inside the border on `side` (−1 low, +1 high) of `axis` (0 x, 1 y).
+  double cop_gap(int axis, int side) const { return side < 0 ? cop_gap_lo[axis] : cop_gap_hi[axis]; }
+  // ... inside the nearest border.
+  double cop_inside() const {
+    return std::min(std::min(cop_gap_lo[0], cop_gap_lo[1]), std::min(cop_gap_hi[0], cop_gap_hi[1]));
+  }
 };
 
 struct ContactWrenches {
