@@ -71,7 +71,7 @@ void ImpedanceCompensator::reset_landing(int foot) {
   released_ = false;
   still_ticks_ = 0;
   pivot_offset_.setZero();
-  edge_ = {0, 0};
+  edge_ = edge_lost_ = {0, 0};
   mode_ = Mode::Free;
   swing_foot_ = foot;
   trip_.reset();
@@ -208,6 +208,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
       edge_off_ticks_ = 0;
       ++edge_holds_;
     } else if (!in_contact || away) {
+      edge_lost_ = in_contact ? std::array<int, 2>{0, 0} : edge_;
       edge_ = {0, 0};
       mode_ = Mode::Engaged;
       released_ = true;
@@ -229,6 +230,20 @@ void ImpedanceCompensator::update(const Tick& tick) {
       released_ = false;
       hold_quat_ = c.sole_quat;
       ++holds_retaken_;
+      // Its contact went while it was held on an edge (the edge chattered): back on the borders of
+      // that edge the ground still pushes, it is held on them again, rolling on from where it is.
+      std::array<int, 2> still_on{0, 0};
+      for (int axis = 0; axis < 2; ++axis)
+        if (edge_lost_[axis] && c.cop_valid && c.cop_gap(axis, edge_lost_[axis]) < edge_band_) still_on[axis] = edge_lost_[axis];
+      if (still_on[0] || still_on[1]) {
+        edge_ = still_on;
+        edge_R0_ = Eigen::Quaterniond(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3])
+                       .normalized()
+                       .toRotationMatrix();
+        edge_angle_ = 0;
+        edge_off_ticks_ = 0;
+      }
+      edge_lost_ = {0, 0};
     }
   }
   if (mode_ == Mode::Held) {

@@ -72,6 +72,7 @@ class ImpedanceCompensator : public Component {
   double rehold_rate_ = 10, rehold_rate_rad_ = 0, rehold_margin_ = 0.01;
   double edge_rate_ = 60, edge_rate_rad_ = 0, edge_band_ = 0.005, edge_max_ = 30, edge_max_rad_ = 0;
   std::array<int, 2> edge_{0, 0};      // held on an edge: Support::edge of the foot, {0, 0} off
+  std::array<int, 2> edge_lost_{0, 0};  // the edge it was held on when its contact went
   Eigen::Matrix3d edge_R0_ = Eigen::Matrix3d::Identity();  // the sole's orientation when it came onto the edge
   double edge_angle_ = 0;              // how far the reference has rolled
   int edge_off_ticks_ = 0;             // consecutive ticks the centre of pressure has been off the edge
