@@ -32,4 +32,7 @@
   <connect from="torque.command" to="dds.command" delay="1"/>
   <connect from="planner.support" to="dds.support" delay="1"/>
   <connect from="qp.solution" to="dds.qp" delay="1"/>
+  <!-- As walk_impedance.xml: the planner reads the contact for planner.reanchor only. -->
+  <connect from="contact.contact" to="planner.contact"/>
+  <set name="planner.late_contact" value="false"/>
 </graph>

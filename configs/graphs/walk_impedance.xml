@@ -10,4 +10,10 @@
   <connect from="impedance.swing_ref" to="tasks.swing_ref"/>
   <disconnect to="tasks.support"/>
   <connect from="impedance.task_support" to="tasks.support"/>
+  <!-- The planner reads the contact for one thing here (beyond the paper): a foot that lands so
+       far off its footstep that the footstep is not on its sole (an edge caught it early) takes
+       its support's ZMP reference onto the sole (`planner.reanchor`). Seeking a late contact is
+       walk_touchdown.xml's. -->
+  <connect from="contact.contact" to="planner.contact"/>
+  <set name="planner.late_contact" value="false"/>
 </graph>

@@ -65,6 +65,14 @@ void LipmPlanner::declare(Interface& io) {
   io.param("max_yaw_rate", max_yaw_rate_deg_, 30.0).unit("deg/s").range(0, 180).doc("online: |yaw rate| limit");
   io.param("max_acceleration", max_acceleration_, 0.5).unit("m/s^2").range(0.01, 10)
       .doc("online: change of vx, vy from one footstep to the next, over its step time");
+  io.param("late_contact", late_contact_, true)
+      .doc("with the contact connected: a foot without contact at its planned touchdown seeks the ground "
+           "while the plan waits (false: the contact is read for reanchor only)");
+  io.param("reanchor", reanchor_, true)
+      .doc("with the contact connected: a foot that lands so far off its footstep that the footstep's centre "
+           "is not on its sole (an edge caught it early) takes its support's ZMP reference onto the sole");
+  io.param("reanchor_margin", reanchor_margin_, 0.03).unit("m").range(0, 0.05)
+      .doc("reanchor: the ZMP reference's least distance inside the landed sole's borders");
   io.param("replan_from_state", replan_from_state_, true)
       .doc("a footstep a stabiliser moved: the LIPM plan starts again from the measured CoM");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
@@ -168,6 +176,7 @@ void LipmPlanner::load_plan() {
   }
   closes_.assign(static_cast<size_t>(steps_), 0);
   moved_.assign(static_cast<size_t>(steps_), Eigen::Vector2d::Zero());
+  landed_off_.assign(static_cast<size_t>(steps_), Eigen::Vector2d::Zero());
   if (online_) {  // a run per walk after a stop, made in the loop: no allocation there
     run_first_.reserve(static_cast<size_t>(max_steps_));
     run_start_.reserve(static_cast<size_t>(max_steps_));
@@ -203,6 +212,31 @@ double LipmPlanner::lowest_sole_point(int foot) const {
   double z = std::numeric_limits<double>::infinity();
   for (const FrameRef& c : corners_[foot]) z = std::min(z, frame_position(model_, *data_, c).z());
   return z;
+}
+
+// The point nearest to p (ground plane) at least `margin` inside the sole's footprint, the
+// parallelogram its corners project to (after forward_kinematics): centre + a u + b v, u and v the
+// half-edges along the sole's x and y, |a|, |b| ≤ 1 less the margin.
+Eigen::Vector2d LipmPlanner::on_sole(int foot, const Eigen::Vector2d& p, double margin) const {
+  const std::vector<Eigen::Vector3d>& local = model_.description.feet[foot].contacts;
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& c : local) mid += c / static_cast<double>(local.size());
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), u = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < local.size(); ++i) {
+    const Eigen::Vector2d c = frame_position(model_, *data_, corners_[foot][i]).head<2>();
+    centre += c / 4.0;
+    u += (local[i].x() > mid.x() ? 0.25 : -0.25) * c;
+    v += (local[i].y() > mid.y() ? 0.25 : -0.25) * c;
+  }
+  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  const double area = cross(u, v);
+  if (std::fabs(area) < 1e-9) return p;  // a sole on its edge, upright: no footprint to go by
+  const Eigen::Vector2d d = p - centre;
+  const double a_max = std::max(0.0, 1.0 - margin * v.norm() / std::fabs(area));
+  const double b_max = std::max(0.0, 1.0 - margin * u.norm() / std::fabs(area));
+  const double a = std::clamp(cross(d, v) / area, -a_max, a_max), b = std::clamp(cross(u, d) / area, -b_max, b_max);
+  const Eigen::Vector2d q = centre + a * u + b * v;
+  return (q - p).norm() < 1e-9 ? p : q;
 }
 
 Eigen::Vector3d LipmPlanner::sole_position(int foot) const { return frame_position(model_, *data_, sole_[foot]); }
@@ -450,6 +484,7 @@ void LipmPlanner::replan_from(int first, long fill_from) {
     }
     closed_ = true;
   }
+  for (int j = first; j < next; ++j) landed_off_[static_cast<size_t>(j)].setZero();  // made afresh: not landed
   steps_ = next;  // the footsteps the ZMP reference may use
   if (closed_) {
     refused_ = false;
@@ -480,7 +515,7 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
 // Footstep k's ground-plane target: the plan's, moved by a stabiliser's step adjustment.
 Eigen::Vector2d LipmPlanner::target_xy(int k) const {
   const Eigen::Vector2d p(plan_[k].pos.x(), plan_[k].pos.y());
-  return adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p;
+  return (adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p) + landed_off_[k];
 }
 
 // ZMP reference per tick from tick `from` on: ramps in double support, the support foot in single
@@ -676,8 +711,23 @@ void LipmPlanner::update(const Tick& tick) {
       checked_touchdown_ = step;
       landed_depth_[f] = 0;
       if (!contact_->foot[f].contact) {
-        watch_step_ = step;
-        late_ticks_ = 0;
+        if (late_contact_) {
+          watch_step_ = step;
+          late_ticks_ = 0;
+        }
+      } else if (reanchor_ && !adjust_.connected()) {  // a stabiliser keeps the ZMP in the support itself
+        // Landed so far from its footstep (an edge in its path caught it early) that the footstep is
+        // not on its sole: the ZMP reference of this support goes to the nearest point that is.
+        state_to_configuration(model_.description, s, q_, nullptr);
+        forward_kinematics(model_, *data_, q_);
+        const Eigen::Vector2d planned = target_xy(step) - landed_off_[step];
+        if ((on_sole(f, planned, 0.0) - planned).norm() > 0) {
+          const Eigen::Vector2d off = on_sole(f, planned, reanchor_margin_) - planned;
+          landed_off_[step] = off;
+          ++reanchors_;
+          fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
+          if (replan_from_state_) restart_lipm_from_state(s, std::max<long>(k, 0));
+        }
       }
     }
     if (watch_step_ >= 0) {
@@ -835,7 +885,7 @@ void LipmPlanner::update(const Tick& tick) {
       // Where the foot stands against its footstep (ground plane) and its yaw against the plan's.
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
-      const double e_pos = (sole_position(f).head<2>() - target_xy(j)).norm();  // where it was to land
+      const double e_pos = (sole_position(f).head<2>() - (target_xy(j) - landed_off_[j])).norm();  // where it was to land
       const double e_yaw = std::fabs(std::remainder(sole_yaw(f) - plan_[j].yaw, 2 * M_PI)) * 180.0 / M_PI;
       fs_pos_max_ = std::max(fs_pos_max_, e_pos);
       fs_yaw_max_ = std::max(fs_yaw_max_, e_yaw);
@@ -901,12 +951,13 @@ void LipmPlanner::summarize(Summary& s) const {
              ", \"z\": " + Summary::number(f.pos[2]) + ", \"yaw_deg\": " + Summary::number(f.yaw * 180.0 / M_PI) + "}";
   s.set_json("planned_footsteps", steps + "]");
   if (adjust_.connected()) s.set("footstep_moves", footstep_moves_);
+  s.set("footstep_reanchors", reanchors_);
   if (online_) {
     s.set("walk_commands_limited", commands_limited_);
     s.set("walk_restarts", restarts_);
     if (restarts_refused_) s.set("walk_restarts_refused", restarts_refused_);
   }
-  if (contact_.connected()) {
+  if (contact_.connected() && late_contact_) {
     s.set("late_contacts", late_contacts_);
     s.set("late_contact_longest_wait_s", longest_wait_);
     s.set("late_contact_deepest_m", deepest_found_);

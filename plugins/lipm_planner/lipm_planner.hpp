@@ -61,6 +61,7 @@ class LipmPlanner : public Component {
   Eigen::Vector2d zmp_at(long tick) const;
   void preview_step(long tick);
   Eigen::Vector3d sole_position(int foot) const;  // after forward_kinematics
+  Eigen::Vector2d on_sole(int foot, const Eigen::Vector2d& p, double margin) const;
   double sole_yaw(int foot) const;                 // after forward_kinematics
   // The timeline: the step at plan time t (−1 before the first; steps_ and beyond after the
   // last), when step k starts, and the time t into step k. Steps of equal step_time form runs
@@ -135,6 +136,11 @@ class LipmPlanner : public Component {
   // A stabiliser's moves of the footsteps (step_adjustment input): the ZMP reference goes through
   // plan_[k].pos + moved_[k]; the swing trajectory stays the plan's (the stabiliser adds its move).
   std::vector<Eigen::Vector2d> moved_;
+  // A landed foot's offset from its footstep (reanchor): the ZMP reference goes through it.
+  std::vector<Eigen::Vector2d> landed_off_;
+  bool reanchor_ = true, late_contact_ = true;
+  double reanchor_margin_ = 0.03;
+  int reanchors_ = 0;
   Eigen::Vector2d target_xy(int k) const;
   std::vector<int> run_first_;            // first step of each run of equal step times
   std::vector<double> run_start_;         // its start, from the end of the initial double support
