@@ -7,7 +7,8 @@
   Conventions the framework relies on (checked when the file is loaded):
     - bodies left_foot / right_foot, welded below the ankle-roll links; the 6-axis F/T sensor sits
       at their sites left_ft / right_ft (force + torque sensors named left_ft_force, ...);
-    - each foot has 4 sphere geoms at the sole corners (the contact points, classes "sole");
+    - each foot has 4 sphere geoms at the sole corners (the contact points, classes "sole"), and
+      a sole plate between them (class "sole_plate", not a contact point of the controller's);
     - keyframe "stand": bent knees, soles on the ground.
   x forward, y left, z up. Hinge angles: hip/knee/ankle pitch positive = foot moves backward.
 -->
@@ -49,6 +50,16 @@
     <default class="sole">
       <geom type="sphere" size="0.01" density="0" solref="0.0125 1" solimp="0.9 0.95 0.001"
             rgba="0.2 0.2 0.2 1"/>
+    </default>
+    <!-- Sole plate: the rigid sole between the corner spheres, its bottom 6 mm above theirs. On
+         any plane only the spheres touch (0.4 mm deep at the robot's weight in MuJoCo, 1.0-1.4 in
+         Bullet, whose contact-breaking distance is ~3 mm); its corners lie inside the spheres, so
+         a foot rolled onto an edge of its sole still rests on two spheres. It touches only what a
+         plane cannot be: a box edge or corner under the sole, which would otherwise pass between
+         the spheres and let the sole sink through it (README "The robot and its dynamics"). -->
+    <default class="sole_plate">
+      <geom type="box" pos="0.03 0 -0.039" size="0.10 0.05 0.005" density="0" solref="0.0125 1"
+            solimp="0.9 0.95 0.001" rgba="0.2 0.2 0.2 1"/>
     </default>
     <default class="visual_mass">
       <geom contype="0" conaffinity="0"/>
@@ -134,6 +145,7 @@
                     <geom name="left_sole_fr" class="sole" pos="0.13 -0.05 -0.04"/>
                     <geom name="left_sole_bl" class="sole" pos="-0.07 0.05 -0.04"/>
                     <geom name="left_sole_br" class="sole" pos="-0.07 -0.05 -0.04"/>
+                    <geom name="left_sole_plate" class="sole_plate"/>
                     <site name="left_sole" pos="0.03 0 -0.05"/>
                   </body>
                 </body>
@@ -168,6 +180,7 @@
                     <geom name="right_sole_fr" class="sole" pos="0.13 -0.05 -0.04"/>
                     <geom name="right_sole_bl" class="sole" pos="-0.07 0.05 -0.04"/>
                     <geom name="right_sole_br" class="sole" pos="-0.07 -0.05 -0.04"/>
+                    <geom name="right_sole_plate" class="sole_plate"/>
                     <site name="right_sole" pos="0.03 0 -0.05"/>
                   </body>
                 </body>

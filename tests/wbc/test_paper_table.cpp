@@ -3,6 +3,7 @@
 // configs/scenes/step_obstacle.xml puts a box under the right foot's first landing, unknown to the
 // controller. README "The paper's table".
 #include "support/test_util.hpp"
+#include "support/walk_log.hpp"
 
 using namespace wbc;
 using namespace wbc::test;
@@ -75,6 +76,58 @@ TEST(PAPER_TABLE, ImpedanceOvercomesFiveCentimetresFlatAndTiltedTwentyDegrees) {
     // No QP without a solution (TaskTorque's fallback): where the held landing asks more than
     // the robot gives, the solver relaxes its rows (qp.relax; 4-9 fallbacks per tilted box before).
     EXPECT_EQ(summary_number(g.summary, "qp_fallbacks"), 0) << label(b);
+  }
+}
+
+TEST(PAPER_TABLE, AFootCaughtShortOfItsFootstepTakesTheZmpReferenceOntoItsSole) {
+  // 5 cm tilted +20° about y: the sole plate meets the box's raised near edge 12 cm before the
+  // footstep, and the foot comes to rest on the slope with its footstep beyond its toe. The plan's
+  // ZMP reference of that support goes onto the sole (planner.reanchor); left at the footstep the
+  // QP holds the centre of pressure on the toe border, the CoM runs past it and the robot falls.
+  const Box b{0.05, 0, 20};
+  GraphRun g = on_box("walk_impedance", b);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_TRUE(succeeded(g));
+  EXPECT_GE(summary_number(g.summary, "footstep_reanchors"), 1);
+  GraphRun off = on_box("walk_impedance", b, " --set planner.reanchor=false");
+  ASSERT_EQ(off.r.exit_code, 0) << off.r.err;
+  EXPECT_THAT(off.summary, HasSubstr("\"fell\": true"));
+  // The flat box: the foot lands 4 cm short of its footstep, which is still on its sole: the plan
+  // is not touched.
+  GraphRun flat = on_box("walk_impedance", Box{0.04, 0, 0});
+  ASSERT_EQ(flat.r.exit_code, 0) << flat.r.err;
+  EXPECT_EQ(summary_number(flat.summary, "footstep_reanchors"), 0);
+}
+
+TEST(PAPER_TABLE, ABoxEdgeUnderTheSoleCarriesIt) {
+  // The 4 cm box moved so that one of its edges lies under the landing sole, between its corner
+  // spheres: its far edge under the toe (box at x 0.62), its near edge under the heel (x 0.76).
+  // The sole plate (configs/robots/humanoid28.xml) rests on the edge: in the single support that
+  // follows the sole stands on the box, pitched by the plate's 6 mm gap (~2°). Without it the
+  // edge passed between the spheres up to the sole's middle: the sole stood pitched 11.5° with its
+  // centre 2 cm up, and the landing slipped 6.7 / 10.1 mm (MuJoCo), 11.2 / 10.7 mm (Bullet).
+  for (const char* x : {"0.62", "0.76"}) {
+    const std::string name = std::string("table_edge_under_sole_") + kBackend + "_" + x;
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", name,
+                           "--set sim.backend=" + kBackend +
+                               " --set sim.scene=configs/scenes/step_obstacle.xml --set sim.scene.obstacle.height=0.04"
+                               " --set sim.scene.obstacle.x=" + x,
+                           true);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_TRUE(succeeded(g)) << x;
+    EXPECT_LE(summary_number(g.summary, "landing_slip_max_m"), 0.005) << x;
+    const Columns t = read_csv((g.log / "tasks.status.csv").string());
+    double z_min = INFINITY, pitch_max = 0;
+    int n = 0;
+    for (size_t i = 0; i < t.at("time").size(); ++i) {
+      if (t.at("time")[i] < 2.45 || t.at("time")[i] > 2.9) continue;  // the right foot's single support
+      z_min = std::min(z_min, t.at("right_z")[i]);
+      pitch_max = std::max(pitch_max, std::fabs(t.at("right_pitch")[i]));
+      ++n;
+    }
+    ASSERT_GT(n, 400) << x;
+    EXPECT_GE(z_min, 0.03) << x;
+    EXPECT_LE(pitch_max * 180.0 / M_PI, 4.0) << x;
   }
 }
 
