@@ -61,6 +61,8 @@ class LipmPlanner : public Component {
   Eigen::Vector2d zmp_at(long tick) const;
   void preview_step(long tick);
   Eigen::Vector3d sole_position(int foot) const;  // after forward_kinematics
+  // The point nearest to p at least `margin` inside the sole's ground-plane footprint; p itself
+  // when it is (after forward_kinematics).
   Eigen::Vector2d on_sole(int foot, const Eigen::Vector2d& p, double margin) const;
   double sole_yaw(int foot) const;                 // after forward_kinematics
   // The timeline: the step at plan time t (−1 before the first; steps_ and beyond after the
