@@ -34,7 +34,7 @@ wbc_add_plugin(contact_estimator SOURCES contact_estimator/contact_estimator.cpp
 wbc_add_plugin(landing_metrics SOURCES landing_metrics/landing_monitor.cpp landing_metrics/plugin.cpp
   LIBRARIES wbc_model)
 
-wbc_add_plugin(dcm_stabilizer SOURCES dcm_stabilizer/dcm_stabilizer.cpp dcm_stabilizer/support_polygon.cpp
+wbc_add_plugin(dcm_stabilizer SOURCES dcm_stabilizer/dcm_stabilizer.cpp
   dcm_stabilizer/plugin.cpp LIBRARIES wbc_model)
 
 wbc_add_plugin(reach_regulator SOURCES reach_regulator/reach_regulator.cpp reach_regulator/plugin.cpp

@@ -169,9 +169,7 @@ wbc_host_test(walk_tests SOURCES wbc/test_walk.cpp LIBRARIES wbc_lipm wbc_model 
 wbc_host_test(task_set_tests SOURCES wbc/test_task_set.cpp LIBRARIES wbc_model)
 wbc_host_test(reach_regulator_tests SOURCES wbc/test_reach_regulator.cpp LIBRARIES wbc_model)
 wbc_host_test(footstep_tests SOURCES footsteps/test_footsteps.cpp LIBRARIES wbc_footsteps)
-wbc_host_test(stabilizer_tests SOURCES wbc/test_stabilizer.cpp ${CMAKE_SOURCE_DIR}/plugins/dcm_stabilizer/support_polygon.cpp
-  LIBRARIES Eigen3::Eigen LABEL closed_loop)
-target_include_directories(stabilizer_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dcm_stabilizer)
+wbc_host_test(stabilizer_tests SOURCES wbc/test_stabilizer.cpp LIBRARIES wbc_model LABEL closed_loop)
 
 add_executable(impedance_tests wbc/test_impedance.cpp wbc/test_contact_estimator.cpp wbc/test_trip_reflex.cpp
   ${CMAKE_SOURCE_DIR}/plugins/impedance_compensator/impedance_filter.cpp

@@ -19,7 +19,7 @@
 #include <memory>
 #include <string>
 
-#include "support_polygon.hpp"
+#include "wbc/model/support_polygon.hpp"
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
 #include "wbc/types/references.hpp"

@@ -90,6 +90,14 @@ Eigen::Vector3d ImpedanceCompensator::edge_axis(const std::array<int, 2>& edge, 
   return unit ? Eigen::Vector3d(a.normalized()) : a;
 }
 
+// Held on the borders `edge` from the sole orientation R on: its reference rolls from there.
+void ImpedanceCompensator::hold_on_edge(const std::array<int, 2>& edge, const Eigen::Matrix3d& R) {
+  edge_ = edge;
+  edge_R0_ = R;
+  edge_angle_ = 0;
+  edge_off_ticks_ = 0;
+}
+
 // Held on an edge: rolls the reference on; false once the centre of pressure has been at least
 // rehold_margin inside each border the foot rested on for kReholdTicks ticks (it lies on the
 // surface: the edge is let go, the foot stays held).
@@ -178,13 +186,13 @@ void ImpedanceCompensator::update(const Tick& tick) {
   const Eigen::Matrix3d Rt = Eigen::Quaterniond(qt[0], qt[1], qt[2], qt[3]).normalized().toRotationMatrix();
   const Eigen::Vector2d w = (Rt.transpose() * Eigen::Vector3d(c.sole_ang_vel.data())).head<2>();
   const bool in_contact = contact_->valid && c.contact;
+  const Eigen::Matrix3d Rs =
+      Eigen::Quaterniond(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]).normalized().toRotationMatrix();
   if (mode_ == Mode::Held) {
     // The sole's tilt from that orientation. A held foot turning away from it (more than
     // hold_tilt) is on an edge or a corner of a tilted surface: it is let go, and the roll and
     // pitch impedance turns it onto the surface (eq. 2). One whose ground has gone from under it
     // (it slid off an edge, it bounced) is let go as well, and held again once it touches.
-    const Eigen::Matrix3d Rs =
-        Eigen::Quaterniond(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3]).normalized().toRotationMatrix();
     const Eigen::AngleAxisd tilt(Rt.transpose() * Rs);
     const Eigen::Vector2d e = (tilt.angle() * tilt.axis()).head<2>();
     const bool away = (std::fabs(e.x()) > hold_tilt_rad_ && e.x() * w.x() > 0) ||
@@ -202,10 +210,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
     if (in_contact && on_edge) {
       if (!update_edge(c, tick.dt)) hold_quat_ = c.sole_quat;  // it lies on the surface now
     } else if (in_contact && away && edge_rate_rad_ > 0 && (sides[0] || sides[1]) && onto > rehold_rate_rad_) {
-      edge_ = sides;
-      edge_R0_ = Rs;
-      edge_angle_ = 0;
-      edge_off_ticks_ = 0;
+      hold_on_edge(sides, Rs);
       ++edge_holds_;
     } else if (!in_contact || away) {
       edge_lost_ = in_contact ? std::array<int, 2>{0, 0} : edge_;
@@ -235,14 +240,7 @@ void ImpedanceCompensator::update(const Tick& tick) {
       std::array<int, 2> still_on{0, 0};
       for (int axis = 0; axis < 2; ++axis)
         if (edge_lost_[axis] && c.cop_valid && c.cop_gap(axis, edge_lost_[axis]) < edge_band_) still_on[axis] = edge_lost_[axis];
-      if (still_on[0] || still_on[1]) {
-        edge_ = still_on;
-        edge_R0_ = Eigen::Quaterniond(c.sole_quat[0], c.sole_quat[1], c.sole_quat[2], c.sole_quat[3])
-                       .normalized()
-                       .toRotationMatrix();
-        edge_angle_ = 0;
-        edge_off_ticks_ = 0;
-      }
+      if (still_on[0] || still_on[1]) hold_on_edge(still_on, Rs);
       edge_lost_ = {0, 0};
     }
   }

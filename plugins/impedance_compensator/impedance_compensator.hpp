@@ -76,6 +76,7 @@ class ImpedanceCompensator : public Component {
   Eigen::Matrix3d edge_R0_ = Eigen::Matrix3d::Identity();  // the sole's orientation when it came onto the edge
   double edge_angle_ = 0;              // how far the reference has rolled
   int edge_off_ticks_ = 0;             // consecutive ticks the centre of pressure has been off the edge
+  void hold_on_edge(const std::array<int, 2>& edge, const Eigen::Matrix3d& R);
   bool update_edge(const FootContactEstimate& c, double dt);  // false: the foot has come off its edge
   void edge_reference(SwingFootReference& out) const;         // the orientation of a foot held on an edge
   static Eigen::Vector3d edge_axis(const std::array<int, 2>& edge, bool unit);

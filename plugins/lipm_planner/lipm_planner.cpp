@@ -72,7 +72,7 @@ void LipmPlanner::declare(Interface& io) {
       .doc("with the contact connected: a foot that lands so far off its footstep that the footstep's centre "
            "is not on its sole (an edge caught it early) takes its support's ZMP reference onto the sole");
   io.param("reanchor_margin", reanchor_margin_, 0.03).unit("m").range(0, 0.05)
-      .doc("reanchor: the ZMP reference's least distance inside the landed sole's borders");
+      .doc("reanchor: the ZMP reference's least distance inside the landed sole's borders (in the sole's plane)");
   io.param("replan_from_state", replan_from_state_, true)
       .doc("a footstep a stabiliser moved: the LIPM plan starts again from the measured CoM");
   io.param("com_height", com_height_, 0.0).unit("m").range(0, 3)
@@ -94,6 +94,16 @@ void LipmPlanner::configure() {
     sole_[k] = model_.frame(model_.description.sites[f.sole_site].name);
     corners_[k].clear();
     for (const Eigen::Vector3d& c : f.contacts) corners_[k].push_back(FrameRef{f.body, c, Eigen::Matrix3d::Identity()});
+    // The sole's footprint in its own frame, and that footprint reanchor_margin inside its borders.
+    Eigen::Vector2d mid, half;
+    sole_footprint(model_.description, k, mid, half);
+    if (reanchor_ && (half.array() <= reanchor_margin_).any())
+      throw ParamError("reanchor_margin", "leaves nothing of the sole (" + Summary::number(reanchor_margin_) + " m)");
+    for (int m = 0; m < 2; ++m) {
+      const Eigen::Vector2d h = half.array() - (m ? reanchor_margin_ : 0.0);
+      footprint_[k][m] = {mid + Eigen::Vector2d(h.x(), h.y()), mid + Eigen::Vector2d(-h.x(), h.y()),
+                          mid + Eigen::Vector2d(-h.x(), -h.y()), mid + Eigen::Vector2d(h.x(), -h.y())};
+    }
   }
   dt_ = period();
   first_ = first_foot_ == "left" ? 0 : 1;
@@ -214,29 +224,14 @@ double LipmPlanner::lowest_sole_point(int foot) const {
   return z;
 }
 
-// The point nearest to p (ground plane) at least `margin` inside the sole's footprint, the
-// parallelogram its corners project to (after forward_kinematics): centre + a u + b v, u and v the
-// half-edges along the sole's x and y, |a|, |b| ≤ 1 less the margin.
-Eigen::Vector2d LipmPlanner::on_sole(int foot, const Eigen::Vector2d& p, double margin) const {
-  const std::vector<Eigen::Vector3d>& local = model_.description.feet[foot].contacts;
-  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& c : local) mid += c / static_cast<double>(local.size());
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), u = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < local.size(); ++i) {
-    const Eigen::Vector2d c = frame_position(model_, *data_, corners_[foot][i]).head<2>();
-    centre += c / 4.0;
-    u += (local[i].x() > mid.x() ? 0.25 : -0.25) * c;
-    v += (local[i].y() > mid.y() ? 0.25 : -0.25) * c;
-  }
-  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
-  const double area = cross(u, v);
-  if (std::fabs(area) < 1e-9) return p;  // a sole on its edge, upright: no footprint to go by
-  const Eigen::Vector2d d = p - centre;
-  const double a_max = std::max(0.0, 1.0 - margin * v.norm() / std::fabs(area));
-  const double b_max = std::max(0.0, 1.0 - margin * u.norm() / std::fabs(area));
-  const double a = std::clamp(cross(d, v) / area, -a_max, a_max), b = std::clamp(cross(u, d) / area, -b_max, b_max);
-  const Eigen::Vector2d q = centre + a * u + b * v;
-  return (q - p).norm() < 1e-9 ? p : q;
+// The sole's footprint (margin 0) or that footprint reanchor_margin inside its borders (1) in the
+// ground plane, where the sole stands (after forward_kinematics).
+SupportPolygon LipmPlanner::sole_polygon(int foot, int margin) const {
+  const Eigen::Vector3d p = frame_position(model_, *data_, sole_[foot]);
+  const Eigen::Matrix3d R = frame_rotation(model_, *data_, sole_[foot]);
+  Eigen::Vector2d pts[4];
+  for (int i = 0; i < 4; ++i) pts[i] = p.head<2>() + R.topLeftCorner<2, 2>() * footprint_[foot][margin][i];
+  return convex_hull(pts, 4);
 }
 
 Eigen::Vector3d LipmPlanner::sole_position(int foot) const { return frame_position(model_, *data_, sole_[foot]); }
@@ -513,10 +508,14 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
 }
 
 // Footstep k's ground-plane target: the plan's, moved by a stabiliser's step adjustment.
-Eigen::Vector2d LipmPlanner::target_xy(int k) const {
+Eigen::Vector2d LipmPlanner::planned_xy(int k) const {
   const Eigen::Vector2d p(plan_[k].pos.x(), plan_[k].pos.y());
-  return (adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p) + landed_off_[k];
+  return adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p;
 }
+
+// Where the ZMP reference of footstep k's support goes: its target, or the point of the landed sole
+// it was moved to (reanchor).
+Eigen::Vector2d LipmPlanner::target_xy(int k) const { return planned_xy(k) + landed_off_[k]; }
 
 // ZMP reference per tick from tick `from` on: ramps in double support, the support foot in single
 // support; beyond the last footstep, between the feet. Transitions follow a smoothstep (zero rate
@@ -720,10 +719,9 @@ void LipmPlanner::update(const Tick& tick) {
         // not on its sole: the ZMP reference of this support goes to the nearest point that is.
         state_to_configuration(model_.description, s, q_, nullptr);
         forward_kinematics(model_, *data_, q_);
-        const Eigen::Vector2d planned = target_xy(step) - landed_off_[step];
-        if ((on_sole(f, planned, 0.0) - planned).norm() > 0) {
-          const Eigen::Vector2d off = on_sole(f, planned, reanchor_margin_) - planned;
-          landed_off_[step] = off;
+        const Eigen::Vector2d planned = planned_xy(step);
+        if (clamp_to_polygon(sole_polygon(f, 0), planned) != planned) {
+          landed_off_[step] = clamp_to_polygon(sole_polygon(f, 1), planned) - planned;
           ++reanchors_;
           fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
           if (replan_from_state_) restart_lipm_from_state(s, std::max<long>(k, 0));
@@ -885,7 +883,7 @@ void LipmPlanner::update(const Tick& tick) {
       // Where the foot stands against its footstep (ground plane) and its yaw against the plan's.
       state_to_configuration(model_.description, s, q_, nullptr);
       forward_kinematics(model_, *data_, q_);
-      const double e_pos = (sole_position(f).head<2>() - (target_xy(j) - landed_off_[j])).norm();  // where it was to land
+      const double e_pos = (sole_position(f).head<2>() - planned_xy(j)).norm();  // where it was to land
       const double e_yaw = std::fabs(std::remainder(sole_yaw(f) - plan_[j].yaw, 2 * M_PI)) * 180.0 / M_PI;
       fs_pos_max_ = std::max(fs_pos_max_, e_pos);
       fs_yaw_max_ = std::max(fs_yaw_max_, e_yaw);

@@ -37,6 +37,7 @@
 #include "swing_trajectory.hpp"
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
+#include "wbc/model/support_polygon.hpp"
 #include "wbc/types/contact.hpp"
 #include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
@@ -61,9 +62,7 @@ class LipmPlanner : public Component {
   Eigen::Vector2d zmp_at(long tick) const;
   void preview_step(long tick);
   Eigen::Vector3d sole_position(int foot) const;  // after forward_kinematics
-  // The point nearest to p at least `margin` inside the sole's ground-plane footprint; p itself
-  // when it is (after forward_kinematics).
-  Eigen::Vector2d on_sole(int foot, const Eigen::Vector2d& p, double margin) const;
+  SupportPolygon sole_polygon(int foot, int margin) const;  // after forward_kinematics
   double sole_yaw(int foot) const;                 // after forward_kinematics
   // The timeline: the step at plan time t (−1 before the first; steps_ and beyond after the
   // last), when step k starts, and the time t into step k. Steps of equal step_time form runs
@@ -143,7 +142,9 @@ class LipmPlanner : public Component {
   bool reanchor_ = true, late_contact_ = true;
   double reanchor_margin_ = 0.03;
   int reanchors_ = 0;
+  Eigen::Vector2d planned_xy(int k) const;
   Eigen::Vector2d target_xy(int k) const;
+  std::array<std::array<Eigen::Vector2d, 4>, 2> footprint_[2];  // sole frame: [foot][margin 0, reanchor_margin]
   std::vector<int> run_first_;            // first step of each run of equal step times
   std::vector<double> run_start_;         // its start, from the end of the initial double support
   // Each foot's yaw from its yaw at the start (unwrapped: a plan may turn beyond ±180°) before

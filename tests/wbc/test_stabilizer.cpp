@@ -9,7 +9,7 @@
 
 #include "support/test_util.hpp"
 #include "support/walk_log.hpp"
-#include "support_polygon.hpp"
+#include "wbc/model/support_polygon.hpp"
 
 namespace wbc::test {
 namespace {

@@ -1,4 +1,4 @@
-#include "support_polygon.hpp"
+#include "wbc/model/support_polygon.hpp"
 
 #include <algorithm>
 #include <limits>

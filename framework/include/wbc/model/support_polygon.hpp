@@ -1,6 +1,7 @@
 #pragma once
 // The support polygon in the ground plane: the convex hull of the soles in support, and the
-// point of it nearest to a given one (the ZMP a stabiliser may ask for).
+// point of it nearest to a given one (the ZMP a stabiliser may ask for, the ZMP reference the
+// planner moves onto a sole that landed off its footstep).
 
 #include <Eigen/Core>
 #include <array>
