@@ -38,6 +38,8 @@ void GoldfarbIdnani::resize(int n, int meq, int mineq) {
   work_.setZero(n);
   res_.setZero(std::max(meq, n) + 1);
   ineq_.setZero(std::max(mineq, 1));
+  crow_max_.setZero(std::max(mineq, 1));
+  screened_.setZero(std::max(mineq, 1));
   D_.setZero(n, std::max(meq, n) + 1);
   eq_rows_.reserve(meq);
   guess_.reserve(mi_);
@@ -97,6 +99,29 @@ double GoldfarbIdnani::slack(const View& p, int k, const V& x) const {
   if (k < mineq_) return p.C.row(k).dot(x) - p.d[k];
   if (k < mineq_ + n_) return x[k - mineq_] - p.lb[k - mineq_];
   return p.ub[k - mineq_ - n_] - x[k - mineq_ - n_];
+}
+
+void GoldfarbIdnani::row_bounds(const View& p) {
+  auto m = crow_max_.head(mineq_);
+  m.setZero();
+  for (int j = 0; j < n_; ++j) m = m.cwiseMax(p.C.col(j).cwiseAbs());
+}
+
+void GoldfarbIdnani::screen_rows(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (mineq_ == 0) return;
+  auto cx = ineq_.head(mineq_);
+  cx.setZero();
+  for (int j = 0; j < n_; ++j) cx += p.C.col(j) * x[j];
+  // Both sums lie within n u Σ|C_kj x_j| ≤ n u max|C_k·| ‖x‖₁ of the exact one (u the unit
+  // roundoff), the subtractions of d within u of their results: the screened slack is lowered by
+  // twice that, with room.
+  constexpr double u = std::numeric_limits<double>::epsilon() / 2;
+  const double spread = 4.0 * (n_ + 2) * u * x.cwiseAbs().sum();
+  auto sc = screened_.head(mineq_);
+  for (int k = 0; k < mineq_; ++k) {
+    const double a = cx[k] - p.d[k];
+    sc[k] = a - (spread * crow_max_[k] + 4.0 * u * std::fabs(a));
+  }
 }
 
 bool GoldfarbIdnani::finite_rhs(const View& p, int k) const {
@@ -883,6 +908,7 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
   auto considered = [&](int k) {
     return !is_active_[k] && !excluded_[k] && finite_rhs(p, k);
   };
+  row_bounds(p);
   size_t warm_next = 0;
   std::vector<int>& warm_set = warm_;
   if (!crash_block_ && (!warm || (!warm_block && warm_n_ != n_))) warm_set.clear();
@@ -908,15 +934,22 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
         }
       }
     }
-    if (ip < 0)
+    if (ip < 0) {
+      // The rows of C screened first with C x formed column by column (contiguous, in another
+      // order than slack()'s dot product): a row whose screened slack clears the violation
+      // tolerance by more than the two sums can differ is not violated, and only the others get
+      // slack() — the same choice, to the bit, for a fraction of the strided dot products.
+      screen_rows(p, x);
       for (int k = 0; k < mi_; ++k) {
         if (!considered(k)) continue;
+        if (k < mineq_ && screened_[k] >= -violation_tol(k)) continue;
         const double s = slack(p, k, x);
         if (s < -violation_tol(k) && s < sp) {
           sp = s;
           ip = k;
         }
       }
+    }
     if (ip < 0) break;  // nothing violated: optimal
     u_[q_] = 0.0;
     active_[q_] = ip;

@@ -64,6 +64,11 @@ class GoldfarbIdnani : public DenseQpSolver {
   double normal_dot(const View& p, int k, const V& v) const;
   void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
   bool finite_rhs(const View& p, int k) const;  // a bound at ±inf is no constraint
+  // The dual method's choice of the entering constraint: each row of C's largest |coefficient|
+  // (once per solve), and every row's slack screened from one column-wise C x (screened_, at
+  // most the true slack: a row above its violation tolerance there is not violated).
+  void row_bounds(const View& p);
+  void screen_rows(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x);
   // How far below 0 a slack must be for the constraint to count as violated.
   static double violation_tolerance(double rhs) { return 1e-12 * (1.0 + std::fabs(rhs)); }
   void step_direction();                           // z = J2 d2, r = R⁻¹ d1
@@ -114,7 +119,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   std::vector<int> free_of_, index_of_free_;
   std::vector<std::array<int, 3>> free_runs_;  // (first full index, first free index, length)
   Eigen::MatrixXd L_, J_, R_;
-  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_;
+  Eigen::VectorXd xw_, d_, z_, r_, u_, work_, res_, ineq_, crow_max_, screened_;
   Eigen::MatrixXd D_;  // n x (max(meq, n) + 1): Jᵀ Aᵀ, then its QR; in the fast path H⁻¹ Nᵀ of its set
   std::vector<int> eq_rows_;
   std::vector<int> guess_;  // the fast path's inequalities taken as active (the warm set), as columns
