@@ -45,6 +45,10 @@ void LipmPlanner::declare(Interface& io) {
       .doc("fraction of the swing at which the foot is at its apex (earlier: a longer, slower descent)");
   io.param("heel_pitch", heel_pitch_, 4.0).unit("deg").range(0, 20)
       .doc("toe-up pitch of the swing foot over the descent (back to flat at touchdown): an early contact meets the heel first");
+  io.param("heel_pitch_swing", heel_pitch_swing_, 0.56).unit("s").range(0, 10)
+      .doc("the single-support duration heel_pitch is for: a shorter swing, descending faster, turns its toe up by "
+           "heel_pitch x heel_pitch_swing / its duration, so that an early contact's toe meets the ground as long "
+           "after its heel (0: heel_pitch at any duration)");
   io.param("first_foot", first_foot_, "left").choices({"left", "right"}).doc("foot of the first step");
   io.param("preview_time", preview_time_, 1.6).unit("s").range(0.1, 5).doc("preview horizon");
   io.param("qe", qe_, 1.0).range(1e-12, 1e12).doc("preview control: weight of the ZMP error");
@@ -797,8 +801,9 @@ void LipmPlanner::update(const Tick& tick) {
       const double from = step_from_z_[step], to = plan_[step].pos.z();
       if (std::fabs(to - from) > SwingTrajectory::kStepUp)
         landing = std::max(landing, std::max(from, to) - to + SwingTrajectory::kStepClearance);
-      swing_traj_.plan(sole_position(f), plan_[step].pos, tss, lift_, touchdown_velocity_, heel_pitch_ * M_PI / 180.0,
-                       landing, apex_phase_);
+      swing_traj_.plan(sole_position(f), plan_[step].pos, tss, lift_, touchdown_velocity_,
+                       SwingTrajectory::heel_pitch_for(heel_pitch_ * M_PI / 180.0, heel_pitch_swing_, tss), landing,
+                       apex_phase_);
       swing_yaw_ = Quintic::make(0, 0, 0, turn, 0, 0, tss);
       swing_step_ = step;
     }

@@ -167,7 +167,7 @@ class LipmPlanner : public Component {
   double heading0_ = 0;      // the pelvis's yaw at the start
   PreviewState lipm_;
   Eigen::Vector3d com0_ = Eigen::Vector3d::Zero(), base0_ = Eigen::Vector3d::Zero();
-  double heel_pitch_ = 4.0, apex_phase_ = 0.5;
+  double heel_pitch_ = 4.0, heel_pitch_swing_ = 0.56, apex_phase_ = 0.5;
   SwingTrajectory swing_traj_;
   int swing_step_ = -1;                   // step whose swing is planned
   int steps_completed_ = 0;

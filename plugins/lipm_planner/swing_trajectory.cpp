@@ -28,6 +28,11 @@ void Quintic::eval(double t, double& p, double& v, double& a) const {
   a = 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]));
 }
 
+double SwingTrajectory::heel_pitch_for(double heel_pitch, double reference_T, double T) {
+  if (reference_T <= 0 || !(T < reference_T * (1 - 1e-9))) return heel_pitch;
+  return heel_pitch * reference_T / T;
+}
+
 void SwingTrajectory::plan(const Eigen::Vector3d& s, const Eigen::Vector3d& e, double T, double lift,
                            double vtd, double heel_pitch, double landing_height, double apex_phase) {
   T_ = T;

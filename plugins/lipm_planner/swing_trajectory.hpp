@@ -24,6 +24,11 @@ struct Quintic {
 
 class SwingTrajectory {
  public:
+  // The heel strike's toe-up pitch for a swing of duration T: heel_pitch for a swing of
+  // reference_T (to rounding) or longer; a shorter one descends faster and gets heel_pitch ×
+  // reference_T / T, so that the toe of a foot meeting ground early comes down as long after its
+  // heel (reference_T 0: heel_pitch at any duration).
+  static double heel_pitch_for(double heel_pitch, double reference_T, double T);
   void plan(const Eigen::Vector3d& start, const Eigen::Vector3d& target, double duration, double lift,
             double touchdown_velocity, double heel_pitch = 0, double landing_height = 0, double apex_phase = 0.5);
   // t in [0, duration] (clamped).

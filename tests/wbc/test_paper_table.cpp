@@ -191,6 +191,26 @@ TEST(PAPER_TABLE, FlatBoxLandingsAreSoft) {
   }
 }
 
+TEST(PAPER_TABLE, FasterStepsLandOnTheirHeelAsSoftly) {
+  // 0.6 s steps (0.46 s swings): the foot comes down 0.89 m/s instead of 0.68 when it meets the
+  // 4 cm box early. Turned toe up by 4° as at 0.7 s, its heel struck and the toe slapped 12 ms
+  // later (Bullet 2.43 × weight); by 4° × 0.56 / 0.46 (planner.heel_pitch_swing), the toe comes
+  // down as long after the heel as at the default step.
+  const GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "table_fast_" + kBackend,
+                               "--set sim.backend=" + kBackend +
+                                   " --set sim.scene=configs/scenes/step_obstacle.xml --set planner.step_time=0.6",
+                               true);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_TRUE(succeeded(g));
+  EXPECT_LE(summary_number(g.summary, "landing_peak_over_weight_max"), kPeakLimit);
+  Columns ref = read_csv((g.log / "planner.swing_ref.csv").string());
+  double toe_up = 0;
+  for (size_t i = 0; i < ref["qy"].size(); ++i) toe_up = std::max(toe_up, -2 * std::asin(ref["qy"][i]));
+  EXPECT_NEAR(toe_up * 180 / M_PI, 4.0 * 0.56 / 0.46, 0.02);
+  std::printf("%s 0.6 s steps, 4 cm box: peak %.2f x weight, toe up %.2f°\n", kBackend.c_str(),
+              summary_number(g.summary, "landing_peak_over_weight_max"), toe_up * 180 / M_PI);
+}
+
 #ifdef WBC_TEST_BULLET
 TEST(PAPER_TABLE, AFootLetGoOnARolledBoxIsHeldAgainOnItsSurface) {
   // The held foot meets a 3 cm box rolled ±5° with its raised edge, rolls past hold_tilt and is let

@@ -641,6 +641,28 @@ TEST(Planner, HeelStrikePitchIsC2AndFlatAtBothEnds) {
   EXPECT_EQ(th, 0);
 }
 
+TEST(Planner, AShorterSwingTurnsItsToeUpInProportionToItsSpeed) {
+  const double heel = 4.0 * M_PI / 180, ref = 0.56;
+  // The swing it is given for (to rounding: the default step's 0.7 − 0.14 s) and longer ones: heel_pitch itself.
+  EXPECT_EQ(SwingTrajectory::heel_pitch_for(heel, ref, 0.56), heel);
+  EXPECT_EQ(SwingTrajectory::heel_pitch_for(heel, ref, 0.7 - 0.14), heel);
+  EXPECT_EQ(SwingTrajectory::heel_pitch_for(heel, ref, 0.8), heel);
+  // Shorter: faster down by ref / T, toe up by as much more.
+  EXPECT_DOUBLE_EQ(SwingTrajectory::heel_pitch_for(heel, ref, 0.46), heel * 0.56 / 0.46);
+  EXPECT_DOUBLE_EQ(SwingTrajectory::heel_pitch_for(heel, ref, 0.28), 2 * heel);
+  // Off (0): heel_pitch at any duration.
+  EXPECT_EQ(SwingTrajectory::heel_pitch_for(heel, 0, 0.28), heel);
+  // In the trajectory: the 0.46 s swing reaches it at 75 % and is flat at both ends.
+  SwingTrajectory s;
+  const double T = 0.46, pitch = SwingTrajectory::heel_pitch_for(heel, ref, T);
+  s.plan(Eigen::Vector3d(0.1, 0.09, 0), Eigen::Vector3d(0.8, 0.09, 0), T, 0.12, -0.1, pitch);
+  double th, w, a;
+  s.eval_pitch(0.75 * T, th, w, a);
+  EXPECT_NEAR(th, heel * ref / T, 1e-12);
+  s.eval_pitch(T, th, w, a);
+  EXPECT_NEAR(th, 0, 1e-12);
+}
+
 // tools/uneven_course.py and the Monte Carlo of tools/sweep.py over its courses.
 TEST(Planner, PreviewWeightsBeyondTheirWorkingRangeAreRefused) {
   // 1e300 gave NaN gains, a NaN CoM reference from the first tick and a QP failing every tick,
