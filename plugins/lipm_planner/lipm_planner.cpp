@@ -512,6 +512,20 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
 }
 
 // Footstep k's ground-plane target: the plan's, moved by a stabiliser's step adjustment.
+// Landed so far from its footstep (an edge in its path caught it early) that the footstep is not
+// on its sole: the ZMP reference of this support goes to the nearest point that is.
+void LipmPlanner::reanchor_if_off(int step, const RobotState& s, long k) {
+  const int f = plan_[step].foot;
+  state_to_configuration(model_.description, s, q_, nullptr);
+  forward_kinematics(model_, *data_, q_);
+  const Eigen::Vector2d planned = planned_xy(step);
+  if (clamp_to_polygon(sole_polygon(f, 0), planned) == planned) return;
+  landed_off_[step] = clamp_to_polygon(sole_polygon(f, 1), planned) - planned;
+  ++reanchors_;
+  fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
+  if (replan_from_state_) restart_lipm_from_state(s, std::max<long>(k, 0));
+}
+
 Eigen::Vector2d LipmPlanner::planned_xy(int k) const {
   const Eigen::Vector2d p(plan_[k].pos.x(), plan_[k].pos.y());
   return adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p;
@@ -686,8 +700,10 @@ void LipmPlanner::update(const Tick& tick) {
   const long k = static_cast<long>(tick.index) - delay_;
   const double t = tick.time - delay_time_;
   const int step = step_at(t);
+  bool moved_pending = false;  // the stabiliser's move of the step waiting for its re-anchor check came
   if (adjust_.connected()) {  // a footstep the stabiliser moved (by more than a millimetre since)
     const StepAdjustment& a = *adjust_;
+    moved_pending = reanchor_step_ >= 0 && a.step == reanchor_step_;
     if (a.step >= 0 && a.step < steps_ && (Eigen::Vector2d(a.offset[0], a.offset[1]) - moved_[a.step]).norm() > 1e-3) {
       moved_[a.step] = Eigen::Vector2d(a.offset[0], a.offset[1]);
       fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
@@ -718,19 +734,20 @@ void LipmPlanner::update(const Tick& tick) {
           watch_step_ = step;
           late_ticks_ = 0;
         }
-      } else if (reanchor_ && !adjust_.connected()) {  // a stabiliser keeps the ZMP in the support itself
-        // Landed so far from its footstep (an edge in its path caught it early) that the footstep is
-        // not on its sole: the ZMP reference of this support goes to the nearest point that is.
-        state_to_configuration(model_.description, s, q_, nullptr);
-        forward_kinematics(model_, *data_, q_);
-        const Eigen::Vector2d planned = planned_xy(step);
-        if (clamp_to_polygon(sole_polygon(f, 0), planned) != planned) {
-          landed_off_[step] = clamp_to_polygon(sole_polygon(f, 1), planned) - planned;
-          ++reanchors_;
-          fill_zmp(static_cast<size_t>(std::max<long>(k, 0)));
-          if (replan_from_state_) restart_lipm_from_state(s, std::max<long>(k, 0));
+      } else if (reanchor_) {
+        // With a stabiliser its move of this footstep comes a tick after the swing ends
+        // (step_adjustment, delay 1): the check waits for it.
+        if (adjust_.connected()) {
+          reanchor_step_ = step;
+          reanchor_wait_ = kReanchorWait;
+        } else {
+          reanchor_if_off(step, s, k);
         }
       }
+    }
+    if (reanchor_step_ >= 0 && (moved_pending || --reanchor_wait_ <= 0)) {
+      if (contact_->foot[plan_[reanchor_step_].foot].contact) reanchor_if_off(reanchor_step_, s, k);
+      reanchor_step_ = -1;
     }
     if (watch_step_ >= 0) {
       const int f = plan_[watch_step_].foot;

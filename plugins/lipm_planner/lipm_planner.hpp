@@ -183,6 +183,9 @@ class LipmPlanner : public Component {
   int watch_step_ = -1;         // step whose foot is late, watched for a pit, or -1
   int waiting_step_ = -1;       // step whose foot seeks the ground (the plan waits for it), or -1
   int checked_touchdown_ = -1;  // last step whose touchdown was checked for contact
+  int reanchor_step_ = -1, reanchor_wait_ = 0;  // a touchdown's re-anchor check waiting for the stabiliser's move
+  static constexpr int kReanchorWait = 3;        // ticks it waits at most
+  void reanchor_if_off(int step, const RobotState& s, long k);
   long late_ticks_ = 0, seek_ticks_ = 0;  // since the planned touchdown, since the seek began
   double seek_z0_ = 0, seek_v0_ = 0;      // the sole's height and vertical velocity when it began
   static constexpr double kPitDepth = 0.005, kLateAfter = 0.04;  // m, s

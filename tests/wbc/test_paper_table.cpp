@@ -92,6 +92,12 @@ TEST(PAPER_TABLE, AFootCaughtShortOfItsFootstepTakesTheZmpReferenceOntoItsSole) 
   GraphRun off = on_box("walk_impedance", b, " --set planner.reanchor=false");
   ASSERT_EQ(off.r.exit_code, 0) << off.r.err;
   EXPECT_THAT(off.summary, HasSubstr("\"fell\": true"));
+  // With the DCM stabiliser too: the check waits for the stabiliser's move of the footstep (it
+  // comes a tick after the swing ends), then finds the footstep beyond the toe as well.
+  GraphRun stab = on_box("walk_stabilized", b);
+  ASSERT_EQ(stab.r.exit_code, 0) << stab.r.err;
+  EXPECT_TRUE(succeeded(stab));
+  EXPECT_GE(summary_number(stab.summary, "footstep_reanchors"), 1);
   // The flat box: the foot lands 4 cm short of its footstep, which is still on its sole: the plan
   // is not touched.
   GraphRun flat = on_box("walk_impedance", Box{0.04, 0, 0});

@@ -67,6 +67,10 @@ TEST(Stabilized, APushToTheSideOfTheSwingFootMovesItsFootstep) {
   EXPECT_GE(summary_number(g.summary, "step_adjustments"), 1);
   EXPECT_GT(summary_number(g.summary, "step_adjustment_max_m"), 0.01);
   EXPECT_LE(summary_number(g.summary, "step_adjustment_max_m"), 0.25);  // max_adjustment
+  // The foot lands where the stabiliser moved its footstep: the planner's re-anchor, checking the
+  // landed sole against the moved footstep once the move has come (a tick after the swing ends),
+  // leaves the plan alone (checked against the unmoved one, a 14 cm move to the side is off the sole).
+  EXPECT_EQ(summary_number(g.summary, "footstep_reanchors"), 0);
   const Columns out = read_csv((g.log / "stabilizer.swing_ref.csv").string());
   const Columns plan = read_csv((g.log / "planner.swing_ref.csv").string());
   double most = 0;
