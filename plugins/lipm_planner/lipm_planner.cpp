@@ -511,7 +511,6 @@ void LipmPlanner::support_height(double t, double& z, double& v, double& a) cons
   a = d * s * (60 + s * (-180 + 120 * s)) / (T * T);
 }
 
-// Footstep k's ground-plane target: the plan's, moved by a stabiliser's step adjustment.
 // Landed so far from its footstep (an edge in its path caught it early) that the footstep is not
 // on its sole: the ZMP reference of this support goes to the nearest point that is.
 void LipmPlanner::reanchor_if_off(int step, const RobotState& s, long k) {
@@ -526,6 +525,7 @@ void LipmPlanner::reanchor_if_off(int step, const RobotState& s, long k) {
   if (replan_from_state_) restart_lipm_from_state(s, std::max<long>(k, 0));
 }
 
+// Footstep k's ground-plane target: the plan's, moved by a stabiliser's step adjustment.
 Eigen::Vector2d LipmPlanner::planned_xy(int k) const {
   const Eigen::Vector2d p(plan_[k].pos.x(), plan_[k].pos.y());
   return adjust_.connected() ? Eigen::Vector2d(p + moved_[k]) : p;

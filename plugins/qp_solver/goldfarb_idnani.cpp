@@ -110,8 +110,7 @@ void GoldfarbIdnani::row_bounds(const View& p) {
 void GoldfarbIdnani::screen_rows(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (mineq_ == 0) return;
   auto cx = ineq_.head(mineq_);
-  cx.setZero();
-  for (int j = 0; j < n_; ++j) cx += p.C.col(j) * x[j];
+  cx.noalias() = p.C * x;  // as most_violated(); in another order than slack()'s dot products
   // Both sums lie within n u Σ|C_kj x_j| ≤ n u max|C_k·| ‖x‖₁ of the exact one (u the unit
   // roundoff), the subtractions of d within u of their results: the screened slack is lowered by
   // twice that, with room.
@@ -935,8 +934,8 @@ QpStatus GoldfarbIdnani::solve_view(const View& p, Eigen::Ref<Eigen::VectorXd> x
       }
     }
     if (ip < 0) {
-      // The rows of C screened first with C x formed column by column (contiguous, in another
-      // order than slack()'s dot product): a row whose screened slack clears the violation
+      // The rows of C screened first with one C x (a vectorised product, summed in another order
+      // than slack()'s dot products): a row whose screened slack clears the violation
       // tolerance by more than the two sums can differ is not violated, and only the others get
       // slack() — the same choice, to the bit, for a fraction of the strided dot products.
       screen_rows(p, x);

@@ -65,7 +65,7 @@ class GoldfarbIdnani : public DenseQpSolver {
   void normal_times_J(const View& p, int k);  // d = Jᵀ n_k
   bool finite_rhs(const View& p, int k) const;  // a bound at ±inf is no constraint
   // The dual method's choice of the entering constraint: each row of C's largest |coefficient|
-  // (once per solve), and every row's slack screened from one column-wise C x (screened_, at
+  // (once per solve), and every row's slack screened from one C x (screened_, at
   // most the true slack: a row above its violation tolerance there is not violated).
   void row_bounds(const View& p);
   void screen_rows(const View& p, const Eigen::Ref<const Eigen::VectorXd>& x);
