@@ -39,7 +39,8 @@ target_link_libraries(wbc_host_core PUBLIC wbc_framework tinyxml2::tinyxml2 Thre
 target_compile_definitions(wbc_host_core PRIVATE WBC_BUILD_TYPE="$<IF:$<CONFIG:>,None,$<CONFIG>>")
 
 # wbc_model: the robot description (compiled by MuJoCo) and the rigid-body dynamics.
-add_library(wbc_model SHARED model/robot_description.cpp model/model.cpp model/support_polygon.cpp)
+add_library(wbc_model SHARED model/robot_description.cpp model/model.cpp model/support_polygon.cpp
+  model/leg_clearance.cpp)
 target_include_directories(wbc_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -103,7 +103,7 @@ add_executable(idl_tests idl/test_idl_types.cpp)
 target_link_libraries(idl_tests PRIVATE wbc_idl GTest::gtest GTest::gtest_main)
 gtest_discover_tests(idl_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(model_tests model/test_dynamics_vs_mujoco.cpp)
+add_executable(model_tests model/test_dynamics_vs_mujoco.cpp model/test_leg_clearance.cpp)
 target_link_libraries(model_tests PRIVATE wbc_model mujoco::mujoco GTest::gtest GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE WBC_TEST_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 30)
