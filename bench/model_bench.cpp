@@ -1,11 +1,12 @@
 // One model update of the controller's dynamics (FK, M, bias, both soles' Jacobians and J̇v,
 // A_G and Ȧ_G v) against MuJoCo computing the same quantities in the same binary, and one MuJoCo
-// physics step of the robot standing on joint PD at 2 kHz.
+// physics step of the robot standing on joint PD at 2 kHz; the legs' clearance.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
 #include <random>
 
+#include "wbc/model/leg_clearance.hpp"
 #include "wbc/model/model.hpp"
 
 namespace {
@@ -42,6 +43,16 @@ void BM_OurModelUpdate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OurModelUpdate);
+
+// The legs' clearance the DCM stabiliser checks every tick (after its model update).
+void BM_LegClearance(benchmark::State& state) {
+  Fixture f;
+  wbc::Data d(f.model);
+  wbc::forward_kinematics(f.model, d, f.q);
+  const wbc::LegShapes legs = wbc::leg_shapes(f.model);
+  for (auto _ : state) benchmark::DoNotOptimize(wbc::leg_clearance(f.model, d, legs));
+}
+BENCHMARK(BM_LegClearance);
 
 void BM_MujocoModelUpdate(benchmark::State& state) {
   Fixture f;

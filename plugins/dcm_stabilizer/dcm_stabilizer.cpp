@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "wbc/error.hpp"
 
@@ -33,7 +34,8 @@ void DcmStabilizer::declare(Interface& io) {
   io.param("max_adjustment", max_adjust_, 0.25).unit("m").range(0, 1).doc("largest footstep move");
   io.param("max_adjustment_rate", max_rate_, 2.0).unit("m/s").range(0.01, 20).doc("how fast the target moves");
   io.param("min_width", min_width_, 0.14).unit("m").range(0, 1)
-      .doc("an adjusted footstep stays at least this far beside the stance foot (no crossing)");
+      .doc("a footstep, moved or not, lands at least this far beside where the stance foot landed, or as far as "
+           "the plan's own footsteps are apart there where that is less (no crossing)");
   io.param("max_width", max_width_, 0.4).unit("m").range(0, 2).doc("and at most this far");
   io.param("max_reach", max_reach_, 0.55).unit("m").range(0.05, 2).doc("horizontal reach from the stance foot");
   io.param("freeze_time", freeze_time_, 0.05).unit("s").range(0, 1).doc("the footstep stays put this long before touchdown");
@@ -45,6 +47,7 @@ void DcmStabilizer::configure() {
                                         : ZmpClamp::WhileStepping;
   model_ = build_model(load_robot_parameter(robot_file_));
   data_ = std::make_unique<Data>(model_);
+  legs_ = leg_shapes(model_);
   q_.setZero(model_.nq);
   v_.setZero(model_.nv);
   const RobotDescription& r = model_.description;
@@ -65,6 +68,7 @@ void DcmStabilizer::start() {
   offset_.setZero();
   swing_time_ = 0;
   max_error_ = max_offset_ = max_zmp_clamp_ = 0;
+  min_clearance_ = std::numeric_limits<double>::infinity();
   adjusted_steps_ = 0;
   adjusted_this_step_ = false;
   *adjustment_ = StepAdjustment{};
@@ -110,6 +114,7 @@ void DcmStabilizer::update(const Tick& tick) {
   }
   max_error_ = std::max(max_error_, e.norm());
   max_zmp_clamp_ = std::max(max_zmp_clamp_, (p - ps).norm());
+  min_clearance_ = std::min(min_clearance_, leg_clearance(model_, *data_, legs_));
 
   // Step adjustment of the swing foot's footstep.
   const SwingFootReference& sw = *plan_swing_;
@@ -153,26 +158,40 @@ void DcmStabilizer::update(const Tick& tick) {
       want *= max_adjust_ / want.norm();
       reachable = false;
     }
-    if (want.squaredNorm() > 0) {
-      // Within reach of the stance foot and on the swing foot's own side of it (never narrower
-      // than the plan or min_width, never wider than the plan or max_width).
+    {
+      // Within reach of the stance foot and on the swing foot's own side of it: never narrower
+      // than min_width or the plan's own width at this step, never wider than the plan or
+      // max_width — also when no move is wanted. The plan's width is its footstep beside the
+      // stance foot's planned one, not beside where the stance foot landed: a closing step planned
+      // beside a foot that a push moved onto its place would land on that foot.
       const Eigen::Vector3d sp = frame_position(model_, *data_, sole_[1 - f]);
       const Eigen::Matrix3d R = frame_rotation(model_, *data_, sole_[1 - f]);
       const double yaw = std::atan2(R(1, 0), R(0, 0));
       const Eigen::Rotation2Dd to_world(yaw);
       const Eigen::Vector2d stance = sp.head<2>(), nominal = to_world.inverse() * (planned - stance);
-      Eigen::Vector2d r = to_world.inverse() * (planned + want - stance);
+      const Eigen::Vector2d wanted_rel = to_world.inverse() * (planned + want - stance);
+      Eigen::Vector2d r = wanted_rel;
       const double side = f == 0 ? 1.0 : -1.0;
-      const double lo = std::min(min_width_, side * nominal.y()), hi = std::max(max_width_, side * nominal.y());
+      double plan_width = side * nominal.y();
+      for (int j = sup.step - 1; j >= 0; --j) {
+        const FootstepPlan::Step& other = footsteps_->steps[j];
+        if (other.foot == f) continue;
+        const Eigen::Vector2d d = planned - Eigen::Vector2d(other.pos[0], other.pos[1]);
+        plan_width = side * (Eigen::Rotation2Dd(other.yaw).inverse() * d).y();
+        break;
+      }
+      const double lo = std::min(min_width_, plan_width), hi = std::max(max_width_, side * nominal.y());
       r.y() = side * std::clamp(side * r.y(), lo, hi);
       const double reach = std::max(max_reach_, nominal.norm());
       if (r.norm() > reach) {
         const double xmax = std::sqrt(std::max(reach * reach - r.y() * r.y(), 0.0));
         r.x() = std::clamp(r.x(), -xmax, xmax);
       }
-      const Eigen::Vector2d limited = stance + to_world * r - planned;
-      reachable = reachable && (limited - wanted).norm() <= deadband_;
-      want = limited;
+      if (want.squaredNorm() > 0 || r != wanted_rel) {  // (the plan's footstep as it is, to the bit)
+        const Eigen::Vector2d limited = stance + to_world * r - planned;
+        reachable = reachable && (limited - wanted).norm() <= deadband_;
+        want = limited;
+      }
     }
     if (reachable && clamp_ == ZmpClamp::WhileStepping) {  // the move takes what the polygon cannot
       const Eigen::Vector2d clamped = w * w * (c - ps);
@@ -202,6 +221,7 @@ void DcmStabilizer::summarize(Summary& s) const {
   s.set("dcm_zmp_clamp_max_m", max_zmp_clamp_);
   s.set("step_adjustments", adjusted_steps_ + (adjusted_this_step_ ? 1 : 0));  // a swing still going counts
   s.set("step_adjustment_max_m", max_offset_);
+  s.set("leg_clearance_min_m", min_clearance_);
 }
 
 }  // namespace wbc::plugins

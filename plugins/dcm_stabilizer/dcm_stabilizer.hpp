@@ -10,7 +10,8 @@
 // take (p beyond its clamp) moves the footstep of
 // the swinging foot by the DCM offset predicted at its touchdown, ξ(T) − ξ_d(T) with the ZMP held
 // where it is clamped (less `step_deadband`), within `max_adjustment`, the stance foot's reach
-// and never across it (at least `min_width` beside it); the swing reference goes there over the
+// and never across it (at least `min_width` beside where it landed, or the plan's own width there,
+// moved or not); the swing reference goes there over the
 // rest of the swing. When the swing ends the move goes to the planner (step_adjustment, connected
 // with a delay), which re-makes its ZMP reference through where the foot landed; it plans each
 // swing from the foot's actual pose, so the walk goes on from there. Not yet: timing adjustment,
@@ -19,6 +20,7 @@
 #include <memory>
 #include <string>
 
+#include "wbc/model/leg_clearance.hpp"
 #include "wbc/model/support_polygon.hpp"
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
@@ -64,6 +66,10 @@ class DcmStabilizer : public Component {
   int swing_foot_ = -1, swing_step_ = -1;
   double last_phase_ = 0, swing_time_ = 0;
   Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  // How close the legs came (the stepping foot moved beside the stance foot): neither simulator
+  // collides the robot with itself.
+  LegShapes legs_;
+  double min_clearance_ = 0;
   // Summary.
   double max_error_ = 0, max_offset_ = 0, max_zmp_clamp_ = 0;
   long long adjusted_steps_ = 0;

@@ -82,6 +82,31 @@ TEST(Stabilized, APushToTheSideOfTheSwingFootMovesItsFootstep) {
     ASSERT_GT(st.at("left_y")[i] - st.at("right_y")[i], 0.13) << st.at("time")[i];
 }
 
+TEST(Stabilized, AClosingStepBesideAPushedFootKeepsClearOfIt) {
+  // Pushes toward the stance side late in step 2 (the push sweep's 270° at phase 0.9, 20 N·s, and
+  // 315° at 0.75, 27 N·s; margins 26 and 29 N·s): the stabiliser moves the next footsteps, and a
+  // later footstep of the plan lies nearer than min_width to where the other foot landed. It goes
+  // min_width beside that foot (the plan's own width is taken beside the other foot's planned
+  // footstep, not its moved one). Before, it landed where planned: the soles' centres 9.4 and
+  // 11.5 cm apart in double support (the feet are 12 cm wide), which neither simulator stops.
+  for (const char* push : {"--set sim.push.force=0,-200,0 --set sim.push.start=3.03",
+                           "--set sim.push.force=190.919,-190.919,0 --set sim.push.start=2.925"}) {
+    GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_stabilized.xml", "push_closing",
+                           std::string(push) + " --set sim.push.duration=0.1", true);
+    ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+    EXPECT_THAT(g.summary, HasSubstr("\"success\": true")) << push;
+    EXPECT_GE(summary_number(g.summary, "step_adjustments"), 1) << push;
+    EXPECT_GT(summary_number(g.summary, "leg_clearance_min_m"), 0.01) << push;
+    const Columns st = read_csv((g.log / "tasks.status.csv").string());
+    const Columns sup = read_csv((g.log / "planner.support.csv").string());
+    double nearest = 1;
+    for (size_t i = 0; i < st.at("time").size(); ++i)
+      if (sup.at("left_support")[i] > 0.5 && sup.at("right_support")[i] > 0.5)
+        nearest = std::min(nearest, std::hypot(st.at("left_x")[i] - st.at("right_x")[i], st.at("left_y")[i] - st.at("right_y")[i]));
+    EXPECT_GE(nearest, 0.13) << push;  // min_width 0.14, less the swing's tracking
+  }
+}
+
 TEST(Stabilized, AHardPushIsRidOutWithoutQpFallbacks) {
   // 30 N·s backwards as the left foot lifts off (step 2, t = 2.435 s: the push sweep's 180°, phase
   // 0.05 cell). Catching it, joints race toward their stops faster than their torques can brake

@@ -30,7 +30,8 @@ import zipfile
 # The summary's figures a row carries, in CSV column order after the run's coordinates.
 FIGURES = ["success", "fell", "fall_time_s", "steps_completed", "steps_planned", "max_base_tilt_deg",
            "peak_force_over_weight", "qp_failures", "qp_relaxed", "landing_peak_over_weight_max",
-           "landing_contact_losses_total", "landing_slip_max_m", "landing_swing_contacts_total", "realtime_factor"]
+           "landing_contact_losses_total", "landing_slip_max_m", "landing_swing_contacts_total", "realtime_factor",
+           "leg_clearance_min_m"]
 # What says how the run went when it did not end in a summary, and which build ran it.
 STATUS = ["exit_code", "error", "stderr_tail", "version"]
 STDERR_TAIL_LINES = 5
@@ -118,6 +119,7 @@ def figures(s):
         "landing_slip_max_m": s.get("landing_slip_max_m"),
         "landing_swing_contacts_total": s.get("landing_swing_contacts_total"),
         "realtime_factor": s.get("realtime_factor"),
+        "leg_clearance_min_m": s.get("leg_clearance_min_m"),
     }
 
 
