@@ -44,7 +44,7 @@ void BM_OurModelUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_OurModelUpdate);
 
-// The legs' clearance the DCM stabiliser checks every tick (after its model update).
+// The legs' clearance the landing monitor measures every tick (after its forward kinematics).
 void BM_LegClearance(benchmark::State& state) {
   Fixture f;
   wbc::Data d(f.model);

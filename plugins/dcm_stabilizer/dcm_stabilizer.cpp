@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "wbc/error.hpp"
 
@@ -47,7 +46,6 @@ void DcmStabilizer::configure() {
                                         : ZmpClamp::WhileStepping;
   model_ = build_model(load_robot_parameter(robot_file_));
   data_ = std::make_unique<Data>(model_);
-  legs_ = leg_shapes(model_);
   q_.setZero(model_.nq);
   v_.setZero(model_.nv);
   const RobotDescription& r = model_.description;
@@ -68,7 +66,6 @@ void DcmStabilizer::start() {
   offset_.setZero();
   swing_time_ = 0;
   max_error_ = max_offset_ = max_zmp_clamp_ = 0;
-  min_clearance_ = std::numeric_limits<double>::infinity();
   adjusted_steps_ = 0;
   adjusted_this_step_ = false;
   *adjustment_ = StepAdjustment{};
@@ -114,7 +111,6 @@ void DcmStabilizer::update(const Tick& tick) {
   }
   max_error_ = std::max(max_error_, e.norm());
   max_zmp_clamp_ = std::max(max_zmp_clamp_, (p - ps).norm());
-  min_clearance_ = std::min(min_clearance_, leg_clearance(model_, *data_, legs_));
 
   // Step adjustment of the swing foot's footstep.
   const SwingFootReference& sw = *plan_swing_;
@@ -221,7 +217,6 @@ void DcmStabilizer::summarize(Summary& s) const {
   s.set("dcm_zmp_clamp_max_m", max_zmp_clamp_);
   s.set("step_adjustments", adjusted_steps_ + (adjusted_this_step_ ? 1 : 0));  // a swing still going counts
   s.set("step_adjustment_max_m", max_offset_);
-  s.set("leg_clearance_min_m", min_clearance_);
 }
 
 }  // namespace wbc::plugins

@@ -20,7 +20,6 @@
 #include <memory>
 #include <string>
 
-#include "wbc/model/leg_clearance.hpp"
 #include "wbc/model/support_polygon.hpp"
 #include "wbc/component.hpp"
 #include "wbc/model/model.hpp"
@@ -66,10 +65,6 @@ class DcmStabilizer : public Component {
   int swing_foot_ = -1, swing_step_ = -1;
   double last_phase_ = 0, swing_time_ = 0;
   Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
-  // How close the legs came (the stepping foot moved beside the stance foot): neither simulator
-  // collides the robot with itself.
-  LegShapes legs_;
-  double min_clearance_ = 0;
   // Summary.
   double max_error_ = 0, max_offset_ = 0, max_zmp_clamp_ = 0;
   long long adjusted_steps_ = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "wbc/error.hpp"
@@ -32,6 +33,8 @@ void LandingMonitor::configure() {
   const RobotDescription& r = model_.description;
   for (int k = 0; k < 2; ++k) sole_[k] = model_.frame(r.sites[r.feet[k].sole_site].name);
   weight_ = r.total_mass * -r.gravity.z();
+  legs_ = leg_shapes(model_);
+  min_clearance_ = std::numeric_limits<double>::infinity();
   landings_.clear();
   landings_.reserve(static_cast<size_t>(max_landings_));
   for (auto& t : track_) t = FootTrack{};
@@ -42,6 +45,7 @@ void LandingMonitor::update(const Tick& tick) {
   const Support& sup = *support_;
   state_to_configuration(model_.description, s, q_, nullptr);
   forward_kinematics(model_, *data_, q_);
+  min_clearance_ = std::min(min_clearance_, leg_clearance(model_, *data_, legs_));
   const double t = tick.time, eps = 1e-9;
   for (int k = 0; k < 2; ++k) {
     FootTrack& f = track_[k];
@@ -140,6 +144,7 @@ void LandingMonitor::summarize(Summary& s) const {
   s.set("landing_contact_losses_total", losses);
   s.set("landing_slip_max_m", slip_max);
   s.set("landing_swing_contacts_total", swing_contacts);
+  s.set("leg_clearance_min_m", min_clearance_);
   if (dropped_) s.set("landings_not_recorded", dropped_);
 }
 

@@ -11,13 +11,16 @@
 // touchdown either (the foot grazed an obstacle, or chattered on the one it lifted off): it is
 // counted as the landing's `swing_contacts` and the touchdown is the next contact.
 // Summary: `landings` (one object per touchdown) and the aggregates `landing_peak_over_weight_max`,
-// `landing_contact_losses_total`, `landing_slip_max_m`, `landing_swing_contacts_total`.
+// `landing_contact_losses_total`, `landing_slip_max_m`, `landing_swing_contacts_total`; and
+// `leg_clearance_min_m`, how close the legs came over the run (neither simulator collides the
+// robot with itself: a foot put through the other is only seen here).
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "wbc/component.hpp"
+#include "wbc/model/leg_clearance.hpp"
 #include "wbc/model/model.hpp"
 #include "wbc/types/references.hpp"
 #include "wbc/types/robot_state.hpp"
@@ -60,6 +63,8 @@ class LandingMonitor : public Component {
   Eigen::VectorXd q_;
   FrameRef sole_[2];
   double weight_ = 1;
+  LegShapes legs_;
+  double min_clearance_ = 0;
   std::vector<Landing> landings_;  // capacity reserved in configure
   long long dropped_ = 0;
   FootTrack track_[2];

@@ -56,6 +56,9 @@ void expect_on_plan(const GraphRun& g, const std::string& plan) {
   EXPECT_LE(summary_number(g.summary, "position_max_m"), 0.02) << plan;
   EXPECT_LE(summary_number(g.summary, "yaw_max_deg"), 3.0) << plan;
   EXPECT_LE(summary_number(g.summary, "landing_contact_losses_total"), 0) << plan;
+  // The legs never pass through each other (the simulators would let them): turning, the toes
+  // come within 3.7 cm; straight, the feet keep 6 cm.
+  EXPECT_GT(summary_number(g.summary, "leg_clearance_min_m"), 0.02) << plan;
   std::printf("%s %s: footstep error max %.1f mm %.2f°, base %.3f %.3f (planned %.3f %.3f), yaw %.1f° (planned %.1f°)\n",
               kBackend.c_str(), plan.c_str(), 1000 * summary_number(g.summary, "position_max_m"),
               summary_number(g.summary, "yaw_max_deg"), summary_number(g.summary, "base_final_pos", 0),
