@@ -173,7 +173,10 @@ void Simulator::update(const Tick& tick) {
     const char* body = backend_->body_in_contact();
     if (s.base_pos[2] < fall_height_ratio_ * initial_height_) fall_cause_ = "pelvis too low";
     else if (tilt > fall_tilt_deg_) fall_cause_ = "pelvis tilted";
-    else if (body) fall_cause_ = "a body other than a foot touches the ground";
+    else if (body) {
+      fall_cause_ = "a body other than a foot touches the ground";
+      fall_body_ = body;
+    }
     if (*fall_cause_) {
       fell_ = true;
       fall_time_ = s.time;
@@ -189,6 +192,7 @@ void Simulator::summarize(Summary& s) const {
   s.set("fell", fell_);
   s.set("fall_time_s", fell_ ? std::optional<double>(fall_time_) : std::nullopt);
   if (fell_) s.set("fall_cause", fall_cause_);
+  if (fell_ && *fall_body_) s.set("fall_body", fall_body_);  // which one
   s.set("max_base_tilt_deg", max_tilt_deg_);
   s.set("robot_weight_n", robot_.total_mass * -robot_.gravity.z());
   s.set("peak_foot_force_z_n", std::vector<std::pair<std::string, double>>{{"left", peak_fz_[0]},

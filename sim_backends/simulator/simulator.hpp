@@ -67,6 +67,7 @@ class Simulator : public Component {
   std::array<double, 2> peak_fz_{};
   long long rejected_commands_ = 0;
   const char* fall_cause_ = "";
+  const char* fall_body_ = "";  // the backend's name of the body that touched, for that cause
 };
 
 }  // namespace wbc::sim

@@ -124,6 +124,24 @@ TEST(MujocoSim, WithoutTorquesTheRobotFalls) {
   EXPECT_THAT(s, Not(HasSubstr("\"fall_time_s\": null")));
 }
 
+TEST(MujocoSim, AFallOnABodyOtherThanAFootSaysWhichBody) {
+  // Standing with a bar against the shins (tests/fixtures/scenes/shin_bar.xml): the fall is that
+  // contact, and the summary names the body, in both backends.
+  for (const char* backend : {"mujoco", "bullet"}) {
+    SimRun r(kConfigs + "/graphs/pd_hold.xml",
+             {std::string("sim.backend=") + backend, "sim.scene=" + kFixtures + "/scenes/shin_bar.xml"});
+    r.exec->run(100);
+    const std::string s = r.summary_json();
+    EXPECT_THAT(s, HasSubstr("\"fall_cause\": \"a body other than a foot touches the ground\"")) << backend;
+    EXPECT_THAT(s, ::testing::ContainsRegex("\"fall_body\": \"(left|right)_shank\"")) << backend << s;
+  }
+  // A fall of another cause names none.
+  SimRun r(write_graph("fall_nobody", "  <component name=\"sim\" type=\"Simulator\"/>\n"));
+  r.exec->run(5000);
+  EXPECT_THAT(r.summary_json(), HasSubstr("\"fall_cause\": \"pelvis too low\""));
+  EXPECT_THAT(r.summary_json(), Not(HasSubstr("fall_body")));
+}
+
 TEST(MujocoSim, PushMovesThePelvis) {
   auto x_velocity_after_push = [](const std::vector<std::string>& sets) {
     SimRun r(kConfigs + "/graphs/pd_hold.xml", sets);
