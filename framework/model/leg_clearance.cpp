@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
 
 namespace wbc {
 
@@ -57,8 +56,6 @@ LegShapes leg_shapes(const Model& m) {
       }
       s.leg[k].push_back(sh);
     }
-    if (s.leg[k].empty())
-      throw std::runtime_error(r.file + ": the " + r.feet[k].side + " leg has no capsule or box to check for clearance");
   }
   return s;
 }

@@ -144,7 +144,7 @@ void LandingMonitor::summarize(Summary& s) const {
   s.set("landing_contact_losses_total", losses);
   s.set("landing_slip_max_m", slip_max);
   s.set("landing_swing_contacts_total", swing_contacts);
-  s.set("leg_clearance_min_m", min_clearance_);
+  if (!legs_.leg[0].empty() && !legs_.leg[1].empty()) s.set("leg_clearance_min_m", min_clearance_);
   if (dropped_) s.set("landings_not_recorded", dropped_);
 }
 

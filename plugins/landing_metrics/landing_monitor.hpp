@@ -13,7 +13,8 @@
 // Summary: `landings` (one object per touchdown) and the aggregates `landing_peak_over_weight_max`,
 // `landing_contact_losses_total`, `landing_slip_max_m`, `landing_swing_contacts_total`; and
 // `leg_clearance_min_m`, how close the legs came over the run (neither simulator collides the
-// robot with itself: a foot put through the other is only seen here).
+// robot with itself: a foot put through the other is only seen here; not for a robot whose legs
+// have no capsule or box).
 
 #include <memory>
 #include <string>

@@ -22,11 +22,11 @@ struct LegShapes {
 };
 
 // The shapes of the subtrees that carry each foot, below the body where the two feet's chains
-// meet. Throws std::runtime_error when a leg has none.
+// meet (none for a leg of meshes or spheres only).
 LegShapes leg_shapes(const Model& m);
 
 // The least distance between a left and a right leg shape (negative: they overlap), after
-// forward_kinematics.
+// forward_kinematics; infinity when a leg has no shape.
 double leg_clearance(const Model& m, const Data& d, const LegShapes& shapes);
 
 // Distance between the segments [p0, p1] and [q0, q1].
