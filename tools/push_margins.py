@@ -88,7 +88,7 @@ def sweep(a, ctrls, spec, cluster):
         runner.close()
     runner.results.finish()
     rows.sort(key=lambda r: (r["controller"], r["backend"], r["direction_deg"], r["phase"], r["impulse_ns"]))
-    md = report(a, margins, directions, phases)
+    md = report(a, margins, directions, phases, rows)
     with open(os.path.join(a.out, "push_margins.md"), "w") as f:
         f.write(md)
     plot(a, margins, directions, phases, os.path.join(a.out, "push_margins.png"))
@@ -99,7 +99,24 @@ def sweep(a, ctrls, spec, cluster):
     return 1 if errors else 0
 
 
-def report(a, margins, directions, phases):
+def overlaps(rows, ctrl, backend):
+    """The line on the runs of (ctrl, backend) that survived with the legs through each other, which
+    neither simulator stops (summary leg_clearance_min_m < 0), or None without that figure."""
+    surv = [r for r in rows if r.get("controller") == ctrl and r.get("backend") == backend and r.get("success")]
+    clear = [(float(r["leg_clearance_min_m"]), r) for r in surv if r.get("leg_clearance_min_m") not in (None, "")]
+    if not clear:
+        return None
+    over = sorted([cr for cr in clear if cr[0] < 0], key=lambda cr: cr[0])
+    line = (f"Survived with the legs overlapping (`leg_clearance_min_m` < 0): {len(over)} of the {len(surv)} "
+            f"surviving runs")
+    if over:
+        c, r = over[0]
+        line += (f", the most by {-100 * c:.1f} cm (direction {float(r['direction_deg']):g}°, phase "
+                 f"{float(r['phase']):g}, {float(r['impulse_ns']):.1f} N·s)")
+    return line + ".\n"
+
+
+def report(a, margins, directions, phases, rows=()):
     lines = [f"Largest impulse survived (N·s) by a push of {a.push_duration:g} s on the pelvis during step "
              f"{a.push_step} (phase: fraction of its {a.push_step_time:g} s from its start), bisection to "
              f"{a.push_resolution:g} N·s, at most {a.push_max_impulse:g} (≥ means it survived that).\n"]
@@ -120,6 +137,9 @@ def report(a, margins, directions, phases):
         for d in directions:
             lines.append(f"| {d:g} | " + " | ".join(fmt(a, vals[(d, p)]) for p in phases) + " |")
         lines.append("")
+        line = overlaps(rows, c, b)
+        if line:
+            lines.append(line)
     return "\n".join(lines) + "\n"
 
 

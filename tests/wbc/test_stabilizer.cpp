@@ -169,6 +169,10 @@ TEST(Stabilized, ThePushSweepReportsMarginsPerDirectionAndPhase) {
   const std::string md = read_file(out / "push_margins.md");
   EXPECT_THAT(md, HasSubstr("**stabilized / mujoco**: worst"));
   EXPECT_THAT(md, HasSubstr("| 90 | "));
+  // Survivors whose legs went through each other (the simulators let them) are counted apart.
+  EXPECT_THAT(md, ::testing::ContainsRegex("Survived with the legs overlapping \\(`leg_clearance_min_m` < 0\\): "
+                                           "[0-9]+ of the [1-9][0-9]* surviving runs"));
+  EXPECT_THAT(read_file(out / "push_sweep.csv"), HasSubstr("leg_clearance_min_m"));
   EXPECT_TRUE(std::filesystem::exists(out / "push_margins.png"));
   EXPECT_TRUE(std::filesystem::exists(out / "push_sweep.csv"));
 }
