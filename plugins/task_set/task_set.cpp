@@ -41,6 +41,9 @@ void TaskSet::declare(Interface& io) {
   io.param("w_pelvis", w_pelvis_, 10.0).min(0).doc("weight of the pelvis (body) orientation task");
   io.param("w_torso", w_torso_, 2.0).min(0).doc("weight of the torso (trunk) orientation task");
   io.param("w_swing", w_swing_, 300.0).min(0).doc("weight of the swing-foot task");
+  io.param("w_swing_rot", w_swing_rot_, -1.0).min(-1)
+      .doc("weight of the swing-foot task's orientation rows; -1 (default): w_swing. Lower lets a foot lifted "
+           "high (a tall stair) pitch when its ankle is at its limit rather than lag in height");
   io.param("w_posture", w_posture_, 0.05).min(0).doc("weight of the joint posture task");
   io.param("w_acc", w_acc_, 1e-4).min(1e-12).doc("W3: regularisation of ξ̈");
   io.param("w_force", w_force_, 1e-5).min(1e-12).doc("W4: regularisation of β");
@@ -435,7 +438,12 @@ void TaskSet::update(const Tick& tick) {
                       swing_kp_ * (Eigen::Vector3d(sw.pos.data()) - x);
     bvec_.tail<3>() = swing_ang_acc(sw, sw.foot);
     bvec_ -= drift;
-    add_task(Jsole_[sw.foot], bvec_, w_swing_);
+    if (w_swing_rot_ < 0 || w_swing_rot_ == w_swing_) {
+      add_task(Jsole_[sw.foot], bvec_, w_swing_);
+    } else {
+      add_task(Jsole_[sw.foot].topRows<3>(), bvec_.head<3>(), w_swing_);
+      add_task(Jsole_[sw.foot].bottomRows<3>(), bvec_.tail<3>(), w_swing_rot_);
+    }
   }
 
   // A foot on an edge turns about it as the swing-foot reference does (without one, it is damped).

@@ -56,7 +56,7 @@ class TaskSet : public Component {
   double mu_ = 0.7;
   double cop_margin_ = 0.0;
   int edges_ = 4;
-  double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = -1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 300,
+  double w_com_ = 10, w_angmom_ = 2, w_angmom_double_ = -1, w_pelvis_ = 10, w_torso_ = 2, w_swing_ = 300, w_swing_rot_ = -1,
          w_posture_ = 0.05, w_acc_ = 1e-4, w_force_ = 1e-5;
   double com_kp_ = 100, com_kd_ = 20, angmom_kd_ = 5, angmom_ki_ = 0;
   double pelvis_kp_ = 200, pelvis_kd_ = 30, torso_kp_ = 200, torso_kd_ = 30;

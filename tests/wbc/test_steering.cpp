@@ -311,6 +311,28 @@ TEST(STEERING, LongStridesLowerThePlannedCoM) {
   EXPECT_LE(summary_number(tour.summary, "liftoff_reach_m"), 0.91);
 }
 
+TEST(STEERING, TallerStairsWithTheSwingFootFreeToPitch) {
+  // 16 cm rises (tests/fixtures: the shipped stairs' layout): the trailing foot, lifted 32 cm in one
+  // swing, meets its ankle's −1.0 rad limit in the air while its task holds it flat, and lags its
+  // height reference (MuJoCo: 4 contact losses; Bullet: its toe hits the next riser and it falls).
+  // With the swing task's orientation rows weighted 30 instead of 300 the foot pitches instead.
+  const std::string stairs = " --set sim.scene=tests/fixtures/scenes/stairs_16cm.xml"
+                             " --set planner.footsteps=tests/fixtures/footsteps/stairs_16cm.xml";
+  GraphRun g = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "stairs16_" + kBackend,
+                         "--set sim.backend=" + kBackend + stairs + " --set tasks.w_swing_rot=30", false);
+  ASSERT_EQ(g.r.exit_code, 0) << g.r.err;
+  EXPECT_THAT(g.summary, HasSubstr("\"success\": true"));
+  EXPECT_EQ(summary_number(g.summary, "steps_completed"), 11);
+  EXPECT_EQ(summary_number(g.summary, "landing_contact_losses_total"), 0);
+  GraphRun flat = run_graph(kRoot, kHost, "configs/graphs/walk_impedance.xml", "stairs16_default_" + kBackend,
+                            "--set sim.backend=" + kBackend + stairs, false);
+  ASSERT_EQ(flat.r.exit_code, 0) << flat.r.err;
+  std::printf("%s 16 cm stairs: w_swing_rot 30: %g losses; default: success %s, %g losses\n", kBackend.c_str(),
+              summary_number(g.summary, "landing_contact_losses_total"),
+              flat.summary.find("\"success\": true") != std::string::npos ? "yes" : "no",
+              summary_number(flat.summary, "landing_contact_losses_total"));
+}
+
 TEST(STEERING, StairsUpAndDownWithAndWithoutTheCompensator) {
   // configs/scenes/stairs.xml (4 x 12 cm up, a landing, 4 down), known: the plan carries the
   // treads' heights, the CoM keeps its height above them.
