@@ -50,7 +50,7 @@ void BM_LegClearance(benchmark::State& state) {
   wbc::Data d(f.model);
   wbc::forward_kinematics(f.model, d, f.q);
   const wbc::LegShapes legs = wbc::leg_shapes(f.model);
-  for (auto _ : state) benchmark::DoNotOptimize(wbc::leg_clearance(f.model, d, legs));
+  for (auto _ : state) benchmark::DoNotOptimize(wbc::leg_clearance(d, legs));
 }
 BENCHMARK(BM_LegClearance);
 

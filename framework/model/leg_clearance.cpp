@@ -90,8 +90,7 @@ double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, co
   return ((p0 + d1 * s) - (q0 + d2 * t)).norm();
 }
 
-double leg_clearance(const Model& m, const Data& d, const LegShapes& shapes) {
-  (void)m;
+double leg_clearance(const Data& d, const LegShapes& shapes) {
   double best = std::numeric_limits<double>::infinity();
   for (const LegShape& l : shapes.leg[0]) {
     const Eigen::Vector3d la = d.x[l.body] + d.R[l.body] * l.a, lb = d.x[l.body] + d.R[l.body] * l.b;

@@ -45,7 +45,7 @@ void LandingMonitor::update(const Tick& tick) {
   const Support& sup = *support_;
   state_to_configuration(model_.description, s, q_, nullptr);
   forward_kinematics(model_, *data_, q_);
-  min_clearance_ = std::min(min_clearance_, leg_clearance(model_, *data_, legs_));
+  min_clearance_ = std::min(min_clearance_, leg_clearance(*data_, legs_));
   const double t = tick.time, eps = 1e-9;
   for (int k = 0; k < 2; ++k) {
     FootTrack& f = track_[k];

@@ -101,7 +101,7 @@ class LegClearanceVsMujoco : public ::testing::Test {
   double ours(const Eigen::VectorXd& q) {
     Data d(model);
     forward_kinematics(model, d, q);
-    return leg_clearance(model, d, leg_shapes(model));
+    return leg_clearance(d, leg_shapes(model));
   }
   mjModel* mj = nullptr;
   mjData* md = nullptr;

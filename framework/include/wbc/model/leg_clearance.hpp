@@ -27,7 +27,7 @@ LegShapes leg_shapes(const Model& m);
 
 // The least distance between a left and a right leg shape (negative: they overlap), after
 // forward_kinematics; infinity when a leg has no shape.
-double leg_clearance(const Model& m, const Data& d, const LegShapes& shapes);
+double leg_clearance(const Data& d, const LegShapes& shapes);
 
 // Distance between the segments [p0, p1] and [q0, q1].
 double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
